@@ -1,0 +1,4 @@
+//! The `isoswarm` command line.
+fn main() {
+    println!("isoswarm");
+}
