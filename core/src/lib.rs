@@ -27,7 +27,9 @@
 pub mod error;
 pub mod fastmath;
 pub mod frame;
+pub mod contour;
 pub mod implicit;
+pub mod shapes;
 
 pub use error::{ComponentError, FitError, ShapeError};
 pub use frame::{ControlOutput, SensorFrame, WheelSpeeds};

@@ -1,0 +1,1 @@
+//! Zero-contour extraction (work in progress on the shapes branch).

@@ -1,0 +1,1 @@
+//! Shapes (work in progress on the shapes branch).
