@@ -62,7 +62,9 @@ pub enum FitError {
         count: usize,
     },
     /// The linear system is too ill-conditioned for the weights to mean anything.
-    #[error("the interpolation system is ill-conditioned (condition {condition:.3e} > {limit:.0e})")]
+    #[error(
+        "the interpolation system is ill-conditioned (condition {condition:.3e} > {limit:.0e})"
+    )]
     IllConditioned {
         /// Estimated 2-norm condition number.
         condition: f64,

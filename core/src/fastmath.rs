@@ -66,7 +66,12 @@ mod tests {
         // Log-uniform sweep over 600 decades plus the awkward points near 1 and √2.
         let mut x = 1e-300_f64;
         while x < 1e300 {
-            for v in [x, x * 1.000_000_1, x * std::f64::consts::SQRT_2, x * 0.999_999] {
+            for v in [
+                x,
+                x * 1.000_000_1,
+                x * std::f64::consts::SQRT_2,
+                x * 0.999_999,
+            ] {
                 let got = ln_normal(v);
                 let want = v.ln();
                 if want.abs() > 1e-3 {
@@ -77,7 +82,15 @@ mod tests {
             }
             x *= 1.37;
         }
-        for v in [1.0, 1.0 + 1e-12, 1.0 - 1e-12, 0.5, 2.0, std::f64::consts::E, MIN_R2] {
+        for v in [
+            1.0,
+            1.0 + 1e-12,
+            1.0 - 1e-12,
+            0.5,
+            2.0,
+            std::f64::consts::E,
+            MIN_R2,
+        ] {
             assert!((ln_normal(v) - v.ln()).abs() <= 2.0 * f64::EPSILON * v.ln().abs().max(1e-16));
         }
         assert!(worst <= 2.0, "worst error {worst} ulp");

@@ -68,7 +68,14 @@ impl SensorFrame {
     pub fn resize(&mut self, n: usize) {
         let k = self.max_neighbours;
         self.active.resize(n, false);
-        for v in [&mut self.x, &mut self.y, &mut self.theta, &mut self.vx, &mut self.vy, &mut self.omega] {
+        for v in [
+            &mut self.x,
+            &mut self.y,
+            &mut self.theta,
+            &mut self.vx,
+            &mut self.vy,
+            &mut self.omega,
+        ] {
             v.resize(n, 0.0);
         }
         self.neighbour_count.resize(n, 0);
@@ -162,6 +169,9 @@ impl ControlOutput {
 
     /// Wheel speeds of robot `i`.
     pub fn wheels(&self, i: usize) -> WheelSpeeds {
-        WheelSpeeds { left: self.wheel_left[i], right: self.wheel_right[i] }
+        WheelSpeeds {
+            left: self.wheel_left[i],
+            right: self.wheel_right[i],
+        }
     }
 }

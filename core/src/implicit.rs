@@ -73,7 +73,12 @@ impl Default for Similarity {
 
 impl Similarity {
     /// The identity transform.
-    pub const IDENTITY: Self = Self { tx: 0.0, ty: 0.0, rotation: 0.0, scale: 1.0 };
+    pub const IDENTITY: Self = Self {
+        tx: 0.0,
+        ty: 0.0,
+        rotation: 0.0,
+        scale: 1.0,
+    };
 
     /// Whether every field is finite and the scale positive.
     pub fn is_valid(&self) -> bool {
@@ -87,14 +92,20 @@ impl Similarity {
     /// Maps a shape-frame point to the world.
     pub fn apply(&self, x: f64, y: f64) -> (f64, f64) {
         let (s, c) = self.rotation.sin_cos();
-        (self.scale * (c * x - s * y) + self.tx, self.scale * (s * x + c * y) + self.ty)
+        (
+            self.scale * (c * x - s * y) + self.tx,
+            self.scale * (s * x + c * y) + self.ty,
+        )
     }
 
     /// Maps a world point back to the shape frame.
     pub fn invert(&self, x: f64, y: f64) -> (f64, f64) {
         let (s, c) = self.rotation.sin_cos();
         let (dx, dy) = (x - self.tx, y - self.ty);
-        ((c * dx + s * dy) / self.scale, (-s * dx + c * dy) / self.scale)
+        (
+            (c * dx + s * dy) / self.scale,
+            (-s * dx + c * dy) / self.scale,
+        )
     }
 }
 
@@ -153,7 +164,12 @@ impl TryFrom<ImplicitFunctionParts> for ImplicitFunction {
 
 impl From<ImplicitFunction> for ImplicitFunctionParts {
     fn from(f: ImplicitFunction) -> Self {
-        Self { centres_x: f.cx, centres_y: f.cy, weights: f.w, affine: f.affine }
+        Self {
+            centres_x: f.cx,
+            centres_y: f.cy,
+            weights: f.w,
+            affine: f.affine,
+        }
     }
 }
 
@@ -166,7 +182,11 @@ impl ImplicitFunction {
         affine: [f64; 3],
     ) -> Result<Self, FitError> {
         if cx.len() != cy.len() || cx.len() != w.len() {
-            return Err(FitError::LengthMismatch { x: cx.len(), y: cy.len(), weights: w.len() });
+            return Err(FitError::LengthMismatch {
+                x: cx.len(),
+                y: cy.len(),
+                weights: w.len(),
+            });
         }
         for (i, ((x, y), wi)) in cx.iter().zip(&cy).zip(&w).enumerate() {
             if !(x.is_finite() && y.is_finite() && wi.is_finite()) {
@@ -181,7 +201,12 @@ impl ImplicitFunction {
 
     /// A purely affine function `a0 + a1·x + a2·y` (no RBF terms): a half-plane boundary.
     pub fn affine(a0: f64, a1: f64, a2: f64) -> Self {
-        Self { cx: Vec::new(), cy: Vec::new(), w: Vec::new(), affine: [a0, a1, a2] }
+        Self {
+            cx: Vec::new(),
+            cy: Vec::new(),
+            w: Vec::new(),
+            affine: [a0, a1, a2],
+        }
     }
 
     /// Fits the thin-plate spline that interpolates `constraints` exactly.
@@ -208,7 +233,12 @@ impl ImplicitFunction {
             return Err(FitError::NoOffCurveConstraint { count: m });
         }
         let (minx, maxx, miny, maxy) = constraints.iter().fold(
-            (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY),
+            (
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+            ),
             |(a, b, c, d), p| (a.min(p.x), b.max(p.x), c.min(p.y), d.max(p.y)),
         );
         let extent = (maxx - minx).max(maxy - miny);
@@ -241,23 +271,41 @@ impl ImplicitFunction {
                 a[(m + k, i)] = pk;
             }
         }
-        let value_scale = constraints.iter().fold(0.0_f64, |s, c| s.max(c.value.abs()));
-        let rhs = DVector::from_iterator(n, constraints.iter().map(|c| c.value / l).chain([0.0; 3]));
+        let value_scale = constraints
+            .iter()
+            .fold(0.0_f64, |s, c| s.max(c.value.abs()));
+        let rhs =
+            DVector::from_iterator(n, constraints.iter().map(|c| c.value / l).chain([0.0; 3]));
 
         let sv = a.clone().singular_values();
         let smax = sv.max();
         let smin = sv.min();
-        let condition = if smin > 0.0 { smax / smin } else { f64::INFINITY };
+        let condition = if smin > 0.0 {
+            smax / smin
+        } else {
+            f64::INFINITY
+        };
         if !condition.is_finite() {
             return Err(FitError::Singular { count: m });
         }
         if condition > MAX_CONDITION {
-            return Err(FitError::IllConditioned { condition, limit: MAX_CONDITION });
+            return Err(FitError::IllConditioned {
+                condition,
+                limit: MAX_CONDITION,
+            });
         }
-        let sol = a.full_piv_lu().solve(&rhs).ok_or(FitError::Singular { count: m })?;
+        let sol = a
+            .full_piv_lu()
+            .solve(&rhs)
+            .ok_or(FitError::Singular { count: m })?;
         let w: Vec<f64> = sol.iter().take(m).copied().collect();
         let normalised = Self::from_parts(px, py, w, [sol[m], sol[m + 1], sol[m + 2]])?;
-        let f = normalised.transformed(&Similarity { tx: ox, ty: oy, rotation: 0.0, scale: l });
+        let f = normalised.transformed(&Similarity {
+            tx: ox,
+            ty: oy,
+            rotation: 0.0,
+            scale: l,
+        });
 
         let mut worst = 0.0_f64;
         for c in constraints {
@@ -324,7 +372,14 @@ impl ImplicitFunction {
     ///
     /// # Panics
     /// If the slices differ in length (a programming error, not a data error).
-    pub fn eval_batch(&self, xs: &[f64], ys: &[f64], f: &mut [f64], gx: &mut [f64], gy: &mut [f64]) {
+    pub fn eval_batch(
+        &self,
+        xs: &[f64],
+        ys: &[f64],
+        f: &mut [f64],
+        gx: &mut [f64],
+        gy: &mut [f64],
+    ) {
         let n = xs.len();
         assert!(
             ys.len() == n && f.len() == n && gx.len() == n && gy.len() == n,
@@ -400,12 +455,25 @@ impl ImplicitFunction {
         let b1 = cos * a1 - sin * a2;
         let b2 = sin * a1 + cos * a2;
         let b0 = s * a0 - b1 * t.tx - b2 * t.ty - s.ln() / s * quad;
-        Self { cx, cy, w, affine: [b0, b1, b2] }
+        Self {
+            cx,
+            cy,
+            w,
+            affine: [b0, b1, b2],
+        }
     }
 
     /// Appends the value of `f` on a regular grid, row-major (y outer), `nx × ny` samples with
     /// corners at (`x0`, `y0`) and (`x0 + (nx−1)·dx`, `y0 + (ny−1)·dy`).
-    pub fn sample_grid(&self, x0: f64, y0: f64, dx: f64, dy: f64, nx: usize, ny: usize) -> Vec<f64> {
+    pub fn sample_grid(
+        &self,
+        x0: f64,
+        y0: f64,
+        dx: f64,
+        dy: f64,
+        nx: usize,
+        ny: usize,
+    ) -> Vec<f64> {
         let xs: Vec<f64> = (0..nx).map(|i| x0 + i as f64 * dx).collect();
         let mut row_y = vec![0.0; nx];
         let (mut f, mut gx, mut gy) = (vec![0.0; nx], vec![0.0; nx], vec![0.0; nx]);
@@ -527,7 +595,11 @@ fn check_duplicates(c: &[Constraint], tol: f64) -> Result<(), FitError> {
             let d = ((c[j].x - c[i].x).powi(2) + (c[j].y - c[i].y).powi(2)).sqrt();
             if d <= tol {
                 let (first, second) = (i.min(j), i.max(j));
-                return Err(FitError::Duplicate { first, second, distance: d });
+                return Err(FitError::Duplicate {
+                    first,
+                    second,
+                    distance: d,
+                });
             }
         }
     }

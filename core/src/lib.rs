@@ -24,13 +24,22 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod component;
+pub mod contour;
+pub mod control;
+pub mod controller;
 pub mod error;
 pub mod fastmath;
 pub mod frame;
-pub mod contour;
+pub mod grid;
 pub mod implicit;
+pub mod params;
+pub mod pointmass;
 pub mod shapes;
 
+pub use component::{Component, Variable, VariableTable};
+pub use controller::{LibraryEntry, SwarmController};
 pub use error::{ComponentError, FitError, ShapeError};
 pub use frame::{ControlOutput, SensorFrame, WheelSpeeds};
 pub use implicit::{Constraint, FitReport, ImplicitFunction, Similarity};
+pub use params::{ControllerParams, RobotKind};

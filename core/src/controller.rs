@@ -1,0 +1,1015 @@
+//! `SwarmController`: the paper's decentralised controller for N robot slots, as a stepping
+//! component.
+//!
+//! Each robot's command depends only on its own slot of the [`SensorFrame`] (pose estimate,
+//! velocity, sensed neighbours) and the broadcast function parameters (which shape, its
+//! transform, the gains). The loop over robots is written per robot precisely so that nothing
+//! leaks between them; only the field evaluation is batched, and it is per-position too.
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::component::{
+    Causality, Component, TableBuilder, ValueType, Variability, VariableTable, check_access,
+};
+use crate::control;
+use crate::error::ComponentError;
+use crate::frame::{ControlOutput, SensorFrame};
+use crate::implicit::{ImplicitFunction, Similarity};
+use crate::params::{ControllerParams, RobotKind};
+
+/// A function the controller can be switched to, by index.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LibraryEntry {
+    /// Shape name.
+    pub name: String,
+    /// Its implicit function in the shape frame.
+    pub function: ImplicitFunction,
+}
+
+type ParamAccess = fn(&mut ControllerParams) -> &mut f64;
+
+/// Real-valued tunable parameters: name, unit, description, field.
+const REAL_PARAMS: &[(&str, &str, &str, ParamAccess)] = &[
+    (
+        "k",
+        "1/s2",
+        "gradient gain k of -k grad(f^2), eq. (3)",
+        |p| &mut p.k,
+    ),
+    ("c", "1/s", "damping C of -C dq/dt, eq. (3)", |p| &mut p.c),
+    (
+        "repulsion.gain",
+        "m2/s2",
+        "repulsion gain k_r of k_r (1/d - 1/R)",
+        |p| &mut p.repulsion.gain,
+    ),
+    (
+        "repulsion.range",
+        "m",
+        "sensing range R: repulsion acts below it",
+        |p| &mut p.repulsion.range,
+    ),
+    (
+        "repulsion.epsilon",
+        "m",
+        "repulsion acts while |f| < epsilon",
+        |p| &mut p.repulsion.epsilon,
+    ),
+    (
+        "repulsion.max",
+        "m/s2",
+        "cap on one neighbour's repulsion",
+        |p| &mut p.repulsion.max,
+    ),
+    ("unicycle.k_v", "1", "K_v of eq. (11)", |p| {
+        &mut p.unicycle.k_v
+    }),
+    ("unicycle.c_v", "1/s", "C_v of eq. (11)", |p| {
+        &mut p.unicycle.c_v
+    }),
+    ("unicycle.k_w", "1/s2", "K_w of eq. (11)", |p| {
+        &mut p.unicycle.k_w
+    }),
+    ("unicycle.c_w", "1/s", "C_w of eq. (11)", |p| {
+        &mut p.unicycle.c_w
+    }),
+    (
+        "trap.gradient_threshold",
+        "1",
+        "trapped when |grad f| is below this",
+        |p| &mut p.trap.gradient_threshold,
+    ),
+    ("trap.value_threshold", "m", "and |f| is above this", |p| {
+        &mut p.trap.value_threshold
+    }),
+    (
+        "trap.escape_acceleration",
+        "m/s2",
+        "random escape acceleration",
+        |p| &mut p.trap.escape_acceleration,
+    ),
+    ("trap.escape_duration", "s", "duration of one escape", |p| {
+        &mut p.trap.escape_duration
+    }),
+    ("limits.speed", "m/s", "maximum speed", |p| {
+        &mut p.limits.speed
+    }),
+    ("limits.acceleration", "m/s2", "maximum acceleration", |p| {
+        &mut p.limits.acceleration
+    }),
+    (
+        "limits.yaw_rate",
+        "rad/s",
+        "maximum yaw rate (unicycle)",
+        |p| &mut p.limits.yaw_rate,
+    ),
+    (
+        "limits.wheel_speed",
+        "m/s",
+        "maximum wheel rim speed (unicycle)",
+        |p| &mut p.limits.wheel_speed,
+    ),
+    (
+        "limits.track",
+        "m",
+        "distance between the wheels (unicycle)",
+        |p| &mut p.limits.track,
+    ),
+];
+
+type FlagAccess = fn(&mut ControllerParams) -> &mut bool;
+
+const BOOL_PARAMS: &[(&str, &str, FlagAccess)] = &[
+    ("repulsion.enabled", "whether neighbours repel", |p| {
+        &mut p.repulsion.enabled
+    }),
+    (
+        "unicycle.bidirectional",
+        "drive backwards when the target is behind",
+        |p| &mut p.unicycle.bidirectional,
+    ),
+    (
+        "trap.enabled",
+        "whether trapped robots escape at random",
+        |p| &mut p.trap.enabled,
+    ),
+];
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Binding {
+    Real(usize),
+    Flag(usize),
+    Robots,
+    MaxNeighbours,
+    RobotKindVar,
+    Seed,
+    Shape,
+    Transform(usize),
+    Active,
+    InReal(usize),
+    NeighbourCount,
+    NeighbourDx,
+    NeighbourDy,
+    OutReal(usize),
+    Trapped,
+}
+
+const IN_REALS: &[(&str, &str, &str)] = &[
+    ("x", "m", "pose estimate x, world frame"),
+    ("y", "m", "pose estimate y, world frame"),
+    ("theta", "rad", "heading estimate"),
+    ("vx", "m/s", "velocity estimate x, world frame"),
+    ("vy", "m/s", "velocity estimate y, world frame"),
+    ("omega", "rad/s", "yaw rate estimate"),
+];
+
+const OUT_REALS: &[(&str, &str, &str)] = &[
+    (
+        "ax",
+        "m/s2",
+        "commanded acceleration x (point mass), world frame",
+    ),
+    (
+        "ay",
+        "m/s2",
+        "commanded acceleration y (point mass), world frame",
+    ),
+    ("v_cmd", "m/s", "commanded forward speed (unicycle)"),
+    ("omega_cmd", "rad/s", "commanded yaw rate (unicycle)"),
+    (
+        "wheel_left",
+        "m/s",
+        "commanded left wheel rim speed (unicycle)",
+    ),
+    (
+        "wheel_right",
+        "m/s",
+        "commanded right wheel rim speed (unicycle)",
+    ),
+    ("f", "m", "f at the pose estimate"),
+    ("grad_norm", "1", "|grad f| at the pose estimate"),
+];
+
+const TRANSFORM: &[(&str, &str, &str, f64)] = &[
+    ("transform.x", "m", "formation translation x", 0.0),
+    ("transform.y", "m", "formation translation y", 0.0),
+    ("transform.rotation", "rad", "formation rotation", 0.0),
+    ("transform.scale", "1", "formation uniform scale", 1.0),
+];
+
+/// The swarm controller component.
+#[derive(Debug, Clone)]
+pub struct SwarmController {
+    params: ControllerParams,
+    initial_params: ControllerParams,
+    library: Vec<LibraryEntry>,
+    shape: i64,
+    transform: Similarity,
+    custom: Option<ImplicitFunction>,
+    function: ImplicitFunction,
+    /// Inputs: what each robot senses. Write it directly, or through the variable table.
+    pub inputs: SensorFrame,
+    /// Outputs of the last step.
+    pub outputs: ControlOutput,
+    escape_timer: Vec<f64>,
+    escape_x: Vec<f64>,
+    escape_y: Vec<f64>,
+    rng: ChaCha8Rng,
+    time: f64,
+    table: VariableTable,
+    bindings: Vec<Binding>,
+    gx: Vec<f64>,
+    gy: Vec<f64>,
+}
+
+/// The controller's serialisable state (what FMI's FMU state and Python's rollback carry).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct ControllerState {
+    format: u32,
+    params: ControllerParams,
+    shape: i64,
+    transform: Similarity,
+    custom: Option<ImplicitFunction>,
+    inputs: SensorFrame,
+    outputs: ControlOutput,
+    escape_timer: Vec<f64>,
+    escape_x: Vec<f64>,
+    escape_y: Vec<f64>,
+    rng: ChaCha8Rng,
+    time: f64,
+}
+
+const STATE_FORMAT: u32 = 1;
+
+impl SwarmController {
+    /// A controller for `robots` slots (all active), sensing up to `max_neighbours` each,
+    /// switching among the functions of `library` (at least one), starting on entry 0.
+    pub fn new(
+        robots: usize,
+        max_neighbours: usize,
+        params: ControllerParams,
+        library: Vec<LibraryEntry>,
+    ) -> Result<Self, ComponentError> {
+        params.validate()?;
+        if library.is_empty() {
+            return Err(ComponentError::InvalidParameter {
+                field: "library",
+                message: "the controller needs at least one function".into(),
+            });
+        }
+        let (table, bindings) = build_table(robots, max_neighbours, &params);
+        let function = library[0].function.clone();
+        Ok(Self {
+            params,
+            initial_params: params,
+            shape: 0,
+            transform: Similarity::IDENTITY,
+            custom: None,
+            function,
+            library,
+            inputs: SensorFrame::new(robots, max_neighbours),
+            outputs: ControlOutput::new(robots),
+            escape_timer: vec![0.0; robots],
+            escape_x: vec![0.0; robots],
+            escape_y: vec![0.0; robots],
+            rng: ChaCha8Rng::seed_from_u64(params.seed),
+            time: 0.0,
+            table,
+            bindings,
+            gx: vec![0.0; robots],
+            gy: vec![0.0; robots],
+        })
+    }
+
+    /// Number of robot slots.
+    pub fn robots(&self) -> usize {
+        self.inputs.len()
+    }
+
+    /// Current parameters.
+    pub fn params(&self) -> &ControllerParams {
+        &self.params
+    }
+
+    /// Replaces the parameters (a broadcast of new gains), validating them first.
+    pub fn set_params(&mut self, p: ControllerParams) -> Result<(), ComponentError> {
+        p.validate()?;
+        if p.robot != self.params.robot || p.seed != self.params.seed {
+            return Err(ComponentError::InvalidParameter {
+                field: "robot",
+                message: "the robot kind and seed are fixed at instantiation".into(),
+            });
+        }
+        self.params = p;
+        Ok(())
+    }
+
+    /// The shape library.
+    pub fn library(&self) -> &[LibraryEntry] {
+        &self.library
+    }
+
+    /// Index of the selected library shape (−1 while a custom function is broadcast).
+    pub fn shape_index(&self) -> i64 {
+        if self.custom.is_some() {
+            -1
+        } else {
+            self.shape
+        }
+    }
+
+    /// The formation transform.
+    pub fn transform(&self) -> Similarity {
+        self.transform
+    }
+
+    /// The function the robots currently descend (library shape or custom, transformed).
+    pub fn function(&self) -> &ImplicitFunction {
+        &self.function
+    }
+
+    /// Simulated time (s) reached by the steps so far.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Switches to library shape `index` under `transform` (a broadcast of new parameters).
+    pub fn select(&mut self, index: i64, transform: Similarity) -> Result<(), ComponentError> {
+        if index < 0 || index as usize >= self.library.len() {
+            return Err(ComponentError::InvalidValue {
+                name: "shape".into(),
+                message: format!("{index} is not a shape index (0..{})", self.library.len()),
+            });
+        }
+        if !transform.is_valid() {
+            return Err(ComponentError::InvalidValue {
+                name: "transform".into(),
+                message: format!("{transform:?} must be finite with scale > 0"),
+            });
+        }
+        self.shape = index;
+        self.transform = transform;
+        self.custom = None;
+        self.refresh_function();
+        Ok(())
+    }
+
+    /// Broadcasts an arbitrary function (in the shape frame; the transform still applies).
+    pub fn set_function(&mut self, f: ImplicitFunction) {
+        self.custom = Some(f);
+        self.refresh_function();
+    }
+
+    fn refresh_function(&mut self) {
+        let base = self
+            .custom
+            .as_ref()
+            .unwrap_or(&self.library[self.shape as usize].function);
+        self.function = if self.transform == Similarity::IDENTITY {
+            base.clone()
+        } else {
+            base.transformed(&self.transform)
+        };
+    }
+
+    /// Computes every active robot's command from [`Self::inputs`] into [`Self::outputs`].
+    ///
+    /// Fails only on a non-positive or non-finite `dt` or a non-finite input of an active
+    /// robot (naming it); allocates nothing.
+    pub fn step(&mut self, dt: f64) -> Result<(), ComponentError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(ComponentError::InvalidStep(format!(
+                "dt = {dt} must be finite and > 0"
+            )));
+        }
+        let n = self.inputs.len();
+        for i in 0..n {
+            if self.inputs.active[i] {
+                let fr = &self.inputs;
+                for (name, v) in [
+                    ("x", fr.x[i]),
+                    ("y", fr.y[i]),
+                    ("theta", fr.theta[i]),
+                    ("vx", fr.vx[i]),
+                    ("vy", fr.vy[i]),
+                    ("omega", fr.omega[i]),
+                ] {
+                    if !v.is_finite() {
+                        return Err(ComponentError::InvalidValue {
+                            name: format!("{name}[{i}]"),
+                            message: format!("{v} is not finite"),
+                        });
+                    }
+                }
+            }
+        }
+        let p = self.params;
+        let out = &mut self.outputs;
+        self.function.eval_batch(
+            &self.inputs.x,
+            &self.inputs.y,
+            &mut out.f,
+            &mut self.gx,
+            &mut self.gy,
+        );
+        let fr = &self.inputs;
+        let k = fr.max_neighbours;
+        for i in 0..n {
+            if !fr.active[i] {
+                out.ax[i] = 0.0;
+                out.ay[i] = 0.0;
+                out.v[i] = 0.0;
+                out.omega[i] = 0.0;
+                out.wheel_left[i] = 0.0;
+                out.wheel_right[i] = 0.0;
+                out.f[i] = 0.0;
+                out.grad_norm[i] = 0.0;
+                out.trapped[i] = false;
+                self.escape_timer[i] = 0.0;
+                continue;
+            }
+            let f = out.f[i];
+            let (gx, gy) = (self.gx[i], self.gy[i]);
+            let gn = gx.hypot(gy);
+            out.grad_norm[i] = gn;
+            let (mut ax, mut ay) = control::descent(p.k, f, gx, gy);
+            let (s, c) = fr.theta[i].sin_cos();
+            let cnt = (fr.neighbour_count[i] as usize).min(k);
+            let nb = (0..cnt).map(|j| {
+                let (dx, dy) = (fr.neighbour_dx[i * k + j], fr.neighbour_dy[i * k + j]);
+                (c * dx - s * dy, s * dx + c * dy)
+            });
+            let (rx, ry) = control::repulsion(&p.repulsion, f, nb);
+            ax += rx;
+            ay += ry;
+            // Trap escape (§IV): a plateau of f away from the curve.
+            if p.trap.enabled {
+                if self.escape_timer[i] <= 0.0
+                    && gn < p.trap.gradient_threshold
+                    && f.abs() > p.trap.value_threshold
+                {
+                    let a: f64 = self.rng.random_range(0.0..std::f64::consts::TAU);
+                    self.escape_x[i] = a.cos();
+                    self.escape_y[i] = a.sin();
+                    self.escape_timer[i] = p.trap.escape_duration;
+                }
+                if self.escape_timer[i] > 0.0 {
+                    ax += p.trap.escape_acceleration * self.escape_x[i];
+                    ay += p.trap.escape_acceleration * self.escape_y[i];
+                    self.escape_timer[i] -= dt;
+                }
+            } else {
+                self.escape_timer[i] = 0.0;
+            }
+            out.trapped[i] = self.escape_timer[i] > 0.0;
+            match p.robot {
+                RobotKind::PointMass => {
+                    let (ux, uy) =
+                        control::holonomic((ax, ay), p.c, (fr.vx[i], fr.vy[i]), &p.limits, dt);
+                    out.ax[i] = ux;
+                    out.ay[i] = uy;
+                    out.v[i] = 0.0;
+                    out.omega[i] = 0.0;
+                    out.wheel_left[i] = 0.0;
+                    out.wheel_right[i] = 0.0;
+                }
+                RobotKind::Unicycle => {
+                    let v = fr.vx[i] * c + fr.vy[i] * s;
+                    let (vc, wc) = control::unicycle(
+                        &p.unicycle,
+                        &p.limits,
+                        (ax, ay),
+                        fr.theta[i],
+                        v,
+                        fr.omega[i],
+                        dt,
+                    );
+                    let (ws, vr, wr) = control::wheels(vc, wc, &p.limits);
+                    out.ax[i] = ax;
+                    out.ay[i] = ay;
+                    out.v[i] = vr;
+                    out.omega[i] = wr;
+                    out.wheel_left[i] = ws.left;
+                    out.wheel_right[i] = ws.right;
+                }
+            }
+        }
+        self.time += dt;
+        Ok(())
+    }
+
+    /// Changes the number of robot slots (a Rust-API convenience; FMI and the variable table
+    /// keep a fixed size and use the `active` flags instead). New slots are inactive.
+    pub fn resize(&mut self, robots: usize) {
+        self.inputs.resize(robots);
+        self.outputs.resize(robots);
+        self.escape_timer.resize(robots, 0.0);
+        self.escape_x.resize(robots, 0.0);
+        self.escape_y.resize(robots, 0.0);
+        self.gx.resize(robots, 0.0);
+        self.gy.resize(robots, 0.0);
+        let (table, bindings) = build_table(robots, self.inputs.max_neighbours, &self.params);
+        self.table = table;
+        self.bindings = bindings;
+    }
+
+    fn binding(&self, vr: u32) -> Result<(usize, Binding), ComponentError> {
+        let i = self.table.index_of(vr)?;
+        Ok((i, self.bindings[i]))
+    }
+
+    fn not_settable(&self, idx: usize) -> ComponentError {
+        let v = &self.table.variables()[idx];
+        ComponentError::NotSettable {
+            name: v.name.clone(),
+            causality: v.causality.as_str(),
+        }
+    }
+}
+
+fn build_table(n: usize, k: usize, p: &ControllerParams) -> (VariableTable, Vec<Binding>) {
+    use Causality::*;
+    use ValueType::*;
+    use Variability::*;
+    let mut b = TableBuilder::new();
+    let mut bind = Vec::new();
+    let robots = [(n, "robots")];
+    let nk = [(n, "robots"), (k, "max_neighbours")];
+    b.add(
+        "robots",
+        StructuralParameter,
+        Fixed,
+        Integer,
+        None,
+        n as f64,
+        "number of robot slots",
+        &[],
+    );
+    bind.push(Binding::Robots);
+    b.add(
+        "max_neighbours",
+        StructuralParameter,
+        Fixed,
+        Integer,
+        None,
+        k as f64,
+        "neighbours sensed per robot (K)",
+        &[],
+    );
+    bind.push(Binding::MaxNeighbours);
+    let kind = match p.robot {
+        RobotKind::PointMass => 0.0,
+        RobotKind::Unicycle => 1.0,
+    };
+    b.add(
+        "robot_kind",
+        Parameter,
+        Fixed,
+        Integer,
+        None,
+        kind,
+        "0 = point mass, 1 = unicycle (ER1)",
+        &[],
+    );
+    bind.push(Binding::RobotKindVar);
+    b.add(
+        "seed",
+        Parameter,
+        Fixed,
+        Integer,
+        None,
+        p.seed as f64,
+        "seed of the escape RNG",
+        &[],
+    );
+    bind.push(Binding::Seed);
+    let mut pc = *p;
+    for (i, (name, unit, desc, acc)) in REAL_PARAMS.iter().enumerate() {
+        b.add(
+            name,
+            Parameter,
+            Tunable,
+            Real,
+            Some(unit),
+            *acc(&mut pc),
+            desc,
+            &[],
+        );
+        bind.push(Binding::Real(i));
+    }
+    for (i, (name, desc, acc)) in BOOL_PARAMS.iter().enumerate() {
+        let v = if *acc(&mut pc) { 1.0 } else { 0.0 };
+        b.add(name, Parameter, Tunable, Boolean, None, v, desc, &[]);
+        bind.push(Binding::Flag(i));
+    }
+    b.add(
+        "shape",
+        Input,
+        Discrete,
+        Integer,
+        None,
+        0.0,
+        "index of the broadcast shape in the library",
+        &[],
+    );
+    bind.push(Binding::Shape);
+    for (i, (name, unit, desc, start)) in TRANSFORM.iter().enumerate() {
+        b.add(name, Input, Discrete, Real, Some(unit), *start, desc, &[]);
+        bind.push(Binding::Transform(i));
+    }
+    b.add(
+        "active",
+        Input,
+        Discrete,
+        Boolean,
+        None,
+        1.0,
+        "whether the slot holds a robot",
+        &robots,
+    );
+    bind.push(Binding::Active);
+    for (i, (name, unit, desc)) in IN_REALS.iter().enumerate() {
+        b.add(
+            name,
+            Input,
+            Continuous,
+            Real,
+            Some(unit),
+            0.0,
+            desc,
+            &robots,
+        );
+        bind.push(Binding::InReal(i));
+    }
+    b.add(
+        "neighbour_count",
+        Input,
+        Discrete,
+        Integer,
+        None,
+        0.0,
+        "neighbours sensed within R",
+        &robots,
+    );
+    bind.push(Binding::NeighbourCount);
+    b.add(
+        "neighbour_dx",
+        Input,
+        Continuous,
+        Real,
+        Some("m"),
+        0.0,
+        "sensed neighbour offset, robot frame x, nearest first",
+        &nk,
+    );
+    bind.push(Binding::NeighbourDx);
+    b.add(
+        "neighbour_dy",
+        Input,
+        Continuous,
+        Real,
+        Some("m"),
+        0.0,
+        "sensed neighbour offset, robot frame y",
+        &nk,
+    );
+    bind.push(Binding::NeighbourDy);
+    for (i, (name, unit, desc)) in OUT_REALS.iter().enumerate() {
+        b.add(
+            name,
+            Output,
+            Continuous,
+            Real,
+            Some(unit),
+            0.0,
+            desc,
+            &robots,
+        );
+        bind.push(Binding::OutReal(i));
+    }
+    b.add(
+        "trapped",
+        Output,
+        Discrete,
+        Boolean,
+        None,
+        0.0,
+        "trapped on a plateau and escaping",
+        &robots,
+    );
+    bind.push(Binding::Trapped);
+    (b.build(), bind)
+}
+
+fn in_real(f: &SensorFrame, i: usize) -> &Vec<f64> {
+    [&f.x, &f.y, &f.theta, &f.vx, &f.vy, &f.omega][i]
+}
+
+fn in_real_mut(f: &mut SensorFrame, i: usize) -> &mut Vec<f64> {
+    match i {
+        0 => &mut f.x,
+        1 => &mut f.y,
+        2 => &mut f.theta,
+        3 => &mut f.vx,
+        4 => &mut f.vy,
+        _ => &mut f.omega,
+    }
+}
+
+fn out_real(o: &ControlOutput, i: usize) -> &Vec<f64> {
+    [
+        &o.ax,
+        &o.ay,
+        &o.v,
+        &o.omega,
+        &o.wheel_left,
+        &o.wheel_right,
+        &o.f,
+        &o.grad_norm,
+    ][i]
+}
+
+fn transform_field(t: &mut Similarity, i: usize) -> &mut f64 {
+    match i {
+        0 => &mut t.tx,
+        1 => &mut t.ty,
+        2 => &mut t.rotation,
+        _ => &mut t.scale,
+    }
+}
+
+impl Component for SwarmController {
+    fn table(&self) -> &VariableTable {
+        &self.table
+    }
+
+    fn get_real(&self, vr: u32, start: usize, out: &mut [f64]) -> Result<(), ComponentError> {
+        let (idx, b) = self.binding(vr)?;
+        check_access(
+            &self.table.variables()[idx],
+            ValueType::Real,
+            start,
+            out.len(),
+        )?;
+        let end = start + out.len();
+        match b {
+            Binding::Real(i) => {
+                let mut p = self.params;
+                out[0] = *(REAL_PARAMS[i].3)(&mut p);
+            }
+            Binding::Transform(i) => {
+                let mut t = self.transform;
+                out[0] = *transform_field(&mut t, i);
+            }
+            Binding::InReal(i) => out.copy_from_slice(&in_real(&self.inputs, i)[start..end]),
+            Binding::NeighbourDx => out.copy_from_slice(&self.inputs.neighbour_dx[start..end]),
+            Binding::NeighbourDy => out.copy_from_slice(&self.inputs.neighbour_dy[start..end]),
+            Binding::OutReal(i) => out.copy_from_slice(&out_real(&self.outputs, i)[start..end]),
+            _ => unreachable!("check_access guarantees a real variable"),
+        }
+        Ok(())
+    }
+
+    fn set_real(&mut self, vr: u32, start: usize, values: &[f64]) -> Result<(), ComponentError> {
+        let (idx, b) = self.binding(vr)?;
+        check_access(
+            &self.table.variables()[idx],
+            ValueType::Real,
+            start,
+            values.len(),
+        )?;
+        let name = &self.table.variables()[idx].name;
+        if let Some(j) = values.iter().position(|v| !v.is_finite()) {
+            if !matches!(b, Binding::Real(_)) {
+                return Err(ComponentError::InvalidValue {
+                    name: format!("{name}[{}]", start + j),
+                    message: format!("{} is not finite", values[j]),
+                });
+            }
+        }
+        let end = start + values.len();
+        match b {
+            Binding::Real(i) => {
+                let mut p = self.params;
+                *(REAL_PARAMS[i].3)(&mut p) = values[0];
+                self.set_params(p)?;
+            }
+            Binding::Transform(i) => {
+                let mut t = self.transform;
+                *transform_field(&mut t, i) = values[0];
+                if !t.is_valid() {
+                    return Err(ComponentError::InvalidValue {
+                        name: name.clone(),
+                        message: format!(
+                            "{} gives an invalid transform (scale must be > 0)",
+                            values[0]
+                        ),
+                    });
+                }
+                self.transform = t;
+                self.refresh_function();
+            }
+            Binding::InReal(i) => {
+                in_real_mut(&mut self.inputs, i)[start..end].copy_from_slice(values)
+            }
+            Binding::NeighbourDx => self.inputs.neighbour_dx[start..end].copy_from_slice(values),
+            Binding::NeighbourDy => self.inputs.neighbour_dy[start..end].copy_from_slice(values),
+            _ => return Err(self.not_settable(idx)),
+        }
+        Ok(())
+    }
+
+    fn get_integer(&self, vr: u32, start: usize, out: &mut [i64]) -> Result<(), ComponentError> {
+        let (idx, b) = self.binding(vr)?;
+        check_access(
+            &self.table.variables()[idx],
+            ValueType::Integer,
+            start,
+            out.len(),
+        )?;
+        match b {
+            Binding::Robots => out[0] = self.inputs.len() as i64,
+            Binding::MaxNeighbours => out[0] = self.inputs.max_neighbours as i64,
+            Binding::RobotKindVar => {
+                out[0] = matches!(self.params.robot, RobotKind::Unicycle) as i64
+            }
+            Binding::Seed => out[0] = self.params.seed as i64,
+            Binding::Shape => out[0] = self.shape_index(),
+            Binding::NeighbourCount => {
+                for (o, c) in out.iter_mut().zip(&self.inputs.neighbour_count[start..]) {
+                    *o = *c as i64;
+                }
+            }
+            _ => unreachable!("check_access guarantees an integer variable"),
+        }
+        Ok(())
+    }
+
+    fn set_integer(&mut self, vr: u32, start: usize, values: &[i64]) -> Result<(), ComponentError> {
+        let (idx, b) = self.binding(vr)?;
+        check_access(
+            &self.table.variables()[idx],
+            ValueType::Integer,
+            start,
+            values.len(),
+        )?;
+        match b {
+            Binding::Shape => self.select(values[0], self.transform)?,
+            Binding::NeighbourCount => {
+                let k = self.inputs.max_neighbours as i64;
+                if let Some(j) = values.iter().position(|&c| c < 0 || c > k) {
+                    return Err(ComponentError::InvalidValue {
+                        name: format!("neighbour_count[{}]", start + j),
+                        message: format!("{} is outside 0..={k}", values[j]),
+                    });
+                }
+                for (d, &c) in self.inputs.neighbour_count[start..].iter_mut().zip(values) {
+                    *d = c as u32;
+                }
+            }
+            _ => return Err(self.not_settable(idx)),
+        }
+        Ok(())
+    }
+
+    fn get_boolean(&self, vr: u32, start: usize, out: &mut [bool]) -> Result<(), ComponentError> {
+        let (idx, b) = self.binding(vr)?;
+        check_access(
+            &self.table.variables()[idx],
+            ValueType::Boolean,
+            start,
+            out.len(),
+        )?;
+        let end = start + out.len();
+        match b {
+            Binding::Flag(i) => {
+                let mut p = self.params;
+                out[0] = *(BOOL_PARAMS[i].2)(&mut p);
+            }
+            Binding::Active => out.copy_from_slice(&self.inputs.active[start..end]),
+            Binding::Trapped => out.copy_from_slice(&self.outputs.trapped[start..end]),
+            _ => unreachable!("check_access guarantees a boolean variable"),
+        }
+        Ok(())
+    }
+
+    fn set_boolean(
+        &mut self,
+        vr: u32,
+        start: usize,
+        values: &[bool],
+    ) -> Result<(), ComponentError> {
+        let (idx, b) = self.binding(vr)?;
+        check_access(
+            &self.table.variables()[idx],
+            ValueType::Boolean,
+            start,
+            values.len(),
+        )?;
+        let end = start + values.len();
+        match b {
+            Binding::Flag(i) => {
+                let mut p = self.params;
+                *(BOOL_PARAMS[i].2)(&mut p) = values[0];
+                self.set_params(p)?;
+            }
+            Binding::Active => self.inputs.active[start..end].copy_from_slice(values),
+            _ => return Err(self.not_settable(idx)),
+        }
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, dt: f64) -> Result<(), ComponentError> {
+        if !t.is_finite() {
+            return Err(ComponentError::InvalidStep(format!(
+                "t = {t} is not finite"
+            )));
+        }
+        self.step(dt)?;
+        self.time = t + dt;
+        Ok(())
+    }
+
+    fn reset(&mut self) {
+        let n = self.inputs.len();
+        let k = self.inputs.max_neighbours;
+        self.params = self.initial_params;
+        self.shape = 0;
+        self.transform = Similarity::IDENTITY;
+        self.custom = None;
+        self.refresh_function();
+        self.inputs = SensorFrame::new(n, k);
+        self.outputs = ControlOutput::new(n);
+        self.escape_timer.fill(0.0);
+        self.escape_x.fill(0.0);
+        self.escape_y.fill(0.0);
+        self.rng = ChaCha8Rng::seed_from_u64(self.params.seed);
+        self.time = 0.0;
+    }
+
+    fn snapshot(&self) -> Vec<u8> {
+        let s = ControllerState {
+            format: STATE_FORMAT,
+            params: self.params,
+            shape: self.shape,
+            transform: self.transform,
+            custom: self.custom.clone(),
+            inputs: self.inputs.clone(),
+            outputs: self.outputs.clone(),
+            escape_timer: self.escape_timer.clone(),
+            escape_x: self.escape_x.clone(),
+            escape_y: self.escape_y.clone(),
+            rng: self.rng.clone(),
+            time: self.time,
+        };
+        postcard::to_stdvec(&s).expect("controller state is always serialisable")
+    }
+
+    fn restore(&mut self, bytes: &[u8]) -> Result<(), ComponentError> {
+        let s: ControllerState =
+            postcard::from_bytes(bytes).map_err(|e| ComponentError::BadSnapshot(e.to_string()))?;
+        if s.format != STATE_FORMAT {
+            return Err(ComponentError::BadSnapshot(format!(
+                "state format {} (this build reads {STATE_FORMAT})",
+                s.format
+            )));
+        }
+        let n = self.inputs.len();
+        if s.inputs.len() != n
+            || s.inputs.max_neighbours != self.inputs.max_neighbours
+            || s.outputs.len() != n
+            || s.escape_timer.len() != n
+        {
+            return Err(ComponentError::BadSnapshot(format!(
+                "snapshot has {} robots / {} neighbours, this controller {n} / {}",
+                s.inputs.len(),
+                s.inputs.max_neighbours,
+                self.inputs.max_neighbours
+            )));
+        }
+        if s.shape < 0 || s.shape as usize >= self.library.len() {
+            return Err(ComponentError::BadSnapshot(format!(
+                "shape index {} out of range",
+                s.shape
+            )));
+        }
+        s.params
+            .validate()
+            .map_err(|e| ComponentError::BadSnapshot(e.to_string()))?;
+        self.params = s.params;
+        self.shape = s.shape;
+        self.transform = s.transform;
+        self.custom = s.custom;
+        self.inputs = s.inputs;
+        self.outputs = s.outputs;
+        self.escape_timer = s.escape_timer;
+        self.escape_x = s.escape_x;
+        self.escape_y = s.escape_y;
+        self.rng = s.rng;
+        self.time = s.time;
+        self.refresh_function();
+        Ok(())
+    }
+}

@@ -1,0 +1,246 @@
+//! Every gain, threshold and limit of the controller, in one serde struct with documented
+//! defaults and units.
+//!
+//! The defaults assume functions that approximate a signed distance in metres near their zero
+//! contour (|∇f| ≈ 1 there), which is how the shipped shapes are fitted: then `∇(f²) ≈ 2 d n`
+//! and the gradient term of eq. (3) is a spring of stiffness `2k` towards the curve.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::ComponentError;
+
+/// Which plant the controller drives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum RobotKind {
+    /// A fully actuated point mass, eq. (1)–(2): the command is an acceleration.
+    #[default]
+    PointMass,
+    /// A differential-drive robot such as the ER1, eq. (10): the command is forward speed and
+    /// yaw rate, and the wheel rim speeds derived from them.
+    Unicycle,
+}
+
+/// Repulsion between neighbours near the curve (the paper's `F_r`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RepulsionParams {
+    /// Whether robots repel each other at all (the ER1 experiments of §V had none).
+    pub enabled: bool,
+    /// Gain `k_r` (m²/s²) of `F_r = k_r (1/d − 1/R) û`.
+    pub gain: f64,
+    /// Sensing range `R` (m): neighbours farther than this exert no force.
+    pub range: f64,
+    /// Band `ε` (units of f, m for distance-like functions): repulsion acts only while
+    /// `|f(q_i)| < ε`.
+    pub epsilon: f64,
+    /// Cap on the magnitude of one neighbour's force (m/s²), so two robots that touch do not
+    /// launch each other.
+    pub max: f64,
+}
+
+impl Default for RepulsionParams {
+    fn default() -> Self {
+        Self {
+            enabled: true,
+            gain: 0.4,
+            range: 0.8,
+            epsilon: 1.0,
+            max: 1.5,
+        }
+    }
+}
+
+/// Gains of the nonholonomic law, eq. (11).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct UnicycleGains {
+    /// `K_v` (dimensionless): forward acceleration per unit of the holonomic command projected
+    /// on the heading.
+    pub k_v: f64,
+    /// `C_v` (1/s): damping of forward speed.
+    pub c_v: f64,
+    /// `K_w` (1/s²): yaw acceleration per radian of heading error `ψ − θ`.
+    pub k_w: f64,
+    /// `C_w` (1/s): damping of yaw rate.
+    pub c_w: f64,
+    /// Drive backwards when the descent direction is behind (|ψ − θ| > π/2) instead of turning
+    /// round. Off by default: the paper's law turns towards ψ.
+    pub bidirectional: bool,
+}
+
+impl Default for UnicycleGains {
+    fn default() -> Self {
+        Self {
+            k_v: 1.0,
+            c_v: 1.5,
+            k_w: 8.0,
+            c_w: 4.0,
+            bidirectional: false,
+        }
+    }
+}
+
+/// Trap detection and random escape (§IV: robots "trapped into plain regions where the gradient
+/// is close to zero" detect it and "perform some random movements to escape").
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TrapParams {
+    /// Whether trapped robots escape.
+    pub enabled: bool,
+    /// A robot is trapped when |∇f| is below this (dimensionless for distance-like f)…
+    pub gradient_threshold: f64,
+    /// …while |f| is above this (m).
+    pub value_threshold: f64,
+    /// Magnitude of the escape acceleration (m/s²), in a random direction.
+    pub escape_acceleration: f64,
+    /// How long one escape lasts (s).
+    pub escape_duration: f64,
+}
+
+impl Default for TrapParams {
+    fn default() -> Self {
+        Self {
+            enabled: true,
+            gradient_threshold: 0.02,
+            value_threshold: 0.2,
+            escape_acceleration: 0.5,
+            escape_duration: 2.0,
+        }
+    }
+}
+
+/// Saturation from the robot model.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Limits {
+    /// Maximum speed (m/s).
+    pub speed: f64,
+    /// Maximum acceleration magnitude (m/s²).
+    pub acceleration: f64,
+    /// Maximum yaw rate (rad/s), unicycle only.
+    pub yaw_rate: f64,
+    /// Maximum wheel rim speed (m/s), unicycle only.
+    pub wheel_speed: f64,
+    /// Distance between the wheels (m), unicycle only.
+    pub track: f64,
+}
+
+impl Limits {
+    /// No saturation at all (for checking the unsaturated law, e.g. its Lyapunov function).
+    pub const NONE: Self = Self {
+        speed: f64::INFINITY,
+        acceleration: f64::INFINITY,
+        yaw_rate: f64::INFINITY,
+        wheel_speed: f64::INFINITY,
+        track: 0.38,
+    };
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        // ER1 figures: track 0.38 m (Player's ER1 driver), wheel speed 0.5 m/s (the driver's
+        // cap of 500, read as mm/s; an estimate, see models/er1.toml).
+        Self {
+            speed: 0.5,
+            acceleration: 1.0,
+            yaw_rate: 2.5,
+            wheel_speed: 0.5,
+            track: 0.38,
+        }
+    }
+}
+
+/// All controller parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ControllerParams {
+    /// Which plant is driven.
+    pub robot: RobotKind,
+    /// Gradient gain `k` (1/s² for distance-like f) of `−k ∇(f²)`.
+    pub k: f64,
+    /// Damping `C` (1/s) of `−C q̇`.
+    pub c: f64,
+    /// Neighbour repulsion.
+    pub repulsion: RepulsionParams,
+    /// Nonholonomic gains.
+    pub unicycle: UnicycleGains,
+    /// Trap escape.
+    pub trap: TrapParams,
+    /// Saturation.
+    pub limits: Limits,
+    /// Seed of the escape RNG.
+    pub seed: u64,
+}
+
+impl Default for ControllerParams {
+    fn default() -> Self {
+        Self {
+            robot: RobotKind::PointMass,
+            k: 1.0,
+            c: 2.0,
+            repulsion: RepulsionParams::default(),
+            unicycle: UnicycleGains::default(),
+            trap: TrapParams::default(),
+            limits: Limits::default(),
+            seed: 0,
+        }
+    }
+}
+
+fn check(field: &'static str, v: f64, ok: bool, what: &str) -> Result<(), ComponentError> {
+    if v.is_nan() || !ok {
+        return Err(ComponentError::InvalidParameter {
+            field,
+            message: format!("{v} {what}"),
+        });
+    }
+    Ok(())
+}
+
+impl ControllerParams {
+    /// Defaults for a unicycle (ER1) controller.
+    pub fn unicycle() -> Self {
+        Self {
+            robot: RobotKind::Unicycle,
+            ..Self::default()
+        }
+    }
+
+    /// Checks every field; the error names the first bad one.
+    pub fn validate(&self) -> Result<(), ComponentError> {
+        let finite_nonneg =
+            |f, v: f64| check(f, v, v.is_finite() && v >= 0.0, "must be finite and >= 0");
+        let positive = |f, v: f64| check(f, v, v > 0.0, "must be > 0 (infinity allowed)");
+        finite_nonneg("k", self.k)?;
+        finite_nonneg("c", self.c)?;
+        finite_nonneg("repulsion.gain", self.repulsion.gain)?;
+        check(
+            "repulsion.range",
+            self.repulsion.range,
+            self.repulsion.range.is_finite() && self.repulsion.range > 0.0,
+            "must be finite and > 0",
+        )?;
+        positive("repulsion.epsilon", self.repulsion.epsilon)?;
+        positive("repulsion.max", self.repulsion.max)?;
+        finite_nonneg("unicycle.k_v", self.unicycle.k_v)?;
+        finite_nonneg("unicycle.c_v", self.unicycle.c_v)?;
+        finite_nonneg("unicycle.k_w", self.unicycle.k_w)?;
+        finite_nonneg("unicycle.c_w", self.unicycle.c_w)?;
+        finite_nonneg("trap.gradient_threshold", self.trap.gradient_threshold)?;
+        finite_nonneg("trap.value_threshold", self.trap.value_threshold)?;
+        finite_nonneg("trap.escape_acceleration", self.trap.escape_acceleration)?;
+        finite_nonneg("trap.escape_duration", self.trap.escape_duration)?;
+        positive("limits.speed", self.limits.speed)?;
+        positive("limits.acceleration", self.limits.acceleration)?;
+        positive("limits.yaw_rate", self.limits.yaw_rate)?;
+        positive("limits.wheel_speed", self.limits.wheel_speed)?;
+        check(
+            "limits.track",
+            self.limits.track,
+            self.limits.track.is_finite() && self.limits.track > 0.0,
+            "must be finite and > 0",
+        )?;
+        Ok(())
+    }
+}

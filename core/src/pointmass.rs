@@ -1,0 +1,401 @@
+//! A point-mass plant (eq. 1–2) with a simple contact model for the paper's collision force
+//! `F_c`, an exact local sensor, and seeded initial distributions, so the core alone reproduces
+//! the paper's simulations.
+//!
+//! Integration is semi-implicit (symplectic) Euler: `v += (u + F_c)·dt`, then `q += v·dt`.
+//! Contacts are a spring–damper on overlap, `F_c = (k_c·p − c_c·(v_rel·n))⁺ n` for overlap
+//! `p = 2r − d`: repulsive only and dissipative, which is what the paper's Lyapunov argument
+//! asks of it ("the addition of collision forces only adds a dissipative term").
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::error::ComponentError;
+use crate::frame::SensorFrame;
+use crate::grid::{UniformGrid, k_nearest};
+
+/// Axis-aligned rectangle (m).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rect {
+    /// Lower x bound (m).
+    pub min_x: f64,
+    /// Lower y bound (m).
+    pub min_y: f64,
+    /// Upper x bound (m).
+    pub max_x: f64,
+    /// Upper y bound (m).
+    pub max_y: f64,
+}
+
+impl Rect {
+    /// A square `[-h, h]²`.
+    pub fn square(h: f64) -> Self {
+        Self {
+            min_x: -h,
+            min_y: -h,
+            max_x: h,
+            max_y: h,
+        }
+    }
+
+    /// Whether the rectangle is finite and non-empty.
+    pub fn is_valid(&self) -> bool {
+        [self.min_x, self.min_y, self.max_x, self.max_y]
+            .iter()
+            .all(|v| v.is_finite())
+            && self.max_x > self.min_x
+            && self.max_y > self.min_y
+    }
+}
+
+/// Parameters of the point-mass plant.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PointMassParams {
+    /// Robot radius (m) for contacts.
+    pub radius: f64,
+    /// Contact stiffness `k_c` (1/s²: force per unit mass per metre of overlap).
+    pub contact_stiffness: f64,
+    /// Contact damping `c_c` (1/s).
+    pub contact_damping: f64,
+    /// Whether robots collide at all.
+    pub collisions: bool,
+    /// Arena walls; robots are held inside (velocity into a wall is removed).
+    pub arena: Option<Rect>,
+}
+
+impl Default for PointMassParams {
+    fn default() -> Self {
+        Self {
+            radius: 0.2,
+            contact_stiffness: 100.0,
+            contact_damping: 10.0,
+            collisions: true,
+            arena: None,
+        }
+    }
+}
+
+/// Initial distributions of robots.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum InitialDistribution {
+    /// Uniform over a rectangle, rejecting points closer than `min_separation` (m) to one
+    /// already placed (the paper's "roughly uniform" start).
+    Uniform {
+        /// Where.
+        region: Rect,
+        /// Minimum distance between robots (m).
+        #[serde(default)]
+        min_separation: f64,
+    },
+    /// A regular grid, row by row, `spacing` apart, centred at (`x`, `y`).
+    Grid {
+        /// Centre x (m).
+        x: f64,
+        /// Centre y (m).
+        y: f64,
+        /// Spacing (m).
+        spacing: f64,
+    },
+    /// Uniform in a disc.
+    Disc {
+        /// Centre x (m).
+        x: f64,
+        /// Centre y (m).
+        y: f64,
+        /// Radius (m).
+        radius: f64,
+    },
+    /// Explicit poses `[x, y, theta]`.
+    Poses {
+        /// The poses.
+        poses: Vec<[f64; 3]>,
+    },
+}
+
+impl InitialDistribution {
+    /// Draws `n` poses (x, y, θ) with a seeded RNG; headings uniform in (−π, π].
+    pub fn sample(&self, n: usize, seed: u64) -> Result<Vec<[f64; 3]>, ComponentError> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let bad = |m: String| ComponentError::InvalidParameter {
+            field: "initial",
+            message: m,
+        };
+        let mut out = Vec::with_capacity(n);
+        match self {
+            Self::Uniform {
+                region,
+                min_separation,
+            } => {
+                if !region.is_valid() {
+                    return Err(bad(format!("region {region:?} is empty or not finite")));
+                }
+                // Rejection sampling against a bucket grid of the region (set-up code, so the
+                // per-cell vectors are fine).
+                let sep = *min_separation;
+                let cell = sep
+                    .max((region.max_x - region.min_x).max(region.max_y - region.min_y) / 2048.0);
+                let nx = ((region.max_x - region.min_x) / cell) as usize + 1;
+                let ny = ((region.max_y - region.min_y) / cell) as usize + 1;
+                let mut buckets: Vec<Vec<u32>> = vec![Vec::new(); nx * ny];
+                let (mut xs, mut ys) = (Vec::with_capacity(n), Vec::with_capacity(n));
+                let mut tries = 0usize;
+                while xs.len() < n {
+                    tries += 1;
+                    if tries > 200 * n + 1000 {
+                        return Err(bad(format!(
+                            "cannot place {n} robots {sep} m apart in {region:?}"
+                        )));
+                    }
+                    let x = rng.random_range(region.min_x..region.max_x);
+                    let y = rng.random_range(region.min_y..region.max_y);
+                    let cx = (((x - region.min_x) / cell) as usize).min(nx - 1);
+                    let cy = (((y - region.min_y) / cell) as usize).min(ny - 1);
+                    let mut close = false;
+                    if sep > 0.0 {
+                        'scan: for gy in cy.saturating_sub(1)..=(cy + 1).min(ny - 1) {
+                            for gx in cx.saturating_sub(1)..=(cx + 1).min(nx - 1) {
+                                for &j in &buckets[gy * nx + gx] {
+                                    let (a, b): (f64, f64) = (xs[j as usize], ys[j as usize]);
+                                    if (a - x).powi(2) + (b - y).powi(2) < sep * sep {
+                                        close = true;
+                                        break 'scan;
+                                    }
+                                }
+                            }
+                        }
+                    }
+                    if close {
+                        continue;
+                    }
+                    buckets[cy * nx + cx].push(xs.len() as u32);
+                    xs.push(x);
+                    ys.push(y);
+                }
+                for (x, y) in xs.into_iter().zip(ys) {
+                    out.push([
+                        x,
+                        y,
+                        rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
+                    ]);
+                }
+            }
+            Self::Grid { x, y, spacing } => {
+                if !(spacing.is_finite() && *spacing > 0.0) {
+                    return Err(bad(format!("grid spacing {spacing} must be > 0")));
+                }
+                let cols = (n as f64).sqrt().ceil().max(1.0) as usize;
+                let rows = n.div_ceil(cols);
+                for i in 0..n {
+                    let (c, r) = ((i % cols) as f64, (i / cols) as f64);
+                    out.push([
+                        x + (c - (cols - 1) as f64 / 2.0) * spacing,
+                        y + (r - (rows - 1) as f64 / 2.0) * spacing,
+                        rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
+                    ]);
+                }
+            }
+            Self::Disc { x, y, radius } => {
+                for _ in 0..n {
+                    let r = radius * rng.random::<f64>().sqrt();
+                    let a = rng.random_range(0.0..std::f64::consts::TAU);
+                    out.push([
+                        x + r * a.cos(),
+                        y + r * a.sin(),
+                        rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
+                    ]);
+                }
+            }
+            Self::Poses { poses } => {
+                if poses.len() < n {
+                    return Err(bad(format!("{} poses given for {n} robots", poses.len())));
+                }
+                if let Some(i) = poses.iter().position(|p| p.iter().any(|v| !v.is_finite())) {
+                    return Err(bad(format!("pose {i} is not finite")));
+                }
+                out.extend_from_slice(&poses[..n]);
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// The point-mass world: structure-of-arrays state plus reusable buffers.
+#[derive(Debug, Clone)]
+pub struct PointMassWorld {
+    /// Parameters.
+    pub params: PointMassParams,
+    /// Positions x (m).
+    pub x: Vec<f64>,
+    /// Positions y (m).
+    pub y: Vec<f64>,
+    /// Velocities x (m/s).
+    pub vx: Vec<f64>,
+    /// Velocities y (m/s).
+    pub vy: Vec<f64>,
+    /// Which slots hold robots.
+    pub active: Vec<bool>,
+    grid: UniformGrid,
+    fx: Vec<f64>,
+    fy: Vec<f64>,
+    d2: Vec<f64>,
+}
+
+impl PointMassWorld {
+    /// A world with robots at `poses` (headings are ignored), at rest.
+    pub fn new(params: PointMassParams, poses: &[[f64; 3]]) -> Self {
+        let n = poses.len();
+        Self {
+            params,
+            x: poses.iter().map(|p| p[0]).collect(),
+            y: poses.iter().map(|p| p[1]).collect(),
+            vx: vec![0.0; n],
+            vy: vec![0.0; n],
+            active: vec![true; n],
+            grid: UniformGrid::new(1.0),
+            fx: vec![0.0; n],
+            fy: vec![0.0; n],
+            d2: Vec::new(),
+        }
+    }
+
+    /// Number of slots.
+    pub fn len(&self) -> usize {
+        self.x.len()
+    }
+
+    /// Whether there are no slots.
+    pub fn is_empty(&self) -> bool {
+        self.x.is_empty()
+    }
+
+    /// Adds a robot at rest; returns its slot (a free inactive slot if there is one).
+    pub fn add_robot(&mut self, x: f64, y: f64) -> usize {
+        if let Some(i) = self.active.iter().position(|a| !a) {
+            self.x[i] = x;
+            self.y[i] = y;
+            self.vx[i] = 0.0;
+            self.vy[i] = 0.0;
+            self.active[i] = true;
+            return i;
+        }
+        self.x.push(x);
+        self.y.push(y);
+        self.vx.push(0.0);
+        self.vy.push(0.0);
+        self.active.push(true);
+        self.fx.push(0.0);
+        self.fy.push(0.0);
+        self.x.len() - 1
+    }
+
+    /// Removes the robot in slot `i` (the slot becomes inactive).
+    pub fn remove_robot(&mut self, i: usize) {
+        if i < self.active.len() {
+            self.active[i] = false;
+        }
+    }
+
+    /// What each robot senses: its exact state and its neighbours within `range`, nearest
+    /// first (a point mass has no heading, so its frame is the world frame).
+    pub fn sense(&mut self, range: f64, frame: &mut SensorFrame) {
+        let n = self.len();
+        if frame.len() != n {
+            frame.resize(n);
+        }
+        let k = frame.max_neighbours;
+        self.grid.rebuild(range, &self.x, &self.y, &self.active);
+        self.d2.resize(k, 0.0);
+        for i in 0..n {
+            frame.active[i] = self.active[i];
+            frame.x[i] = self.x[i];
+            frame.y[i] = self.y[i];
+            frame.theta[i] = 0.0;
+            frame.vx[i] = self.vx[i];
+            frame.vy[i] = self.vy[i];
+            frame.omega[i] = 0.0;
+            frame.neighbour_count[i] = if self.active[i] {
+                k_nearest(
+                    &self.grid,
+                    &self.x,
+                    &self.y,
+                    i,
+                    range,
+                    &mut frame.neighbour_dx[i * k..(i + 1) * k],
+                    &mut frame.neighbour_dy[i * k..(i + 1) * k],
+                    &mut self.d2,
+                ) as u32
+            } else {
+                0
+            };
+        }
+    }
+
+    /// Advances by `dt` under accelerations `(ax, ay)` (held constant over the step).
+    pub fn step(&mut self, ax: &[f64], ay: &[f64], dt: f64) {
+        let n = self.len();
+        self.fx.resize(n, 0.0);
+        self.fy.resize(n, 0.0);
+        self.fx.fill(0.0);
+        self.fy.fill(0.0);
+        let p = self.params;
+        if p.collisions {
+            let reach = 2.0 * p.radius;
+            self.grid.rebuild(reach, &self.x, &self.y, &self.active);
+            for i in 0..n {
+                if !self.active[i] {
+                    continue;
+                }
+                let (x, y, vx, vy) = (self.x[i], self.y[i], self.vx[i], self.vy[i]);
+                let (mut fx, mut fy) = (0.0, 0.0);
+                let (xs, ys, vxs, vys) = (&self.x, &self.y, &self.vx, &self.vy);
+                self.grid
+                    .for_each_within(xs, ys, x, y, reach, |j, dx, dy, d2| {
+                        if j == i || d2 <= 0.0 {
+                            return;
+                        }
+                        let d = d2.sqrt();
+                        let (nx, ny) = (-dx / d, -dy / d); // from j to i
+                        let closing = (vx - vxs[j]) * nx + (vy - vys[j]) * ny;
+                        let mag = (p.contact_stiffness * (reach - d) - p.contact_damping * closing)
+                            .max(0.0);
+                        fx += mag * nx;
+                        fy += mag * ny;
+                    });
+                self.fx[i] = fx;
+                self.fy[i] = fy;
+            }
+        }
+        for i in 0..n {
+            if !self.active[i] {
+                continue;
+            }
+            self.vx[i] += (ax[i] + self.fx[i]) * dt;
+            self.vy[i] += (ay[i] + self.fy[i]) * dt;
+            self.x[i] += self.vx[i] * dt;
+            self.y[i] += self.vy[i] * dt;
+            if let Some(a) = p.arena {
+                let r = p.radius;
+                if self.x[i] < a.min_x + r {
+                    self.x[i] = a.min_x + r;
+                    self.vx[i] = self.vx[i].max(0.0);
+                }
+                if self.x[i] > a.max_x - r {
+                    self.x[i] = a.max_x - r;
+                    self.vx[i] = self.vx[i].min(0.0);
+                }
+                if self.y[i] < a.min_y + r {
+                    self.y[i] = a.min_y + r;
+                    self.vy[i] = self.vy[i].max(0.0);
+                }
+                if self.y[i] > a.max_y - r {
+                    self.y[i] = a.max_y - r;
+                    self.vy[i] = self.vy[i].min(0.0);
+                }
+            }
+        }
+    }
+}
