@@ -33,9 +33,12 @@ pub mod fastmath;
 pub mod frame;
 pub mod grid;
 pub mod implicit;
+pub mod metrics;
 pub mod params;
 pub mod pointmass;
+pub mod scenario;
 pub mod shapes;
+pub mod sim;
 
 pub use component::{Component, Variable, VariableTable};
 pub use controller::{LibraryEntry, SwarmController};

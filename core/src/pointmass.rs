@@ -238,6 +238,7 @@ pub struct PointMassWorld {
     pub vy: Vec<f64>,
     /// Which slots hold robots.
     pub active: Vec<bool>,
+    zeros: Vec<f64>,
     grid: UniformGrid,
     fx: Vec<f64>,
     fy: Vec<f64>,
@@ -255,6 +256,7 @@ impl PointMassWorld {
             vx: vec![0.0; n],
             vy: vec![0.0; n],
             active: vec![true; n],
+            zeros: vec![0.0; n],
             grid: UniformGrid::new(1.0),
             fx: vec![0.0; n],
             fy: vec![0.0; n],
@@ -289,7 +291,13 @@ impl PointMassWorld {
         self.active.push(true);
         self.fx.push(0.0);
         self.fy.push(0.0);
+        self.zeros.push(0.0);
         self.x.len() - 1
+    }
+
+    /// Headings of point masses: all zero (their frame is the world frame).
+    pub fn zero_headings(&self) -> &[f64] {
+        &self.zeros
     }
 
     /// Removes the robot in slot `i` (the slot becomes inactive).

@@ -1,0 +1,230 @@
+//! The paper's measures of how well a swarm has formed a shape.
+//!
+//! - `E(q) = ½ Σ f²(q_i)` (eq. 4) and `V = k φ + ½ Σ |q̇_i|²` with `φ = Σ f²` (eq. 6–7);
+//! - distance to the curve: per step the first-order estimate `|f| / |∇f|` (exact for a signed
+//!   distance, and what a robot itself could compute); for phase summaries the distance to the
+//!   extracted zero contour (see [`crate::contour`]);
+//! - the fraction of robots within δ of the curve, and the convergence time: the time after
+//!   which that fraction stays at or above 95% for the rest of the phase;
+//! - spacing uniformity: the coefficient of variation of the nearest-neighbour distance among
+//!   converged robots;
+//! - coverage: the fraction of the curve's length within R of some robot.
+
+use serde::{Deserialize, Serialize};
+
+use crate::grid::UniformGrid;
+
+/// Fraction within δ that counts as converged (the paper's figures are read at 95%).
+pub const CONVERGED_FRACTION: f64 = 0.95;
+
+/// Distance estimate `|f| / |∇f|`, infinite on a plateau.
+#[inline]
+pub fn distance_estimate(f: f64, grad_norm: f64) -> f64 {
+    if grad_norm > 0.0 {
+        f.abs() / grad_norm
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// Summary of one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct StepMetrics {
+    /// Simulated time (s).
+    pub t: f64,
+    /// Active robots.
+    pub robots: usize,
+    /// `E = ½ Σ f²` (eq. 4).
+    pub energy: f64,
+    /// `V = k Σ f² + ½ Σ |q̇|²` (eq. 6).
+    pub lyapunov: f64,
+    /// Mean distance to the curve (estimate), m.
+    pub mean_distance: f64,
+    /// Largest distance to the curve (estimate), m.
+    pub max_distance: f64,
+    /// Fraction of active robots within δ of the curve.
+    pub fraction_within: f64,
+}
+
+/// Computes [`StepMetrics`] from per-robot `f`, `|∇f|` and true velocities.
+#[allow(clippy::too_many_arguments)]
+pub fn step_metrics(
+    t: f64,
+    k: f64,
+    delta: f64,
+    f: &[f64],
+    grad_norm: &[f64],
+    vx: &[f64],
+    vy: &[f64],
+    active: &[bool],
+) -> StepMetrics {
+    let mut m = StepMetrics {
+        t,
+        ..Default::default()
+    };
+    let mut within = 0usize;
+    let mut sum_d = 0.0;
+    let mut sum_f2 = 0.0;
+    let mut kin = 0.0;
+    for i in 0..f.len() {
+        if !active[i] {
+            continue;
+        }
+        m.robots += 1;
+        sum_f2 += f[i] * f[i];
+        kin += 0.5 * (vx[i] * vx[i] + vy[i] * vy[i]);
+        let d = distance_estimate(f[i], grad_norm[i]);
+        sum_d += d;
+        m.max_distance = m.max_distance.max(d);
+        if d <= delta {
+            within += 1;
+        }
+    }
+    m.energy = 0.5 * sum_f2;
+    m.lyapunov = k * sum_f2 + kin;
+    if m.robots > 0 {
+        m.mean_distance = sum_d / m.robots as f64;
+        m.fraction_within = within as f64 / m.robots as f64;
+    }
+    m
+}
+
+/// Tracks when the fraction within δ starts staying at or above [`CONVERGED_FRACTION`].
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct ConvergenceTracker {
+    since: Option<f64>,
+}
+
+impl ConvergenceTracker {
+    /// Feeds one sample (time, fraction within δ).
+    pub fn observe(&mut self, t: f64, fraction_within: f64) {
+        if fraction_within >= CONVERGED_FRACTION {
+            self.since.get_or_insert(t);
+        } else {
+            self.since = None;
+        }
+    }
+
+    /// The time since which the swarm has stayed converged, if it is converged now.
+    pub fn converged_since(&self) -> Option<f64> {
+        self.since
+    }
+}
+
+/// Coefficient of variation (std / mean) of each selected robot's distance to its nearest
+/// selected neighbour, looking no farther than `max_range` (robots with none are left out).
+/// `None` with fewer than two such robots.
+pub fn spacing_cv(
+    grid: &mut UniformGrid,
+    xs: &[f64],
+    ys: &[f64],
+    selected: &[bool],
+    max_range: f64,
+) -> Option<f64> {
+    grid.rebuild(max_range, xs, ys, selected);
+    let (mut n, mut s, mut s2) = (0usize, 0.0, 0.0);
+    for i in 0..xs.len() {
+        if !selected[i] {
+            continue;
+        }
+        let mut best = f64::INFINITY;
+        grid.for_each_within(xs, ys, xs[i], ys[i], max_range, |j, _, _, d2| {
+            if j != i && d2 < best {
+                best = d2;
+            }
+        });
+        if best.is_finite() {
+            let d = best.sqrt();
+            n += 1;
+            s += d;
+            s2 += d * d;
+        }
+    }
+    if n < 2 {
+        return None;
+    }
+    let mean = s / n as f64;
+    let var = (s2 / n as f64 - mean * mean).max(0.0);
+    Some(var.sqrt() / mean)
+}
+
+/// Fraction of curve sample points (evenly spaced along the curve) within `range` of an
+/// active robot.
+pub fn coverage(
+    grid: &mut UniformGrid,
+    samples: &[(f64, f64)],
+    xs: &[f64],
+    ys: &[f64],
+    active: &[bool],
+    range: f64,
+) -> f64 {
+    if samples.is_empty() {
+        return 0.0;
+    }
+    grid.rebuild(range, xs, ys, active);
+    let covered = samples
+        .iter()
+        .filter(|&&(x, y)| {
+            let mut hit = false;
+            grid.for_each_within(xs, ys, x, y, range, |_, _, _, _| hit = true);
+            hit
+        })
+        .count();
+    covered as f64 / samples.len() as f64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn convergence_time_is_the_start_of_the_last_converged_stretch() {
+        let mut c = ConvergenceTracker::default();
+        for (t, f) in [(0.0, 0.1), (1.0, 0.96), (2.0, 0.9), (3.0, 0.95), (4.0, 1.0)] {
+            c.observe(t, f);
+        }
+        assert_eq!(c.converged_since(), Some(3.0));
+        c.observe(5.0, 0.5);
+        assert_eq!(c.converged_since(), None);
+    }
+
+    #[test]
+    fn evenly_spaced_robots_have_zero_spacing_cv() {
+        let xs: Vec<f64> = (0..10).map(|i| i as f64).collect();
+        let ys = vec![0.0; 10];
+        let mut g = UniformGrid::new(2.0);
+        let cv = spacing_cv(&mut g, &xs, &ys, &[true; 10], 2.0).unwrap();
+        assert!(cv.abs() < 1e-12);
+        let xs2 = [0.0, 1.0, 3.0, 4.0];
+        let cv2 = spacing_cv(&mut g, &xs2, &[0.0; 4], &[true; 4], 5.0).unwrap();
+        assert!(cv2.abs() < 1e-12); // every robot's nearest is 1 m away
+        let xs3 = [0.0, 1.0, 1.5, 4.0];
+        assert!(spacing_cv(&mut g, &xs3, &[0.0; 4], &[true; 4], 5.0).unwrap() > 0.3);
+    }
+
+    #[test]
+    fn coverage_counts_samples_near_robots() {
+        let samples: Vec<(f64, f64)> = (0..100).map(|i| (i as f64 * 0.1, 0.0)).collect();
+        let mut g = UniformGrid::new(1.0);
+        let c = coverage(&mut g, &samples, &[0.0], &[0.0], &[true], 1.0);
+        assert!((c - 0.10).abs() < 1e-12);
+    }
+
+    #[test]
+    fn energy_and_lyapunov_follow_eq_4_and_6() {
+        let m = step_metrics(
+            0.0,
+            2.0,
+            0.1,
+            &[1.0, -2.0],
+            &[1.0, 1.0],
+            &[1.0, 0.0],
+            &[0.0, 2.0],
+            &[true, true],
+        );
+        assert_eq!(m.energy, 2.5);
+        assert_eq!(m.lyapunov, 2.0 * 5.0 + 0.5 * (1.0 + 4.0));
+        assert_eq!(m.fraction_within, 0.0);
+        assert_eq!(m.max_distance, 2.0);
+    }
+}
