@@ -1,1 +1,58 @@
-fn main() {}
+//! Batched value + gradient of a thin-plate function: m = 93 centres (the paper's LUIZ),
+//! N = 10,000 positions. Prints kernel terms (centre × position pairs) per second for the
+//! straightforward scalar loop with `f64::ln` (the reference), the vectorised kernel on one
+//! core, and the kernel on two cores.
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use isoswarm_core::implicit::{Constraint, ImplicitFunction};
+use std::hint::black_box;
+
+fn function(m: usize) -> ImplicitFunction {
+    let mut c: Vec<Constraint> = (0..m - 1)
+        .map(|i| {
+            let a = i as f64 / (m - 1) as f64 * std::f64::consts::TAU;
+            let r = 8.0 + 2.0 * (3.0 * a).sin();
+            Constraint::new(r * a.cos(), r * a.sin(), 0.0)
+        })
+        .collect();
+    c.push(Constraint::new(0.0, 0.0, -5.0));
+    ImplicitFunction::fit(&c).unwrap().0
+}
+
+fn bench(c: &mut Criterion) {
+    let m = 93;
+    let n = 10_000;
+    let f = function(m);
+    let xs: Vec<f64> = (0..n)
+        .map(|i| -12.0 + 24.0 * ((i * 7919) % n) as f64 / n as f64)
+        .collect();
+    let ys: Vec<f64> = (0..n)
+        .map(|i| -12.0 + 24.0 * ((i * 104_729) % n) as f64 / n as f64)
+        .collect();
+    let (mut o1, mut o2, mut o3) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let (mut r1, mut r2, mut r3) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    f.eval_batch(&xs, &ys, &mut o1, &mut o2, &mut o3);
+    f.eval_batch_reference(&xs, &ys, &mut r1, &mut r2, &mut r3);
+    let worst = o1
+        .iter()
+        .zip(&r1)
+        .map(|(a, b)| ((a - b) / b.abs().max(1e-300)).abs())
+        .fold(0.0, f64::max);
+    println!("field: batched vs reference, worst relative difference of f: {worst:.2e}");
+    assert!(worst < 1e-12);
+
+    let mut g = c.benchmark_group("field_m93_n10000");
+    g.throughput(Throughput::Elements((m * n) as u64));
+    g.bench_function("reference_scalar_std_ln", |b| {
+        b.iter(|| f.eval_batch_reference(black_box(&xs), black_box(&ys), &mut r1, &mut r2, &mut r3))
+    });
+    g.bench_function("batched_one_core", |b| {
+        b.iter(|| f.eval_batch(black_box(&xs), black_box(&ys), &mut o1, &mut o2, &mut o3))
+    });
+    g.bench_function("batched_two_cores", |b| {
+        b.iter(|| f.eval_batch_par(black_box(&xs), black_box(&ys), &mut o1, &mut o2, &mut o3))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,1 +1,112 @@
-fn main() {}
+//! A full point-mass step — field, neighbour search, control law, contacts and integration —
+//! for N = 1,000, 10,000 and 100,000 robots, from a uniform start and gathered on the curve
+//! (where the neighbour search has the most to do). The function has 93 centres, the
+//! paper's LUIZ size. One step = sense + controller step + one plant step.
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use isoswarm_core::implicit::{Constraint, ImplicitFunction, Similarity};
+use isoswarm_core::pointmass::{InitialDistribution, PointMassParams, PointMassWorld, Rect};
+use isoswarm_core::{ControllerParams, LibraryEntry, SwarmController};
+
+/// A wavy closed curve through 92 centres around a 10 m circle, plus one inside.
+fn wavy() -> (ImplicitFunction, Vec<(f64, f64)>) {
+    let m = 92;
+    let pts: Vec<(f64, f64)> = (0..m)
+        .map(|i| {
+            let a = i as f64 / m as f64 * std::f64::consts::TAU;
+            let r = 10.0 + (5.0 * a).sin();
+            (r * a.cos(), r * a.sin())
+        })
+        .collect();
+    let mut c: Vec<Constraint> = pts
+        .iter()
+        .map(|&(x, y)| Constraint::new(x, y, 0.0))
+        .collect();
+    c.push(Constraint::new(0.0, 0.0, -10.0));
+    (ImplicitFunction::fit(&c).unwrap().0, pts)
+}
+
+struct Setup {
+    world: PointMassWorld,
+    ctrl: SwarmController,
+}
+
+fn setup(n: usize, gathered: bool) -> Setup {
+    let (f, pts) = wavy();
+    let perimeter: f64 = (0..pts.len())
+        .map(|i| {
+            let (a, b) = (pts[i], pts[(i + 1) % pts.len()]);
+            (a.0 - b.0).hypot(a.1 - b.1)
+        })
+        .sum();
+    // Density: a uniform start about one robot per m²; gathered robots 0.5 m apart along the
+    // curve, the shape scaled to hold them.
+    let (function, poses) = if gathered {
+        let scale = 0.5 * n as f64 / perimeter;
+        let t = Similarity {
+            scale,
+            ..Similarity::IDENTITY
+        };
+        let poses = (0..n)
+            .map(|i| {
+                let s = i as f64 / n as f64 * pts.len() as f64;
+                let (k, fr) = (s.floor() as usize, s.fract());
+                let (a, b) = (pts[k], pts[(k + 1) % pts.len()]);
+                let (x, y) = t.apply(a.0 + fr * (b.0 - a.0), a.1 + fr * (b.1 - a.1));
+                [x, y, 0.0]
+            })
+            .collect();
+        (f.transformed(&t), poses)
+    } else {
+        let h = 0.5 * (n as f64).sqrt();
+        let region = Rect::square(h);
+        let poses = InitialDistribution::Uniform {
+            region,
+            min_separation: 0.5,
+        }
+        .sample(n, 1)
+        .unwrap();
+        (
+            f.transformed(&Similarity {
+                scale: h / 12.0,
+                ..Similarity::IDENTITY
+            }),
+            poses,
+        )
+    };
+    let world = PointMassWorld::new(PointMassParams::default(), &poses);
+    let library = vec![LibraryEntry {
+        name: "wavy".into(),
+        function,
+    }];
+    let ctrl = SwarmController::new(n, 8, ControllerParams::default(), library).unwrap();
+    Setup { world, ctrl }
+}
+
+fn step(s: &mut Setup, range: f64) {
+    s.world.sense(range, &mut s.ctrl.inputs);
+    s.ctrl.step(0.1).unwrap();
+    s.world.step(&s.ctrl.outputs.ax, &s.ctrl.outputs.ay, 0.1);
+}
+
+fn bench(c: &mut Criterion) {
+    let mut g = c.benchmark_group("point_mass_step");
+    g.sample_size(20);
+    for &n in &[1_000usize, 10_000, 100_000] {
+        for gathered in [false, true] {
+            let mut s = setup(n, gathered);
+            let range = s.ctrl.params().repulsion.range;
+            for _ in 0..3 {
+                step(&mut s, range); // warm-up: buffers reach their size
+            }
+            g.throughput(Throughput::Elements(n as u64));
+            let label = if gathered { "gathered" } else { "uniform" };
+            g.bench_with_input(BenchmarkId::new(label, n), &n, |b, _| {
+                b.iter(|| step(&mut s, range))
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -407,7 +407,7 @@ impl SwarmController {
         }
         let p = self.params;
         let out = &mut self.outputs;
-        self.function.eval_batch(
+        self.function.eval_batch_par(
             &self.inputs.x,
             &self.inputs.y,
             &mut out.f,

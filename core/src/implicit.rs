@@ -396,6 +396,36 @@ impl ImplicitFunction {
         eval_portable(self, xs, ys, f, gx, gy);
     }
 
+    /// [`Self::eval_batch`] split across the threads of the rayon pool. Each position is
+    /// computed exactly as in the serial version, so results are bit-identical for any number
+    /// of threads.
+    pub fn eval_batch_par(
+        &self,
+        xs: &[f64],
+        ys: &[f64],
+        f: &mut [f64],
+        gx: &mut [f64],
+        gy: &mut [f64],
+    ) {
+        use rayon::prelude::*;
+        // Below this many positions the fork/join costs more than it saves.
+        const MIN_PARALLEL: usize = 2048;
+        let threads = rayon::current_num_threads();
+        if xs.len() < MIN_PARALLEL || threads == 1 {
+            return self.eval_batch(xs, ys, f, gx, gy);
+        }
+        let chunk = xs.len().div_ceil(threads * 4).max(BLOCK);
+        f.par_chunks_mut(chunk)
+            .zip(gx.par_chunks_mut(chunk))
+            .zip(gy.par_chunks_mut(chunk))
+            .enumerate()
+            .for_each(|(k, ((fc, gxc), gyc))| {
+                let s = k * chunk;
+                let e = s + fc.len();
+                self.eval_batch(&xs[s..e], &ys[s..e], fc, gxc, gyc);
+            });
+    }
+
     /// The straightforward scalar loop with the standard library's `ln`, kept as the reference
     /// that the benchmark measures the batched kernel against and the tests compare it with.
     pub fn eval_batch_reference(
@@ -487,8 +517,11 @@ impl ImplicitFunction {
     }
 }
 
-/// Positions per block: the five accumulators of a block (40 bytes a position) stay in L1
-/// while every centre streams past them.
+/// Positions evaluated together: their accumulators stay in registers while every centre
+/// streams past, and the fixed-size arrays let the compiler turn the lane loop into SIMD.
+const LANES: usize = 8;
+
+/// Positions per parallel work item (a multiple of [`LANES`]).
 const BLOCK: usize = 256;
 
 #[inline(always)]
@@ -501,35 +534,40 @@ fn eval_generic(
     gy: &mut [f64],
 ) {
     let [a0, a1, a2] = func.affine;
+    let n = xs.len();
     let mut start = 0;
-    while start < xs.len() {
-        let end = (start + BLOCK).min(xs.len());
-        let bx = &xs[start..end];
-        let by = &ys[start..end];
-        let bf = &mut f[start..end];
-        let bgx = &mut gx[start..end];
-        let bgy = &mut gy[start..end];
-        for i in 0..bx.len() {
-            bf[i] = a0 + a1 * bx[i] + a2 * by[i];
-            bgx[i] = a1;
-            bgy[i] = a2;
+    while start < n {
+        let len = (n - start).min(LANES);
+        // Pad a short tail with its last position; the padding is computed and discarded.
+        let mut px = [xs[start + len - 1]; LANES];
+        let mut py = [ys[start + len - 1]; LANES];
+        px[..len].copy_from_slice(&xs[start..start + len]);
+        py[..len].copy_from_slice(&ys[start..start + len]);
+        let mut af = [0.0; LANES];
+        for l in 0..LANES {
+            af[l] = a0 + a1 * px[l] + a2 * py[l];
         }
+        let mut agx = [a1; LANES];
+        let mut agy = [a2; LANES];
         for j in 0..func.w.len() {
-            let (px, py, wj) = (func.cx[j], func.cy[j], func.w[j]);
+            let (cx, cy, wj) = (func.cx[j], func.cy[j], func.w[j]);
             let hw = 0.5 * wj;
-            for i in 0..bx.len() {
-                let dx = bx[i] - px;
-                let dy = by[i] - py;
+            for l in 0..LANES {
+                let dx = px[l] - cx;
+                let dy = py[l] - cy;
                 let r2 = dx * dx + dy * dy;
                 let r2 = if r2 < MIN_R2 { MIN_R2 } else { r2 };
-                let l = ln_normal(r2);
-                bf[i] += hw * r2 * l;
-                let g = wj * (l + 1.0);
-                bgx[i] += g * dx;
-                bgy[i] += g * dy;
+                let lg = ln_normal(r2);
+                af[l] += hw * r2 * lg;
+                let g = wj * (lg + 1.0);
+                agx[l] += g * dx;
+                agy[l] += g * dy;
             }
         }
-        start = end;
+        f[start..start + len].copy_from_slice(&af[..len]);
+        gx[start..start + len].copy_from_slice(&agx[..len]);
+        gy[start..start + len].copy_from_slice(&agy[..len]);
+        start += len;
     }
 }
 

@@ -229,7 +229,7 @@ impl<P: Plant> Runner<P> {
         self.tgx.resize(n, 0.0);
         self.tgy.resize(n, 0.0);
         self.tgn.resize(n, 0.0);
-        self.controller.function().eval_batch(
+        self.controller.function().eval_batch_par(
             truth.x,
             truth.y,
             &mut self.tf,

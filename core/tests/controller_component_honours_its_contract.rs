@@ -13,8 +13,20 @@ fn lib() -> Vec<LibraryEntry> {
         .collect();
     c.push(Constraint::new(0.0, 0.0, -2.0));
     let f = ImplicitFunction::fit(&c).unwrap().0;
-    let g = f.transformed(&isoswarm_core::Similarity { tx: 3.0, ..Default::default() });
-    vec![LibraryEntry { name: "a".into(), function: f }, LibraryEntry { name: "b".into(), function: g }]
+    let g = f.transformed(&isoswarm_core::Similarity {
+        tx: 3.0,
+        ..Default::default()
+    });
+    vec![
+        LibraryEntry {
+            name: "a".into(),
+            function: f,
+        },
+        LibraryEntry {
+            name: "b".into(),
+            function: g,
+        },
+    ]
 }
 
 fn controller() -> SwarmController {
@@ -22,7 +34,10 @@ fn controller() -> SwarmController {
 }
 
 fn vr(c: &SwarmController, name: &str) -> u32 {
-    c.table().by_name(name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
+    c.table()
+        .by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .value_reference
 }
 
 #[test]
@@ -30,17 +45,29 @@ fn table_lists_inputs_outputs_and_parameters_with_units() {
     let c = controller();
     let t = c.table();
     let x = t.by_name("x").unwrap();
-    assert_eq!((x.causality, x.value_type, x.dims.clone(), x.unit.as_deref()), (Causality::Input, ValueType::Real, vec![5], Some("m")));
+    assert_eq!(
+        (x.causality, x.value_type, x.dims.clone(), x.unit.as_deref()),
+        (Causality::Input, ValueType::Real, vec![5], Some("m"))
+    );
     assert_eq!(t.by_name("neighbour_dx").unwrap().dims, vec![5, 3]);
-    assert_eq!(t.by_name("wheel_left").unwrap().causality, Causality::Output);
+    assert_eq!(
+        t.by_name("wheel_left").unwrap().causality,
+        Causality::Output
+    );
     assert_eq!(t.by_name("k").unwrap().causality, Causality::Parameter);
-    assert_eq!(t.by_name("robots").unwrap().causality, Causality::StructuralParameter);
+    assert_eq!(
+        t.by_name("robots").unwrap().causality,
+        Causality::StructuralParameter
+    );
     let mut seen = std::collections::BTreeSet::new();
     for v in t.variables() {
         assert!(seen.insert(v.value_reference), "duplicate vr");
         assert!(!v.description.is_empty(), "{} has no description", v.name);
     }
-    assert_eq!(t.flat_len(), t.variables().iter().map(|v| v.len()).sum::<usize>());
+    assert_eq!(
+        t.flat_len(),
+        t.variables().iter().map(|v| v.len()).sum::<usize>()
+    );
 }
 
 #[test]
@@ -51,23 +78,56 @@ fn get_and_set_round_trip_and_misuse_is_an_error() {
     let mut out = [0.0; 2];
     c.get_real(vx, 3, &mut out).unwrap();
     assert_eq!(out, [4.0, 5.0]);
-    assert!(matches!(c.set_real(vx, 4, &[1.0, 2.0]), Err(ComponentError::WrongLength { .. })));
-    assert!(matches!(c.set_real(vx, 0, &[f64::NAN]), Err(ComponentError::InvalidValue { .. })));
-    assert!(matches!(c.set_real(9999, 0, &[1.0]), Err(ComponentError::UnknownValueReference(9999))));
-    assert!(matches!(c.set_integer(vx, 0, &[1]), Err(ComponentError::WrongType { .. })));
-    assert!(matches!(c.set_real(vr(&c, "ax"), 0, &[1.0]), Err(ComponentError::NotSettable { .. })));
-    assert!(matches!(c.set_real(vr(&c, "k"), 0, &[-1.0]), Err(ComponentError::InvalidParameter { .. })));
-    assert!(matches!(c.set_integer(vr(&c, "shape"), 0, &[7]), Err(ComponentError::InvalidValue { .. })));
-    assert!(matches!(c.set_real(vr(&c, "transform.scale"), 0, &[0.0]), Err(ComponentError::InvalidValue { .. })));
-    assert!(matches!(c.set_integer(vr(&c, "neighbour_count"), 0, &[4]), Err(ComponentError::InvalidValue { .. })));
+    assert!(matches!(
+        c.set_real(vx, 4, &[1.0, 2.0]),
+        Err(ComponentError::WrongLength { .. })
+    ));
+    assert!(matches!(
+        c.set_real(vx, 0, &[f64::NAN]),
+        Err(ComponentError::InvalidValue { .. })
+    ));
+    assert!(matches!(
+        c.set_real(9999, 0, &[1.0]),
+        Err(ComponentError::UnknownValueReference(9999))
+    ));
+    assert!(matches!(
+        c.set_integer(vx, 0, &[1]),
+        Err(ComponentError::WrongType { .. })
+    ));
+    assert!(matches!(
+        c.set_real(vr(&c, "ax"), 0, &[1.0]),
+        Err(ComponentError::NotSettable { .. })
+    ));
+    assert!(matches!(
+        c.set_real(vr(&c, "k"), 0, &[-1.0]),
+        Err(ComponentError::InvalidParameter { .. })
+    ));
+    assert!(matches!(
+        c.set_integer(vr(&c, "shape"), 0, &[7]),
+        Err(ComponentError::InvalidValue { .. })
+    ));
+    assert!(matches!(
+        c.set_real(vr(&c, "transform.scale"), 0, &[0.0]),
+        Err(ComponentError::InvalidValue { .. })
+    ));
+    assert!(matches!(
+        c.set_integer(vr(&c, "neighbour_count"), 0, &[4]),
+        Err(ComponentError::InvalidValue { .. })
+    ));
     c.set_real(vr(&c, "k"), 0, &[2.5]).unwrap();
     assert_eq!(c.params().k, 2.5);
     c.set_integer(vr(&c, "shape"), 0, &[1]).unwrap();
     let mut s = [0i64];
     c.get_integer(vr(&c, "shape"), 0, &mut s).unwrap();
     assert_eq!(s, [1]);
-    assert!(matches!(c.do_step(0.0, 0.0), Err(ComponentError::InvalidStep(_))));
-    assert!(matches!(c.do_step(f64::NAN, 0.1), Err(ComponentError::InvalidStep(_))));
+    assert!(matches!(
+        c.do_step(0.0, 0.0),
+        Err(ComponentError::InvalidStep(_))
+    ));
+    assert!(matches!(
+        c.do_step(f64::NAN, 0.1),
+        Err(ComponentError::InvalidStep(_))
+    ));
 }
 
 #[test]
@@ -76,7 +136,10 @@ fn outputs_depend_on_the_selected_shape_and_transform() {
     c.inputs.x[0] = 2.0;
     c.step(0.1).unwrap();
     let on_curve = c.outputs.ax[0];
-    assert!(on_curve.abs() < 1e-6, "a robot on the curve is not pushed ({on_curve})");
+    assert!(
+        on_curve.abs() < 1e-6,
+        "a robot on the curve is not pushed ({on_curve})"
+    );
     c.set_integer(vr(&c, "shape"), 0, &[1]).unwrap();
     c.step(0.1).unwrap();
     assert!(c.outputs.ax[0] < -0.1 || c.outputs.ax[0] > 0.1);
@@ -110,8 +173,14 @@ fn snapshot_restore_continues_bit_identically() {
     assert_eq!(ahead, again);
     // A snapshot of another size, or garbage, is refused with a message.
     let mut small = SwarmController::new(2, 3, ControllerParams::default(), lib()).unwrap();
-    assert!(matches!(small.restore(&snap), Err(ComponentError::BadSnapshot(_))));
-    assert!(matches!(small.restore(b"not a snapshot"), Err(ComponentError::BadSnapshot(_))));
+    assert!(matches!(
+        small.restore(&snap),
+        Err(ComponentError::BadSnapshot(_))
+    ));
+    assert!(matches!(
+        small.restore(b"not a snapshot"),
+        Err(ComponentError::BadSnapshot(_))
+    ));
     // Reset returns to the initial state.
     b.reset();
     assert_eq!(b.time(), 0.0);

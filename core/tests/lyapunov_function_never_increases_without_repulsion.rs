@@ -1,11 +1,11 @@
 //! Eq. (8): with repulsion and collisions off (and no saturation), V = kφ + ½Σ|q̇|² is
 //! non-increasing along trajectories of eq. (3), for several shapes and seeded random starts.
-mod common;
+mod support;
 
-use common::*;
 use isoswarm_core::ControllerParams;
 use isoswarm_core::params::{Limits, RepulsionParams, TrapParams};
 use isoswarm_core::pointmass::PointMassParams;
+use support::*;
 
 #[test]
 fn lyapunov_function_never_increases_without_repulsion() {

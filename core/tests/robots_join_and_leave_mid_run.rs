@@ -1,15 +1,24 @@
 //! Robots are anonymous and may join or leave between steps; the rest keep converging.
-mod common;
+mod support;
 
-use common::*;
+use isoswarm_core::ControllerParams;
 use isoswarm_core::metrics::distance_estimate;
 use isoswarm_core::pointmass::PointMassParams;
-use isoswarm_core::ControllerParams;
+use support::*;
 
 #[test]
 fn robots_join_and_leave_mid_run() {
     let f = circle(6.0);
-    let mut run = point_mass_run(30, ControllerParams::default(), PointMassParams::default(), uniform(8.0, 0.5), vec![(0.0, f)], 3, 10.0, 10);
+    let mut run = point_mass_run(
+        30,
+        ControllerParams::default(),
+        PointMassParams::default(),
+        uniform(8.0, 0.5),
+        vec![(0.0, f)],
+        3,
+        10.0,
+        10,
+    );
     for _ in 0..100 {
         run.step().unwrap();
     }
@@ -29,7 +38,10 @@ fn robots_join_and_leave_mid_run() {
     assert_eq!(active.iter().filter(|a| **a).count(), 25);
     for i in 0..30 {
         if active[i] {
-            assert!(distance_estimate(fs[i], gn[i]) < 0.2, "robot {i} off the curve");
+            assert!(
+                distance_estimate(fs[i], gn[i]) < 0.2,
+                "robot {i} off the curve"
+            );
         } else {
             assert_eq!(run.controller.outputs.ax[i], 0.0);
         }
@@ -46,6 +58,9 @@ fn robots_join_and_leave_mid_run() {
     }
     let (fs, gn) = run.truth_field();
     for i in 0..31 {
-        assert!(distance_estimate(fs[i], gn[i]) < 0.2, "robot {i} off the curve after growing");
+        assert!(
+            distance_estimate(fs[i], gn[i]) < 0.2,
+            "robot {i} off the curve after growing"
+        );
     }
 }

@@ -1,13 +1,13 @@
 //! §III-B: with repulsion on and nR ≤ Π, ρ ≫ ε ≫ R, "the invariant set … is f(q_i) = 0":
 //! every robot ends within δ of the curve, spread along it.
-mod common;
+mod support;
 
-use common::*;
 use isoswarm_core::ControllerParams;
 use isoswarm_core::grid::UniformGrid;
 use isoswarm_core::metrics::{distance_estimate, spacing_cv};
 use isoswarm_core::pointmass::{InitialDistribution, PointMassParams};
 use isoswarm_core::sim::Plant;
+use support::*;
 
 #[test]
 fn robots_spread_evenly_along_a_long_curve() {

@@ -17,13 +17,30 @@ fn unicycle_law_drives_a_differential_robot_to_the_curve() {
     c.push(Constraint::new(-8.0, 0.0, 5.0));
     c.push(Constraint::new(0.0, 8.0, 5.0));
     let f = ImplicitFunction::fit(&c).unwrap().0;
-    let starts = [[6.0, 0.0, 0.0], [0.0, -6.0, 1.0], [0.5, 0.5, 2.0], [-5.0, 4.0, -2.5]];
+    let starts = [
+        [6.0, 0.0, 0.0],
+        [0.0, -6.0, 1.0],
+        [0.5, 0.5, 2.0],
+        [-5.0, 4.0, -2.5],
+    ];
     let n = starts.len();
     let params = ControllerParams {
-        repulsion: RepulsionParams { enabled: false, ..Default::default() },
+        repulsion: RepulsionParams {
+            enabled: false,
+            ..Default::default()
+        },
         ..ControllerParams::unicycle()
     };
-    let mut ctrl = SwarmController::new(n, 4, params, vec![LibraryEntry { name: "c".into(), function: f.clone() }]).unwrap();
+    let mut ctrl = SwarmController::new(
+        n,
+        4,
+        params,
+        vec![LibraryEntry {
+            name: "c".into(),
+            function: f.clone(),
+        }],
+    )
+    .unwrap();
     let mut pose = starts;
     let (mut v, mut w) = (vec![0.0; n], vec![0.0; n]);
     let dt = 0.1;
@@ -40,7 +57,10 @@ fn unicycle_law_drives_a_differential_robot_to_the_curve() {
         for i in 0..n {
             // Exact unicycle kinematics from the wheel commands, eq. (10).
             let (l, r) = (ctrl.outputs.wheel_left[i], ctrl.outputs.wheel_right[i]);
-            assert!(l.abs() <= 0.5 + 1e-12 && r.abs() <= 0.5 + 1e-12, "wheel speed limit");
+            assert!(
+                l.abs() <= 0.5 + 1e-12 && r.abs() <= 0.5 + 1e-12,
+                "wheel speed limit"
+            );
             v[i] = 0.5 * (l + r);
             w[i] = (r - l) / 0.38;
             let sub = 10;
