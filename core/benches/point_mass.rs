@@ -4,7 +4,7 @@
 //! paper's LUIZ size. One step = sense + controller step + one plant step.
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use isoswarm_core::implicit::{Constraint, ImplicitFunction, Similarity};
-use isoswarm_core::pointmass::{InitialDistribution, PointMassParams, PointMassWorld, Rect};
+use isoswarm_core::pointmass::{InitialDistribution, PointMassParams, PointMassWorld, Bounds};
 use isoswarm_core::{ControllerParams, LibraryEntry, SwarmController};
 
 /// A wavy closed curve through 92 centres around a 10 m circle, plus one inside.
@@ -58,7 +58,7 @@ fn setup(n: usize, gathered: bool) -> Setup {
         (f.transformed(&t), poses)
     } else {
         let h = 0.5 * (n as f64).sqrt();
-        let region = Rect::square(h);
+        let region = Bounds::square(h);
         let poses = InitialDistribution::Uniform {
             region,
             min_separation: 0.5,

@@ -46,14 +46,14 @@ pub struct StepMetrics {
     pub fraction_within: f64,
 }
 
-/// Computes [`StepMetrics`] from per-robot `f`, `|∇f|` and true velocities.
+/// Computes [`StepMetrics`] from per-robot `f`, distance to the curve and true velocities.
 #[allow(clippy::too_many_arguments)]
 pub fn step_metrics(
     t: f64,
     k: f64,
     delta: f64,
     f: &[f64],
-    grad_norm: &[f64],
+    distance: &[f64],
     vx: &[f64],
     vy: &[f64],
     active: &[bool],
@@ -73,7 +73,7 @@ pub fn step_metrics(
         m.robots += 1;
         sum_f2 += f[i] * f[i];
         kin += 0.5 * (vx[i] * vx[i] + vy[i] * vy[i]);
-        let d = distance_estimate(f[i], grad_norm[i]);
+        let d = distance[i];
         sum_d += d;
         m.max_distance = m.max_distance.max(d);
         if d <= delta {
@@ -217,7 +217,7 @@ mod tests {
             2.0,
             0.1,
             &[1.0, -2.0],
-            &[1.0, 1.0],
+            &[1.0, 2.0],
             &[1.0, 0.0],
             &[0.0, 2.0],
             &[true, true],

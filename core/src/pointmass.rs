@@ -11,44 +11,10 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+pub use crate::contour::Bounds;
 use crate::error::ComponentError;
 use crate::frame::SensorFrame;
 use crate::grid::{UniformGrid, k_nearest};
-
-/// Axis-aligned rectangle (m).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Rect {
-    /// Lower x bound (m).
-    pub min_x: f64,
-    /// Lower y bound (m).
-    pub min_y: f64,
-    /// Upper x bound (m).
-    pub max_x: f64,
-    /// Upper y bound (m).
-    pub max_y: f64,
-}
-
-impl Rect {
-    /// A square `[-h, h]²`.
-    pub fn square(h: f64) -> Self {
-        Self {
-            min_x: -h,
-            min_y: -h,
-            max_x: h,
-            max_y: h,
-        }
-    }
-
-    /// Whether the rectangle is finite and non-empty.
-    pub fn is_valid(&self) -> bool {
-        [self.min_x, self.min_y, self.max_x, self.max_y]
-            .iter()
-            .all(|v| v.is_finite())
-            && self.max_x > self.min_x
-            && self.max_y > self.min_y
-    }
-}
 
 /// Parameters of the point-mass plant.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -63,7 +29,7 @@ pub struct PointMassParams {
     /// Whether robots collide at all.
     pub collisions: bool,
     /// Arena walls; robots are held inside (velocity into a wall is removed).
-    pub arena: Option<Rect>,
+    pub arena: Option<Bounds>,
 }
 
 impl Default for PointMassParams {
@@ -86,7 +52,7 @@ pub enum InitialDistribution {
     /// already placed (the paper's "roughly uniform" start).
     Uniform {
         /// Where.
-        region: Rect,
+        region: Bounds,
         /// Minimum distance between robots (m).
         #[serde(default)]
         min_separation: f64,

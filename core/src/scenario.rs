@@ -34,7 +34,7 @@ use toml::Spanned;
 
 use crate::implicit::Similarity;
 use crate::params::{ControllerParams, RobotKind};
-use crate::pointmass::{InitialDistribution, PointMassParams, Rect};
+use crate::pointmass::{InitialDistribution, PointMassParams, Bounds};
 
 /// Shipped scenarios, embedded so they run from any directory.
 pub const BUILTIN: &[(&str, &str)] = &[
@@ -246,7 +246,7 @@ pub struct Scenario {
     /// Robots.
     pub robots: RobotsSpec,
     /// Arena walls.
-    pub arena: Rect,
+    pub arena: Bounds,
     /// Static obstacles.
     #[serde(default)]
     pub obstacles: Vec<Obstacle>,

@@ -6,12 +6,22 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::controller::SwarmController;
+use crate::contour::{Bounds, ZeroContour};
+use crate::controller::{LibraryEntry, SwarmController};
 use crate::error::ComponentError;
 use crate::frame::{ControlOutput, SensorFrame};
+use crate::grid::UniformGrid;
 use crate::implicit::Similarity;
-use crate::metrics::{ConvergenceTracker, StepMetrics, step_metrics};
+use crate::metrics::{ConvergenceTracker, StepMetrics, coverage, distance_estimate, spacing_cv, step_metrics};
 use crate::pointmass::PointMassWorld;
+use crate::scenario::{Scenario, ScenarioError};
+use crate::shapes::Shape;
+
+/// Resolution (m) of the zero contour extracted at each switch for the metrics: well below δ.
+pub const CONTOUR_RESOLUTION: f64 = 0.04;
+
+/// Spacing of the curve samples used for coverage (m).
+pub const COVERAGE_SPACING: f64 = 0.05;
 
 /// Ground truth of a plant, for metrics and logging (never for the controller).
 #[derive(Debug, Clone, Copy)]
@@ -94,6 +104,39 @@ pub struct RunSettings {
     pub range: f64,
     /// δ for the metrics (m).
     pub delta: f64,
+    /// Where the zero contour is extracted for the metrics; `None` uses the estimate
+    /// |f|/|∇f| only.
+    pub metric_bounds: Option<Bounds>,
+}
+
+/// The figures of one phase (one function of the schedule), as printed and in `summary.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PhaseSummary {
+    /// Shape name.
+    pub shape: String,
+    /// Phase start (s).
+    pub start_s: f64,
+    /// Phase end (s).
+    pub end_s: f64,
+    /// Time from the switch until the fraction within δ stayed ≥ 95% (s); `None` if it never
+    /// settled there.
+    pub convergence_time_s: Option<f64>,
+    /// Fraction of robots within δ of the curve at the end.
+    pub fraction_within_delta: f64,
+    /// δ (m).
+    pub delta_m: f64,
+    /// Coefficient of variation of nearest-neighbour spacing among robots within δ.
+    pub spacing_cv: Option<f64>,
+    /// Fraction of the curve length within R of a robot.
+    pub coverage: f64,
+    /// Mean distance to the curve (m).
+    pub mean_distance_m: f64,
+    /// Largest distance to the curve (m).
+    pub max_distance_m: f64,
+    /// For each connected piece of the zero contour, how many robots ended within δ of it.
+    pub robots_per_contour: Vec<usize>,
+    /// `E = ½ Σ f²` at the end (eq. 4).
+    pub energy: f64,
 }
 
 /// What one macro step did.
@@ -119,10 +162,16 @@ pub struct Runner<P> {
     phase: Option<usize>,
     steps: u64,
     tracker: ConvergenceTracker,
+    contour: Option<ZeroContour>,
+    coverage_samples: Vec<(f64, f64)>,
     tf: Vec<f64>,
     tgx: Vec<f64>,
     tgy: Vec<f64>,
     tgn: Vec<f64>,
+    dist: Vec<f64>,
+    piece: Vec<usize>,
+    grid: UniformGrid,
+    within: Vec<bool>,
 }
 
 impl<P: Plant> Runner<P> {
@@ -159,10 +208,16 @@ impl<P: Plant> Runner<P> {
             phase: None,
             steps: 0,
             tracker: ConvergenceTracker::default(),
+            contour: None,
+            coverage_samples: Vec::new(),
             tf: vec![0.0; n],
             tgx: vec![0.0; n],
             tgy: vec![0.0; n],
             tgn: vec![0.0; n],
+            dist: vec![0.0; n],
+            piece: vec![0; n],
+            grid: UniformGrid::new(1.0),
+            within: vec![false; n],
         })
     }
 
@@ -191,6 +246,82 @@ impl<P: Plant> Runner<P> {
         (&self.tf, &self.tgn)
     }
 
+    /// Distance of each robot to the curve as of the last step (m).
+    pub fn distances(&self) -> &[f64] {
+        &self.dist
+    }
+
+    /// The zero contour of the current function, if metric bounds are set.
+    pub fn contour(&self) -> Option<&ZeroContour> {
+        self.contour.as_ref()
+    }
+
+    /// Runs until `until` (s), calling `observe` after each macro step; returns the summary of
+    /// every phase that ended on the way (and of the one running at `until`).
+    pub fn run(
+        &mut self,
+        until: f64,
+        mut observe: impl FnMut(&Self, &MacroStep),
+    ) -> Result<Vec<PhaseSummary>, ComponentError> {
+        let mut out = Vec::new();
+        let half = 0.5 * self.settings.control_dt;
+        while self.time() + half < until {
+            // A phase ending now is summarised before the next one switches in.
+            if let (Some(p), Some(next)) = (self.phase, self.phase.map(|p| p + 1).and_then(|q| self.phases.get(q))) {
+                if next.start <= self.time() + half {
+                    out.push(self.summarize(p));
+                }
+            }
+            let m = self.step()?;
+            observe(self, &m);
+        }
+        if let Some(p) = self.phase {
+            out.push(self.summarize(p));
+        }
+        Ok(out)
+    }
+
+    /// The figures of phase `p` as of now.
+    pub fn summarize(&mut self, p: usize) -> PhaseSummary {
+        let (name, start) = (self.phases[p].name.clone(), self.phases[p].start);
+        let m = self.measure();
+        let truth = self.plant.truth();
+        let n = truth.x.len();
+        let delta = self.settings.delta;
+        self.within.resize(n, false);
+        for i in 0..n {
+            self.within[i] = truth.active[i] && self.dist[i] <= delta;
+        }
+        let cv = spacing_cv(&mut self.grid, truth.x, truth.y, &self.within, 4.0 * self.settings.range);
+        let (cov, per) = match &self.contour {
+            Some(c) => {
+                let mut per = vec![0usize; c.pieces.len()];
+                for i in 0..n {
+                    if self.within[i] && self.piece[i] < per.len() {
+                        per[self.piece[i]] += 1;
+                    }
+                }
+                let cov = coverage(&mut self.grid, &self.coverage_samples, truth.x, truth.y, truth.active, self.settings.range);
+                (cov, per)
+            }
+            None => (0.0, Vec::new()),
+        };
+        PhaseSummary {
+            shape: name,
+            start_s: start,
+            end_s: self.time(),
+            convergence_time_s: self.tracker.converged_since().map(|t| (t - start).max(0.0)),
+            fraction_within_delta: m.fraction_within,
+            delta_m: delta,
+            spacing_cv: cv,
+            coverage: cov,
+            mean_distance_m: m.mean_distance,
+            max_distance_m: m.max_distance,
+            robots_per_contour: per,
+            energy: m.energy,
+        }
+    }
+
     /// One controller period: switch on schedule, sense, control, physics substeps, metrics.
     pub fn step(&mut self) -> Result<MacroStep, ComponentError> {
         let t = self.time();
@@ -203,6 +334,12 @@ impl<P: Plant> Runner<P> {
                 self.phase = Some(next);
                 self.tracker = ConvergenceTracker::default();
                 started = Some(next);
+                self.contour = self.settings.metric_bounds.map(|b| ZeroContour::extract(self.controller.function(), b, CONTOUR_RESOLUTION));
+                self.coverage_samples = self
+                    .contour
+                    .as_ref()
+                    .map(|c| c.sample_along(COVERAGE_SPACING).into_iter().map(|(x, y, _)| (x, y)).collect())
+                    .unwrap_or_default();
             }
         }
         self.plant
@@ -236,18 +373,76 @@ impl<P: Plant> Runner<P> {
             &mut self.tgx,
             &mut self.tgy,
         );
+        self.dist.resize(n, 0.0);
+        self.piece.resize(n, 0);
         for i in 0..n {
             self.tgn[i] = self.tgx[i].hypot(self.tgy[i]);
+            (self.dist[i], self.piece[i]) = match &self.contour {
+                Some(c) if !c.is_empty() => c.distance(truth.x[i], truth.y[i]),
+                _ => (distance_estimate(self.tf[i], self.tgn[i]), 0),
+            };
         }
         step_metrics(
             self.steps as f64 * self.settings.control_dt,
             self.controller.params().k,
             self.settings.delta,
             &self.tf,
-            &self.tgn,
+            &self.dist,
             truth.vx,
             truth.vy,
             truth.active,
         )
     }
+}
+
+/// The shapes of a scenario's schedule, loaded once each: the controller's library, the
+/// resolved phases, and the shapes themselves (for drawing).
+pub fn resolve_schedule(s: &Scenario) -> Result<(Vec<LibraryEntry>, Vec<Phase>, Vec<Shape>), ScenarioError> {
+    let mut library: Vec<LibraryEntry> = Vec::new();
+    let mut shapes: Vec<Shape> = Vec::new();
+    let mut phases = Vec::new();
+    for (start, end, e) in s.phases() {
+        let name = e.shape.get_ref();
+        let index = match library.iter().position(|l| &l.name == name) {
+            Some(i) => i,
+            None => {
+                let shape = Shape::load(name).map_err(|err| s.error_at(Some(e.shape.span()), err.to_string()))?;
+                library.push(LibraryEntry { name: name.clone(), function: shape.function.clone() });
+                shapes.push(shape);
+                library.len() - 1
+            }
+        };
+        phases.push(Phase { name: name.clone(), index: index as i64, transform: e.transform, start, end });
+    }
+    Ok((library, phases, shapes))
+}
+
+/// Run settings of a scenario.
+pub fn settings_of(s: &Scenario) -> RunSettings {
+    RunSettings {
+        control_dt: 1.0 / s.rates.controller_hz,
+        substeps: s.rates.substeps(),
+        range: s.sensing_range(),
+        delta: s.metrics.delta,
+        metric_bounds: Some(s.arena),
+    }
+}
+
+/// A point-mass run of a scenario (its `robots.model` must be `point-mass`).
+pub fn point_mass_runner(s: &Scenario) -> Result<(Runner<PointMassWorld>, Vec<Shape>), ScenarioError> {
+    let n = s.robot_count();
+    let poses = s
+        .robots
+        .initial
+        .sample(n, s.seed)
+        .map_err(|e| s.error_at(None, format!("[robots] {e}")))?;
+    let (library, phases, shapes) = resolve_schedule(s)?;
+    let mut plant = s.point_mass;
+    plant.arena = Some(s.arena);
+    let world = PointMassWorld::new(plant, &poses);
+    let params = crate::params::ControllerParams { seed: s.seed, ..s.controller };
+    let ctrl = SwarmController::new(n, s.sensing.max_neighbours, params, library)
+        .map_err(|e| s.error_at(None, e.to_string()))?;
+    let runner = Runner::new(world, ctrl, settings_of(s), phases).map_err(|e| s.error_at(None, e.to_string()))?;
+    Ok((runner, shapes))
 }

@@ -3,7 +3,7 @@
 #![allow(dead_code)]
 
 use isoswarm_core::implicit::{Constraint, ImplicitFunction};
-use isoswarm_core::pointmass::{InitialDistribution, PointMassParams, PointMassWorld, Rect};
+use isoswarm_core::pointmass::{InitialDistribution, PointMassParams, PointMassWorld, Bounds};
 use isoswarm_core::sim::{Phase, RunSettings, Runner};
 use isoswarm_core::{ControllerParams, LibraryEntry, Similarity, SwarmController};
 
@@ -71,13 +71,14 @@ pub fn point_mass_run(
         substeps,
         range: params.repulsion.range,
         delta: 0.2,
+        metric_bounds: None,
     };
     Runner::new(world, ctrl, settings, phases).unwrap()
 }
 
 pub fn uniform(h: f64, sep: f64) -> InitialDistribution {
     InitialDistribution::Uniform {
-        region: Rect::square(h),
+        region: Bounds::square(h),
         min_separation: sep,
     }
 }
