@@ -44,7 +44,7 @@ fn main() {
                 continue;
             };
             for offset in [0.7, 0.85] {
-                for cw in [0.5] {
+                for cw in [0.0, 0.5] {
                     let mut s = spec.clone();
                     s.sampling.on_curve = on;
                     s.sampling.inside = inside;

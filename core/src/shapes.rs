@@ -68,6 +68,11 @@
 //! so that they load from any working directory: the letters `G`, `R`, `A`, `S`, `P` (Fig. 5),
 //! the string `LUIZ` (Fig. 6, 7), and the ER1 experiment's `er1_ellipse` and
 //! `er1_two_ellipses` (Fig. 9, 10). Each file's `source` says what its figures follow.
+//!
+//! The paper reports ~40 constraints a letter and 93 for `LUIZ`. With these outlines that is
+//! not enough for a zero contour within 5 cm of the outline with |∇f| ≥ 0.4 on it: the shipped
+//! letters use 80–101 constraints and `LUIZ` 180 (chosen with `examples/sampling_sweep.rs`).
+//! The ER1 shapes keep the paper's 7 and 14 and trace their ellipses to about 15 cm.
 
 use std::path::Path;
 
