@@ -1,4 +1,244 @@
-//! The `isoswarm` command line.
+//! The `isoswarm` command line: run scenarios, inspect shapes.
+//!
+//! `cargo run --release` runs the embedded default scenario and prints a table per phase.
+
+mod render;
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use clap::{Parser, Subcommand};
+use isoswarm_core::scenario::{RobotModel, Scenario};
+use isoswarm_core::shapes::Shape;
+use isoswarm_core::sim::{PhaseSummary, point_mass_runner};
+use serde::Serialize;
+
+/// The scenario `isoswarm run` uses when none is named.
+const DEFAULT_SCENARIO: &str = "grasp_point_mass";
+
+#[derive(Parser)]
+#[command(name = "isoswarm", version, about = "Swarm shape control with interpolated implicit functions")]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a scenario (a shipped name or a TOML file) and report every phase.
+    Run(RunArgs),
+    /// List the shipped shapes, or describe one (name or TOML file).
+    Shape {
+        /// Shape name or path; omitted: list the shipped shapes.
+        shape: Option<String>,
+    },
+}
+
+#[derive(clap::Args, Default)]
+struct RunArgs {
+    /// Scenario name (shipped) or path to a scenario TOML file.
+    scenario: Option<String>,
+    /// Output folder [default: out/<scenario>/].
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Override the scenario's seed.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Override the number of robots.
+    #[arg(long)]
+    robots: Option<usize>,
+    /// Override the simulated duration (s).
+    #[arg(long)]
+    duration: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct Summary<'a> {
+    scenario: &'a str,
+    robots: usize,
+    model: RobotModel,
+    seed: u64,
+    sim_seconds: f64,
+    wall_seconds: f64,
+    real_time_factor: f64,
+    phases: &'a [PhaseSummary],
+}
+
 fn main() {
-    println!("isoswarm");
+    if let Err(e) = real_main() {
+        // One clear line: the error and its causes, never a panic trace.
+        let mut msg = e.to_string();
+        for cause in e.chain().skip(1) {
+            msg.push_str(": ");
+            msg.push_str(&cause.to_string());
+        }
+        eprintln!("isoswarm: error: {msg}");
+        std::process::exit(1);
+    }
+}
+
+fn real_main() -> Result<()> {
+    let cli = Cli::parse();
+    match cli.command.unwrap_or(Command::Run(RunArgs::default())) {
+        Command::Run(args) => run(args),
+        Command::Shape { shape } => shape_info(shape),
+    }
+}
+
+fn load_scenario(args: &RunArgs) -> Result<Scenario> {
+    let name = args.scenario.as_deref().unwrap_or(DEFAULT_SCENARIO);
+    let mut s = Scenario::load(name)?;
+    if let Some(seed) = args.seed {
+        s.seed = seed;
+    }
+    if let Some(n) = args.robots {
+        if n == 0 {
+            bail!("--robots must be at least 1");
+        }
+        s.robots.count = toml::Spanned::new(0..0, n);
+    }
+    if let Some(d) = args.duration {
+        if !(d.is_finite() && d > 0.0) {
+            bail!("--duration must be a positive number of seconds, got {d}");
+        }
+        s.duration = toml::Spanned::new(0..0, d);
+    }
+    Ok(s)
+}
+
+fn run(args: RunArgs) -> Result<()> {
+    let s = load_scenario(&args)?;
+    let out = args.out.clone().unwrap_or_else(|| PathBuf::from("out").join(&s.name));
+    std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
+    let wall = Instant::now();
+    let phases = match s.robots.model {
+        RobotModel::PointMass => {
+            let (mut runner, _shapes) = point_mass_runner(&s)?;
+            let mut pictures: Vec<(usize, Vec<[f64; 3]>)> = Vec::new();
+            let phase_ends: Vec<f64> = runner.phases.iter().map(|p| p.end.min(s.duration_s())).collect();
+            let dt = runner.settings.control_dt;
+            let summaries = runner.run(s.duration_s(), |r, _| {
+                if let Some(p) = r.phase() {
+                    if (r.time() - phase_ends[p]).abs() < 0.5 * dt {
+                        let t = isoswarm_core::sim::Plant::truth(&r.plant);
+                        let poses = (0..t.x.len()).filter(|&i| t.active[i]).map(|i| [t.x[i], t.y[i], t.theta[i]]).collect();
+                        pictures.push((p, poses));
+                    }
+                }
+            })?;
+            for (p, poses) in pictures {
+                let ph = &runner.phases[p];
+                let f = runner.controller.library()[ph.index as usize].function.transformed(&ph.transform);
+                let contour = isoswarm_core::contour::ZeroContour::extract(&f, s.arena, 0.04);
+                let sum = &summaries[p];
+                let scene = render::Scene {
+                    function: &f,
+                    contour: &contour,
+                    view: s.arena,
+                    robots: &poses,
+                    glyph: render::RobotGlyph::Disc(s.point_mass.radius),
+                    label: phase_label(&s, sum),
+                };
+                let path = out.join(format!("{:02}_{}.png", p + 1, ph.name));
+                render::save_png(&scene, 800, &path)?;
+            }
+            summaries
+        }
+        RobotModel::Er1 => bail!("{}: ER1 scenarios need the physics world (not in this build)", s.origin),
+    };
+    let wall_s = wall.elapsed().as_secs_f64();
+    print_table(&s, &phases, wall_s);
+    let summary = Summary {
+        scenario: &s.name,
+        robots: s.robot_count(),
+        model: s.robots.model,
+        seed: s.seed,
+        sim_seconds: s.duration_s(),
+        wall_seconds: wall_s,
+        real_time_factor: s.duration_s() / wall_s.max(1e-9),
+        phases: &phases,
+    };
+    let path = out.join("summary.json");
+    std::fs::write(&path, serde_json::to_string_pretty(&summary)? + "\n")
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    println!("wrote {}", path.display());
+    Ok(())
+}
+
+fn phase_label(s: &Scenario, p: &PhaseSummary) -> Vec<String> {
+    vec![
+        format!("{}  t = {:.0}-{:.0} s", p.shape, p.start_s, p.end_s),
+        format!("{} robots, {:.0}% within {:.2} m", s.robot_count(), 100.0 * p.fraction_within_delta, p.delta_m),
+        format!("converged: {}", p.convergence_time_s.map_or("no".to_string(), |t| format!("{t:.1} s"))),
+        format!("spacing CV {}  coverage {:.0}%", fmt_opt(p.spacing_cv, 2), 100.0 * p.coverage),
+    ]
+}
+
+fn fmt_opt(v: Option<f64>, digits: usize) -> String {
+    v.map_or_else(|| "-".to_string(), |x| format!("{x:.digits$}"))
+}
+
+fn print_table(s: &Scenario, phases: &[PhaseSummary], wall_s: f64) {
+    println!(
+        "{}: {} {} robots, seed {}, {:.0} s simulated in {:.1} s (real-time factor {:.1})",
+        s.name,
+        s.robot_count(),
+        match s.robots.model {
+            RobotModel::Er1 => "ER1",
+            RobotModel::PointMass => "point-mass",
+        },
+        s.seed,
+        s.duration_s(),
+        wall_s,
+        s.duration_s() / wall_s.max(1e-9)
+    );
+    println!(
+        "{:<18} {:>8} {:>8} {:>9} {:>10} {:>9} {:>9} {:>9}  per contour",
+        "shape", "start s", "conv. s", "within δ", "δ m", "mean d m", "spacing", "coverage"
+    );
+    for p in phases {
+        println!(
+            "{:<18} {:>8.1} {:>8} {:>8.1}% {:>10.2} {:>9.3} {:>9} {:>8.1}%  {:?}",
+            p.shape,
+            p.start_s,
+            fmt_opt(p.convergence_time_s, 1),
+            100.0 * p.fraction_within_delta,
+            p.delta_m,
+            p.mean_distance_m,
+            fmt_opt(p.spacing_cv, 2),
+            100.0 * p.coverage,
+            p.robots_per_contour
+        );
+    }
+}
+
+fn shape_info(shape: Option<String>) -> Result<()> {
+    match shape {
+        None => {
+            println!("{:<18} {:>11} {:>10} {:>10}  source", "shape", "constraints", "length m", "condition");
+            for name in Shape::builtin_names() {
+                let s = Shape::builtin(name)?;
+                println!(
+                    "{:<18} {:>11} {:>10.1} {:>10.1e}  {}",
+                    s.name,
+                    s.constraints.len(),
+                    s.outline_length(),
+                    s.report.condition,
+                    s.source
+                );
+            }
+        }
+        Some(name) => {
+            let s = Shape::load(&name)?;
+            println!("{}: {}", s.name, s.source);
+            println!("  outlines:    {} ({:.1} m in all)", s.outlines.len(), s.outline_length());
+            println!("  constraints: {}", s.constraints.len());
+            println!("  condition:   {:.2e}", s.report.condition);
+            println!("  residual:    {:.1e} (relative)", s.report.max_relative_residual);
+            let b = s.bounds();
+            println!("  bounds:      x {:.2}..{:.2} m, y {:.2}..{:.2} m", b.min_x, b.max_x, b.min_y, b.max_y);
+        }
+    }
+    Ok(())
 }

@@ -177,8 +177,9 @@ impl Default for ControllerParams {
     fn default() -> Self {
         Self {
             robot: RobotKind::PointMass,
-            k: 1.0,
-            c: 2.0,
+            // A spring of 4 1/s² towards the curve, damped at ζ = 0.7.
+            k: 2.0,
+            c: 2.8,
             repulsion: RepulsionParams::default(),
             unicycle: UnicycleGains::default(),
             trap: TrapParams::default(),
