@@ -18,7 +18,11 @@ use serde::Serialize;
 const DEFAULT_SCENARIO: &str = "grasp_point_mass";
 
 #[derive(Parser)]
-#[command(name = "isoswarm", version, about = "Swarm shape control with interpolated implicit functions")]
+#[command(
+    name = "isoswarm",
+    version,
+    about = "Swarm shape control with interpolated implicit functions"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
@@ -39,7 +43,7 @@ enum Command {
 struct RunArgs {
     /// Scenario name (shipped) or path to a scenario TOML file.
     scenario: Option<String>,
-    /// Output folder [default: out/<scenario>/].
+    /// Output folder (default: `out/<scenario>/`).
     #[arg(long)]
     out: Option<PathBuf>,
     /// Override the scenario's seed.
@@ -109,27 +113,41 @@ fn load_scenario(args: &RunArgs) -> Result<Scenario> {
 
 fn run(args: RunArgs) -> Result<()> {
     let s = load_scenario(&args)?;
-    let out = args.out.clone().unwrap_or_else(|| PathBuf::from("out").join(&s.name));
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(&s.name));
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
     let wall = Instant::now();
     let phases = match s.robots.model {
         RobotModel::PointMass => {
             let (mut runner, _shapes) = point_mass_runner(&s)?;
             let mut pictures: Vec<(usize, Vec<[f64; 3]>)> = Vec::new();
-            let phase_ends: Vec<f64> = runner.phases.iter().map(|p| p.end.min(s.duration_s())).collect();
+            let phase_ends: Vec<f64> = runner
+                .phases
+                .iter()
+                .map(|p| p.end.min(s.duration_s()))
+                .collect();
             let dt = runner.settings.control_dt;
             let summaries = runner.run(s.duration_s(), |r, _| {
-                if let Some(p) = r.phase() {
-                    if (r.time() - phase_ends[p]).abs() < 0.5 * dt {
+                if let Some(p) = r.phase()
+                    && (r.time() - phase_ends[p]).abs() < 0.5 * dt
+                {
+                    {
                         let t = isoswarm_core::sim::Plant::truth(&r.plant);
-                        let poses = (0..t.x.len()).filter(|&i| t.active[i]).map(|i| [t.x[i], t.y[i], t.theta[i]]).collect();
+                        let poses = (0..t.x.len())
+                            .filter(|&i| t.active[i])
+                            .map(|i| [t.x[i], t.y[i], t.theta[i]])
+                            .collect();
                         pictures.push((p, poses));
                     }
                 }
             })?;
             for (p, poses) in pictures {
                 let ph = &runner.phases[p];
-                let f = runner.controller.library()[ph.index as usize].function.transformed(&ph.transform);
+                let f = runner.controller.library()[ph.index as usize]
+                    .function
+                    .transformed(&ph.transform);
                 let contour = isoswarm_core::contour::ZeroContour::extract(&f, s.arena, 0.04);
                 let sum = &summaries[p];
                 let scene = render::Scene {
@@ -145,7 +163,10 @@ fn run(args: RunArgs) -> Result<()> {
             }
             summaries
         }
-        RobotModel::Er1 => bail!("{}: ER1 scenarios need the physics world (not in this build)", s.origin),
+        RobotModel::Er1 => bail!(
+            "{}: ER1 scenarios need the physics world (not in this build)",
+            s.origin
+        ),
     };
     let wall_s = wall.elapsed().as_secs_f64();
     print_table(&s, &phases, wall_s);
@@ -169,9 +190,22 @@ fn run(args: RunArgs) -> Result<()> {
 fn phase_label(s: &Scenario, p: &PhaseSummary) -> Vec<String> {
     vec![
         format!("{}  t = {:.0}-{:.0} s", p.shape, p.start_s, p.end_s),
-        format!("{} robots, {:.0}% within {:.2} m", s.robot_count(), 100.0 * p.fraction_within_delta, p.delta_m),
-        format!("converged: {}", p.convergence_time_s.map_or("no".to_string(), |t| format!("{t:.1} s"))),
-        format!("spacing CV {}  coverage {:.0}%", fmt_opt(p.spacing_cv, 2), 100.0 * p.coverage),
+        format!(
+            "{} robots, {:.0}% within {:.2} m",
+            s.robot_count(),
+            100.0 * p.fraction_within_delta,
+            p.delta_m
+        ),
+        format!(
+            "converged: {}",
+            p.convergence_time_s
+                .map_or("no".to_string(), |t| format!("{t:.1} s"))
+        ),
+        format!(
+            "spacing CV {}  coverage {:.0}%",
+            fmt_opt(p.spacing_cv, 2),
+            100.0 * p.coverage
+        ),
     ]
 }
 
@@ -216,7 +250,10 @@ fn print_table(s: &Scenario, phases: &[PhaseSummary], wall_s: f64) {
 fn shape_info(shape: Option<String>) -> Result<()> {
     match shape {
         None => {
-            println!("{:<18} {:>11} {:>10} {:>10}  source", "shape", "constraints", "length m", "condition");
+            println!(
+                "{:<18} {:>11} {:>10} {:>10}  source",
+                "shape", "constraints", "length m", "condition"
+            );
             for name in Shape::builtin_names() {
                 let s = Shape::builtin(name)?;
                 println!(
@@ -232,12 +269,22 @@ fn shape_info(shape: Option<String>) -> Result<()> {
         Some(name) => {
             let s = Shape::load(&name)?;
             println!("{}: {}", s.name, s.source);
-            println!("  outlines:    {} ({:.1} m in all)", s.outlines.len(), s.outline_length());
+            println!(
+                "  outlines:    {} ({:.1} m in all)",
+                s.outlines.len(),
+                s.outline_length()
+            );
             println!("  constraints: {}", s.constraints.len());
             println!("  condition:   {:.2e}", s.report.condition);
-            println!("  residual:    {:.1e} (relative)", s.report.max_relative_residual);
+            println!(
+                "  residual:    {:.1e} (relative)",
+                s.report.max_relative_residual
+            );
             let b = s.bounds();
-            println!("  bounds:      x {:.2}..{:.2} m, y {:.2}..{:.2} m", b.min_x, b.max_x, b.min_y, b.max_y);
+            println!(
+                "  bounds:      x {:.2}..{:.2} m, y {:.2}..{:.2} m",
+                b.min_x, b.max_x, b.min_y, b.max_y
+            );
         }
     }
     Ok(())

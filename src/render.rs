@@ -15,6 +15,7 @@ pub enum RobotGlyph {
     /// A disc of this radius (m).
     Disc(f64),
     /// An oriented box, length × width (m), heading along the length.
+    #[allow(dead_code)] // drawn for ER1 runs, which arrive with the physics world
     Box(f64, f64),
 }
 
@@ -43,7 +44,10 @@ struct View {
 
 impl View {
     fn px(&self, x: f64, y: f64) -> (f32, f32) {
-        (((x - self.b.min_x) as f32) * self.scale, self.height - ((y - self.b.min_y) as f32) * self.scale)
+        (
+            ((x - self.b.min_x) as f32) * self.scale,
+            self.height - ((y - self.b.min_y) as f32) * self.scale,
+        )
     }
 }
 
@@ -66,13 +70,22 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
     let scale = width as f32 / b.width() as f32;
     let height = ((b.height() as f32) * scale).round().max(1.0) as u32;
     let mut pm = Pixmap::new(width, height).context("picture size must be positive")?;
-    let view = View { b, scale, height: height as f32 };
+    let view = View {
+        b,
+        scale,
+        height: height as f32,
+    };
 
     // Heat map: one sample per 2 pixels, batched.
     let step = 2u32;
-    let (nx, ny) = (width.div_ceil(step) as usize, height.div_ceil(step) as usize);
+    let (nx, ny) = (
+        width.div_ceil(step) as usize,
+        height.div_ceil(step) as usize,
+    );
     let d = step as f64 / scale as f64;
-    let vals = scene.function.sample_grid(b.min_x + 0.5 * d, b.min_y + 0.5 * d, d, d, nx, ny);
+    let vals = scene
+        .function
+        .sample_grid(b.min_x + 0.5 * d, b.min_y + 0.5 * d, d, d, nx, ny);
     let data = pm.data_mut();
     for py in 0..height {
         let gy = ny - 1 - ((py / step) as usize).min(ny - 1);
@@ -85,15 +98,20 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
     }
 
     // Zero contour.
-    let mut paint = Paint::default();
-    paint.anti_alias = true;
-    paint.set_color(Color::from_rgba8(20, 20, 20, 255));
-    let stroke = Stroke { width: 2.5, ..Stroke::default() };
+    let paint = solid(20, 20, 20, 255);
+    let stroke = Stroke {
+        width: 2.5,
+        ..Stroke::default()
+    };
     for piece in &scene.contour.pieces {
         let mut pb = PathBuilder::new();
         for (k, p) in piece.points.iter().enumerate() {
             let (x, y) = view.px(p[0], p[1]);
-            if k == 0 { pb.move_to(x, y) } else { pb.line_to(x, y) }
+            if k == 0 {
+                pb.move_to(x, y)
+            } else {
+                pb.line_to(x, y)
+            }
         }
         if piece.closed {
             pb.close();
@@ -104,24 +122,32 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
     }
 
     // Robots.
-    let mut body = Paint::default();
-    body.anti_alias = true;
-    body.set_color(Color::from_rgba8(255, 255, 255, 255));
-    let mut edge = Paint::default();
-    edge.anti_alias = true;
-    edge.set_color(Color::from_rgba8(0, 0, 0, 255));
-    let thin = Stroke { width: 1.2, ..Stroke::default() };
+    let body = solid(255, 255, 255, 255);
+    let edge = solid(0, 0, 0, 255);
+    let thin = Stroke {
+        width: 1.2,
+        ..Stroke::default()
+    };
     for r in scene.robots {
         let (cx, cy) = view.px(r[0], r[1]);
         let path = match scene.glyph {
-            RobotGlyph::Disc(rad) => PathBuilder::from_circle(cx, cy, (rad as f32 * scale).max(2.0)),
+            RobotGlyph::Disc(rad) => {
+                PathBuilder::from_circle(cx, cy, (rad as f32 * scale).max(2.0))
+            }
             RobotGlyph::Box(l, w) => {
                 let (s, c) = r[2].sin_cos();
                 let (hl, hw) = (0.5 * l, 0.5 * w);
                 let mut pb = PathBuilder::new();
-                for (k, (u, v)) in [(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)].into_iter().enumerate() {
+                for (k, (u, v)) in [(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)]
+                    .into_iter()
+                    .enumerate()
+                {
                     let (x, y) = view.px(r[0] + c * u - s * v, r[1] + s * u + c * v);
-                    if k == 0 { pb.move_to(x, y) } else { pb.line_to(x, y) }
+                    if k == 0 {
+                        pb.move_to(x, y)
+                    } else {
+                        pb.line_to(x, y)
+                    }
                 }
                 pb.close();
                 pb.finish()
@@ -147,17 +173,37 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
     // Corner label on a translucent panel.
     let zoom = 2u32;
     let line_h = 10 * zoom;
-    let w = scene.label.iter().map(|l| l.chars().count() as u32).max().unwrap_or(0) * 8 * zoom + 12;
+    let w = scene
+        .label
+        .iter()
+        .map(|l| l.chars().count() as u32)
+        .max()
+        .unwrap_or(0)
+        * 8
+        * zoom
+        + 12;
     let h = scene.label.len() as u32 * line_h + 10;
     if let Some(rect) = Rect::from_xywh(6.0, 6.0, w as f32, h as f32) {
-        let mut panel = Paint::default();
-        panel.set_color(Color::from_rgba8(255, 255, 255, 210));
-        pm.fill_rect(rect, &panel, Transform::identity(), None);
+        pm.fill_rect(
+            rect,
+            &solid(255, 255, 255, 210),
+            Transform::identity(),
+            None,
+        );
     }
     for (i, line) in scene.label.iter().enumerate() {
         text(&mut pm, line, 12, 11 + i as u32 * line_h, zoom);
     }
     Ok(pm)
+}
+
+fn solid(r: u8, g: u8, b: u8, a: u8) -> Paint<'static> {
+    let mut p = Paint {
+        anti_alias: true,
+        ..Paint::default()
+    };
+    p.set_color(Color::from_rgba8(r, g, b, a));
+    p
 }
 
 /// Writes 8×8 glyphs scaled by `zoom` at pixel (x, y), black.
@@ -193,5 +239,6 @@ fn text(pm: &mut Pixmap, s: &str, x: u32, y: u32, zoom: u32) {
 /// Draws and saves a PNG.
 pub fn save_png(scene: &Scene, width: u32, path: &std::path::Path) -> Result<()> {
     let pm = draw(scene, width)?;
-    pm.save_png(path).with_context(|| format!("cannot write {}", path.display()))
+    pm.save_png(path)
+        .with_context(|| format!("cannot write {}", path.display()))
 }

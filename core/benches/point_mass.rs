@@ -4,7 +4,7 @@
 //! paper's LUIZ size. One step = sense + controller step + one plant step.
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use isoswarm_core::implicit::{Constraint, ImplicitFunction, Similarity};
-use isoswarm_core::pointmass::{InitialDistribution, PointMassParams, PointMassWorld, Bounds};
+use isoswarm_core::pointmass::{Bounds, InitialDistribution, PointMassParams, PointMassWorld};
 use isoswarm_core::{ControllerParams, LibraryEntry, SwarmController};
 
 /// A wavy closed curve through 92 centres around a 10 m circle, plus one inside.

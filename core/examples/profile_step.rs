@@ -1,7 +1,7 @@
 //! Where a point-mass step spends its time (sense, controller, plant), for N robots.
 //! `cargo run --release -p isoswarm-core --example profile_step -- 10000`
 use isoswarm_core::implicit::{Constraint, ImplicitFunction, Similarity};
-use isoswarm_core::pointmass::{InitialDistribution, PointMassParams, PointMassWorld, Bounds};
+use isoswarm_core::pointmass::{Bounds, InitialDistribution, PointMassParams, PointMassWorld};
 use isoswarm_core::{ControllerParams, LibraryEntry, SwarmController};
 use std::time::Instant;
 

@@ -781,13 +781,13 @@ impl Component for SwarmController {
             values.len(),
         )?;
         let name = &self.table.variables()[idx].name;
-        if let Some(j) = values.iter().position(|v| !v.is_finite()) {
-            if !matches!(b, Binding::Real(_)) {
-                return Err(ComponentError::InvalidValue {
-                    name: format!("{name}[{}]", start + j),
-                    message: format!("{} is not finite", values[j]),
-                });
-            }
+        if let Some(j) = values.iter().position(|v| !v.is_finite())
+            && !matches!(b, Binding::Real(_))
+        {
+            return Err(ComponentError::InvalidValue {
+                name: format!("{name}[{}]", start + j),
+                message: format!("{} is not finite", values[j]),
+            });
         }
         let end = start + values.len();
         match b {

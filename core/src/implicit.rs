@@ -8,7 +8,7 @@
 //! ```
 //!
 //! Eq. (9) of the paper writes only the weighted sum. We keep the affine part of Turk and
-//! O'Brien's variational implicit surfaces, which the paper builds on (its reference [18]),
+//! O'Brien's variational implicit surfaces, which the paper builds on (its reference \[18\]),
 //! because the thin-plate kernel is only *conditionally* positive definite: the m×m kernel
 //! matrix alone can be singular (for example four points on a circle give a rank-deficient
 //! system), while the bordered saddle-point system

@@ -34,7 +34,7 @@ use toml::Spanned;
 
 use crate::implicit::Similarity;
 use crate::params::{ControllerParams, RobotKind};
-use crate::pointmass::{InitialDistribution, PointMassParams, Bounds};
+use crate::pointmass::{Bounds, InitialDistribution, PointMassParams};
 
 /// Shipped scenarios, embedded so they run from any directory.
 pub const BUILTIN: &[(&str, &str)] = &[

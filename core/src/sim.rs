@@ -12,7 +12,9 @@ use crate::error::ComponentError;
 use crate::frame::{ControlOutput, SensorFrame};
 use crate::grid::UniformGrid;
 use crate::implicit::Similarity;
-use crate::metrics::{ConvergenceTracker, StepMetrics, coverage, distance_estimate, spacing_cv, step_metrics};
+use crate::metrics::{
+    ConvergenceTracker, StepMetrics, coverage, distance_estimate, spacing_cv, step_metrics,
+};
 use crate::pointmass::PointMassWorld;
 use crate::scenario::{Scenario, ScenarioError};
 use crate::shapes::Shape;
@@ -267,10 +269,13 @@ impl<P: Plant> Runner<P> {
         let half = 0.5 * self.settings.control_dt;
         while self.time() + half < until {
             // A phase ending now is summarised before the next one switches in.
-            if let (Some(p), Some(next)) = (self.phase, self.phase.map(|p| p + 1).and_then(|q| self.phases.get(q))) {
-                if next.start <= self.time() + half {
-                    out.push(self.summarize(p));
-                }
+            if let Some(p) = self.phase
+                && self
+                    .phases
+                    .get(p + 1)
+                    .is_some_and(|next| next.start <= self.time() + half)
+            {
+                out.push(self.summarize(p));
             }
             let m = self.step()?;
             observe(self, &m);
@@ -292,7 +297,13 @@ impl<P: Plant> Runner<P> {
         for i in 0..n {
             self.within[i] = truth.active[i] && self.dist[i] <= delta;
         }
-        let cv = spacing_cv(&mut self.grid, truth.x, truth.y, &self.within, 4.0 * self.settings.range);
+        let cv = spacing_cv(
+            &mut self.grid,
+            truth.x,
+            truth.y,
+            &self.within,
+            4.0 * self.settings.range,
+        );
         let (cov, per) = match &self.contour {
             Some(c) => {
                 let mut per = vec![0usize; c.pieces.len()];
@@ -301,7 +312,14 @@ impl<P: Plant> Runner<P> {
                         per[self.piece[i]] += 1;
                     }
                 }
-                let cov = coverage(&mut self.grid, &self.coverage_samples, truth.x, truth.y, truth.active, self.settings.range);
+                let cov = coverage(
+                    &mut self.grid,
+                    &self.coverage_samples,
+                    truth.x,
+                    truth.y,
+                    truth.active,
+                    self.settings.range,
+                );
                 (cov, per)
             }
             None => (0.0, Vec::new()),
@@ -328,17 +346,26 @@ impl<P: Plant> Runner<P> {
         let half = 0.5 * self.settings.control_dt;
         let mut started = None;
         let next = self.phase.map_or(0, |p| p + 1);
-        if let Some(ph) = self.phases.get(next) {
-            if ph.start <= t + half {
+        if let Some(ph) = self.phases.get(next)
+            && ph.start <= t + half
+        {
+            {
                 self.controller.select(ph.index, ph.transform)?;
                 self.phase = Some(next);
                 self.tracker = ConvergenceTracker::default();
                 started = Some(next);
-                self.contour = self.settings.metric_bounds.map(|b| ZeroContour::extract(self.controller.function(), b, CONTOUR_RESOLUTION));
+                self.contour = self.settings.metric_bounds.map(|b| {
+                    ZeroContour::extract(self.controller.function(), b, CONTOUR_RESOLUTION)
+                });
                 self.coverage_samples = self
                     .contour
                     .as_ref()
-                    .map(|c| c.sample_along(COVERAGE_SPACING).into_iter().map(|(x, y, _)| (x, y)).collect())
+                    .map(|c| {
+                        c.sample_along(COVERAGE_SPACING)
+                            .into_iter()
+                            .map(|(x, y, _)| (x, y))
+                            .collect()
+                    })
                     .unwrap_or_default();
             }
         }
@@ -395,9 +422,12 @@ impl<P: Plant> Runner<P> {
     }
 }
 
+/// A controller library, the phases that index it, and the shapes behind it.
+pub type ResolvedSchedule = (Vec<LibraryEntry>, Vec<Phase>, Vec<Shape>);
+
 /// The shapes of a scenario's schedule, loaded once each: the controller's library, the
 /// resolved phases, and the shapes themselves (for drawing).
-pub fn resolve_schedule(s: &Scenario) -> Result<(Vec<LibraryEntry>, Vec<Phase>, Vec<Shape>), ScenarioError> {
+pub fn resolve_schedule(s: &Scenario) -> Result<ResolvedSchedule, ScenarioError> {
     let mut library: Vec<LibraryEntry> = Vec::new();
     let mut shapes: Vec<Shape> = Vec::new();
     let mut phases = Vec::new();
@@ -406,13 +436,23 @@ pub fn resolve_schedule(s: &Scenario) -> Result<(Vec<LibraryEntry>, Vec<Phase>, 
         let index = match library.iter().position(|l| &l.name == name) {
             Some(i) => i,
             None => {
-                let shape = Shape::load(name).map_err(|err| s.error_at(Some(e.shape.span()), err.to_string()))?;
-                library.push(LibraryEntry { name: name.clone(), function: shape.function.clone() });
+                let shape = Shape::load(name)
+                    .map_err(|err| s.error_at(Some(e.shape.span()), err.to_string()))?;
+                library.push(LibraryEntry {
+                    name: name.clone(),
+                    function: shape.function.clone(),
+                });
                 shapes.push(shape);
                 library.len() - 1
             }
         };
-        phases.push(Phase { name: name.clone(), index: index as i64, transform: e.transform, start, end });
+        phases.push(Phase {
+            name: name.clone(),
+            index: index as i64,
+            transform: e.transform,
+            start,
+            end,
+        });
     }
     Ok((library, phases, shapes))
 }
@@ -429,7 +469,9 @@ pub fn settings_of(s: &Scenario) -> RunSettings {
 }
 
 /// A point-mass run of a scenario (its `robots.model` must be `point-mass`).
-pub fn point_mass_runner(s: &Scenario) -> Result<(Runner<PointMassWorld>, Vec<Shape>), ScenarioError> {
+pub fn point_mass_runner(
+    s: &Scenario,
+) -> Result<(Runner<PointMassWorld>, Vec<Shape>), ScenarioError> {
     let n = s.robot_count();
     let poses = s
         .robots
@@ -440,9 +482,13 @@ pub fn point_mass_runner(s: &Scenario) -> Result<(Runner<PointMassWorld>, Vec<Sh
     let mut plant = s.point_mass;
     plant.arena = Some(s.arena);
     let world = PointMassWorld::new(plant, &poses);
-    let params = crate::params::ControllerParams { seed: s.seed, ..s.controller };
+    let params = crate::params::ControllerParams {
+        seed: s.seed,
+        ..s.controller
+    };
     let ctrl = SwarmController::new(n, s.sensing.max_neighbours, params, library)
         .map_err(|e| s.error_at(None, e.to_string()))?;
-    let runner = Runner::new(world, ctrl, settings_of(s), phases).map_err(|e| s.error_at(None, e.to_string()))?;
+    let runner = Runner::new(world, ctrl, settings_of(s), phases)
+        .map_err(|e| s.error_at(None, e.to_string()))?;
     Ok((runner, shapes))
 }

@@ -3,7 +3,7 @@
 #![allow(dead_code)]
 
 use isoswarm_core::implicit::{Constraint, ImplicitFunction};
-use isoswarm_core::pointmass::{InitialDistribution, PointMassParams, PointMassWorld, Bounds};
+use isoswarm_core::pointmass::{Bounds, InitialDistribution, PointMassParams, PointMassWorld};
 use isoswarm_core::sim::{Phase, RunSettings, Runner};
 use isoswarm_core::{ControllerParams, LibraryEntry, Similarity, SwarmController};
 
@@ -33,6 +33,7 @@ pub fn circle(r: f64) -> ImplicitFunction {
     ellipses(&[(0.0, 0.0, r, r)], 24, 0.5)
 }
 
+#[allow(clippy::too_many_arguments)]
 /// A point-mass run of `n` robots from `initial`, on `functions` switched at `starts`.
 pub fn point_mass_run(
     n: usize,
