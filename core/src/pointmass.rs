@@ -9,12 +9,19 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 pub use crate::contour::Bounds;
 use crate::error::ComponentError;
 use crate::frame::SensorFrame;
 use crate::grid::{UniformGrid, k_nearest};
+
+/// Most neighbours the point-mass sensor reports per robot (its scratch lives on the stack).
+pub const MAX_NEIGHBOURS: usize = 64;
+
+/// Robots per parallel work item of the sensor and contact loops.
+const CHUNK: usize = 512;
 
 /// Parameters of the point-mass plant.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -208,7 +215,6 @@ pub struct PointMassWorld {
     grid: UniformGrid,
     fx: Vec<f64>,
     fy: Vec<f64>,
-    d2: Vec<f64>,
 }
 
 impl PointMassWorld {
@@ -226,7 +232,6 @@ impl PointMassWorld {
             grid: UniformGrid::new(1.0),
             fx: vec![0.0; n],
             fy: vec![0.0; n],
-            d2: Vec::new(),
         }
     }
 
@@ -280,32 +285,50 @@ impl PointMassWorld {
         if frame.len() != n {
             frame.resize(n);
         }
-        let k = frame.max_neighbours;
+        let k = frame.max_neighbours.min(MAX_NEIGHBOURS);
         self.grid.rebuild(range, &self.x, &self.y, &self.active);
-        self.d2.resize(k, 0.0);
-        for i in 0..n {
-            frame.active[i] = self.active[i];
-            frame.x[i] = self.x[i];
-            frame.y[i] = self.y[i];
-            frame.theta[i] = 0.0;
-            frame.vx[i] = self.vx[i];
-            frame.vy[i] = self.vy[i];
-            frame.omega[i] = 0.0;
-            frame.neighbour_count[i] = if self.active[i] {
-                k_nearest(
-                    &self.grid,
-                    &self.x,
-                    &self.y,
-                    i,
-                    range,
-                    &mut frame.neighbour_dx[i * k..(i + 1) * k],
-                    &mut frame.neighbour_dy[i * k..(i + 1) * k],
-                    &mut self.d2,
-                ) as u32
-            } else {
-                0
-            };
+        frame.active.copy_from_slice(&self.active);
+        frame.x.copy_from_slice(&self.x);
+        frame.y.copy_from_slice(&self.y);
+        frame.theta.fill(0.0);
+        frame.vx.copy_from_slice(&self.vx);
+        frame.vy.copy_from_slice(&self.vy);
+        frame.omega.fill(0.0);
+        let stride = frame.max_neighbours;
+        if stride == 0 {
+            frame.neighbour_count.fill(0);
+            return;
         }
+        // Each robot's query reads only the grid and writes only its own slots, so chunks of
+        // robots run in parallel with results identical to a serial loop.
+        let (grid, xs, ys, active) = (&self.grid, &self.x, &self.y, &self.active);
+        frame
+            .neighbour_count
+            .par_chunks_mut(CHUNK)
+            .zip(frame.neighbour_dx.par_chunks_mut(CHUNK * stride))
+            .zip(frame.neighbour_dy.par_chunks_mut(CHUNK * stride))
+            .enumerate()
+            .for_each(|(c, ((counts, ndx), ndy))| {
+                let mut d2 = [0.0; MAX_NEIGHBOURS];
+                for (o, count) in counts.iter_mut().enumerate() {
+                    let i = c * CHUNK + o;
+                    let slots = o * stride..o * stride + k;
+                    *count = if active[i] {
+                        k_nearest(
+                            grid,
+                            xs,
+                            ys,
+                            i,
+                            range,
+                            &mut ndx[slots.clone()],
+                            &mut ndy[slots],
+                            &mut d2[..k],
+                        ) as u32
+                    } else {
+                        0
+                    };
+                }
+            });
     }
 
     /// Advances by `dt` under accelerations `(ax, ay)` (held constant over the step).
@@ -319,29 +342,43 @@ impl PointMassWorld {
         if p.collisions {
             let reach = 2.0 * p.radius;
             self.grid.rebuild(reach, &self.x, &self.y, &self.active);
-            for i in 0..n {
-                if !self.active[i] {
-                    continue;
-                }
-                let (x, y, vx, vy) = (self.x[i], self.y[i], self.vx[i], self.vy[i]);
-                let (mut fx, mut fy) = (0.0, 0.0);
-                let (xs, ys, vxs, vys) = (&self.x, &self.y, &self.vx, &self.vy);
-                self.grid
-                    .for_each_within(xs, ys, x, y, reach, |j, dx, dy, d2| {
-                        if j == i || d2 <= 0.0 {
-                            return;
+            let (grid, xs, ys, vxs, vys, active) = (
+                &self.grid,
+                &self.x,
+                &self.y,
+                &self.vx,
+                &self.vy,
+                &self.active,
+            );
+            self.fx
+                .par_chunks_mut(CHUNK)
+                .zip(self.fy.par_chunks_mut(CHUNK))
+                .enumerate()
+                .for_each(|(c, (cfx, cfy))| {
+                    for o in 0..cfx.len() {
+                        let i = c * CHUNK + o;
+                        if !active[i] {
+                            continue;
                         }
-                        let d = d2.sqrt();
-                        let (nx, ny) = (-dx / d, -dy / d); // from j to i
-                        let closing = (vx - vxs[j]) * nx + (vy - vys[j]) * ny;
-                        let mag = (p.contact_stiffness * (reach - d) - p.contact_damping * closing)
-                            .max(0.0);
-                        fx += mag * nx;
-                        fy += mag * ny;
-                    });
-                self.fx[i] = fx;
-                self.fy[i] = fy;
-            }
+                        let (x, y, vx, vy) = (xs[i], ys[i], vxs[i], vys[i]);
+                        let (mut fx, mut fy) = (0.0, 0.0);
+                        grid.for_each_within(xs, ys, x, y, reach, |j, dx, dy, d2| {
+                            if j == i || d2 <= 0.0 {
+                                return;
+                            }
+                            let d = d2.sqrt();
+                            let (nx, ny) = (-dx / d, -dy / d); // from j to i
+                            let closing = (vx - vxs[j]) * nx + (vy - vys[j]) * ny;
+                            let mag = (p.contact_stiffness * (reach - d)
+                                - p.contact_damping * closing)
+                                .max(0.0);
+                            fx += mag * nx;
+                            fy += mag * ny;
+                        });
+                        cfx[o] = fx;
+                        cfy[o] = fy;
+                    }
+                });
         }
         for i in 0..n {
             if !self.active[i] {
