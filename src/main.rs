@@ -9,10 +9,26 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
+use isoswarm_core::contour::ZeroContour;
 use isoswarm_core::scenario::{RobotModel, Scenario};
 use isoswarm_core::shapes::Shape;
-use isoswarm_core::sim::{PhaseSummary, point_mass_runner};
+use isoswarm_core::sim::{CONTOUR_RESOLUTION, PhaseSummary, Plant, Runner, point_mass_runner};
 use serde::Serialize;
+
+/// Prints a line to stdout; a closed pipe (`isoswarm … | head`) ends the program quietly
+/// instead of panicking as `println!` would.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        if let Err(e) = writeln!(std::io::stdout().lock(), $($arg)*) {
+            if e.kind() == std::io::ErrorKind::BrokenPipe {
+                std::process::exit(0);
+            }
+            eprintln!("isoswarm: error: cannot write to stdout: {e}");
+            std::process::exit(1);
+        }
+    }};
+}
 
 /// The scenario `isoswarm run` uses when none is named.
 const DEFAULT_SCENARIO: &str = "grasp_point_mass";
@@ -121,47 +137,9 @@ fn run(args: RunArgs) -> Result<()> {
     let wall = Instant::now();
     let phases = match s.robots.model {
         RobotModel::PointMass => {
-            let (mut runner, _shapes) = point_mass_runner(&s)?;
-            let mut pictures: Vec<(usize, Vec<[f64; 3]>)> = Vec::new();
-            let phase_ends: Vec<f64> = runner
-                .phases
-                .iter()
-                .map(|p| p.end.min(s.duration_s()))
-                .collect();
-            let dt = runner.settings.control_dt;
-            let summaries = runner.run(s.duration_s(), |r, _| {
-                if let Some(p) = r.phase()
-                    && (r.time() - phase_ends[p]).abs() < 0.5 * dt
-                {
-                    {
-                        let t = isoswarm_core::sim::Plant::truth(&r.plant);
-                        let poses = (0..t.x.len())
-                            .filter(|&i| t.active[i])
-                            .map(|i| [t.x[i], t.y[i], t.theta[i]])
-                            .collect();
-                        pictures.push((p, poses));
-                    }
-                }
-            })?;
-            for (p, poses) in pictures {
-                let ph = &runner.phases[p];
-                let f = runner.controller.library()[ph.index as usize]
-                    .function
-                    .transformed(&ph.transform);
-                let contour = isoswarm_core::contour::ZeroContour::extract(&f, s.arena, 0.04);
-                let sum = &summaries[p];
-                let scene = render::Scene {
-                    function: &f,
-                    contour: &contour,
-                    view: s.arena,
-                    robots: &poses,
-                    glyph: render::RobotGlyph::Disc(s.point_mass.radius),
-                    label: phase_label(&s, sum),
-                };
-                let path = out.join(format!("{:02}_{}.png", p + 1, ph.name));
-                render::save_png(&scene, 800, &path)?;
-            }
-            summaries
+            let (runner, _shapes) = point_mass_runner(&s)?;
+            let glyph = render::RobotGlyph::Disc(s.point_mass.radius);
+            run_scenario(runner, &s, glyph, &out)?
         }
         RobotModel::Er1 => bail!(
             "{}: ER1 scenarios need the physics world (not in this build)",
@@ -183,8 +161,57 @@ fn run(args: RunArgs) -> Result<()> {
     let path = out.join("summary.json");
     std::fs::write(&path, serde_json::to_string_pretty(&summary)? + "\n")
         .with_context(|| format!("cannot write {}", path.display()))?;
-    println!("wrote {}", path.display());
+    say!("wrote {}", path.display());
     Ok(())
+}
+
+/// Runs a coupled scenario to its end, drawing each phase as it ends.
+fn run_scenario<P: Plant>(
+    mut runner: Runner<P>,
+    s: &Scenario,
+    glyph: render::RobotGlyph,
+    out: &std::path::Path,
+) -> Result<Vec<PhaseSummary>> {
+    let mut pictures: Vec<(usize, Vec<[f64; 3]>)> = Vec::new();
+    let ends: Vec<f64> = runner
+        .phases
+        .iter()
+        .map(|p| p.end.min(s.duration_s()))
+        .collect();
+    let dt = runner.settings.control_dt;
+    let summaries = runner.run(s.duration_s(), |r, _| {
+        if let Some(p) = r.phase()
+            && (r.time() - ends[p]).abs() < 0.5 * dt
+        {
+            let t = r.plant.truth();
+            let poses = (0..t.x.len())
+                .filter(|&i| t.active[i])
+                .map(|i| [t.x[i], t.y[i], t.theta[i]])
+                .collect();
+            pictures.push((p, poses));
+        }
+    })?;
+    for (p, poses) in pictures {
+        let ph = &runner.phases[p];
+        let f = runner.controller.library()[ph.index as usize]
+            .function
+            .transformed(&ph.transform);
+        let contour = ZeroContour::extract(&f, s.arena, CONTOUR_RESOLUTION);
+        let scene = render::Scene {
+            function: &f,
+            contour: &contour,
+            view: s.arena,
+            robots: &poses,
+            glyph,
+            label: phase_label(s, &summaries[p]),
+        };
+        render::save_png(
+            &scene,
+            800,
+            &out.join(format!("{:02}_{}.png", p + 1, ph.name)),
+        )?;
+    }
+    Ok(summaries)
 }
 
 fn phase_label(s: &Scenario, p: &PhaseSummary) -> Vec<String> {
@@ -214,7 +241,7 @@ fn fmt_opt(v: Option<f64>, digits: usize) -> String {
 }
 
 fn print_table(s: &Scenario, phases: &[PhaseSummary], wall_s: f64) {
-    println!(
+    say!(
         "{}: {} {} robots, seed {}, {:.0} s simulated in {:.1} s (real-time factor {:.1})",
         s.name,
         s.robot_count(),
@@ -227,12 +254,19 @@ fn print_table(s: &Scenario, phases: &[PhaseSummary], wall_s: f64) {
         wall_s,
         s.duration_s() / wall_s.max(1e-9)
     );
-    println!(
+    say!(
         "{:<18} {:>8} {:>8} {:>9} {:>10} {:>9} {:>9} {:>9}  per contour",
-        "shape", "start s", "conv. s", "within δ", "δ m", "mean d m", "spacing", "coverage"
+        "shape",
+        "start s",
+        "conv. s",
+        "within δ",
+        "δ m",
+        "mean d m",
+        "spacing",
+        "coverage"
     );
     for p in phases {
-        println!(
+        say!(
             "{:<18} {:>8.1} {:>8} {:>8.1}% {:>10.2} {:>9.3} {:>9} {:>8.1}%  {:?}",
             p.shape,
             p.start_s,
@@ -250,13 +284,16 @@ fn print_table(s: &Scenario, phases: &[PhaseSummary], wall_s: f64) {
 fn shape_info(shape: Option<String>) -> Result<()> {
     match shape {
         None => {
-            println!(
+            say!(
                 "{:<18} {:>11} {:>10} {:>10}  source",
-                "shape", "constraints", "length m", "condition"
+                "shape",
+                "constraints",
+                "length m",
+                "condition"
             );
             for name in Shape::builtin_names() {
                 let s = Shape::builtin(name)?;
-                println!(
+                say!(
                     "{:<18} {:>11} {:>10.1} {:>10.1e}  {}",
                     s.name,
                     s.constraints.len(),
@@ -268,22 +305,25 @@ fn shape_info(shape: Option<String>) -> Result<()> {
         }
         Some(name) => {
             let s = Shape::load(&name)?;
-            println!("{}: {}", s.name, s.source);
-            println!(
+            say!("{}: {}", s.name, s.source);
+            say!(
                 "  outlines:    {} ({:.1} m in all)",
                 s.outlines.len(),
                 s.outline_length()
             );
-            println!("  constraints: {}", s.constraints.len());
-            println!("  condition:   {:.2e}", s.report.condition);
-            println!(
+            say!("  constraints: {}", s.constraints.len());
+            say!("  condition:   {:.2e}", s.report.condition);
+            say!(
                 "  residual:    {:.1e} (relative)",
                 s.report.max_relative_residual
             );
             let b = s.bounds();
-            println!(
+            say!(
                 "  bounds:      x {:.2}..{:.2} m, y {:.2}..{:.2} m",
-                b.min_x, b.max_x, b.min_y, b.max_y
+                b.min_x,
+                b.max_x,
+                b.min_y,
+                b.max_y
             );
         }
     }
