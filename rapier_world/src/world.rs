@@ -1,0 +1,743 @@
+//! The plant: ER1 robots as dynamic rapier2d bodies in a walled arena, driven through the wheel
+//! model, with neighbour sensing and wheel odometry.
+
+use std::collections::BTreeSet;
+
+use isoswarm_core::{SensorFrame, WheelSpeeds};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rapier2d::geometry::{Aabb, ColliderBuilder};
+use rapier2d::math::{Pose, Vector};
+use rapier2d::parry::mass_properties::MassProperties;
+use rapier2d::pipeline::{PhysicsWorld as RapierWorld, QueryFilter};
+use rapier2d::prelude::{RigidBodyBuilder, RigidBodyHandle};
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Obstacle, WorldConfig, is_convex};
+use crate::error::{RobotId, WorldError, invalid};
+use crate::noise::gaussian;
+use crate::wheel::{BodyVelocity, WheelGeometry, apply_wheel_patches, patch_ground_speeds};
+
+/// A planar pose: position of the robot's axle centre and heading (m, rad, world frame).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct RobotPose {
+    /// x (m).
+    pub x: f64,
+    /// y (m).
+    pub y: f64,
+    /// Heading (rad), counter-clockwise from +x.
+    pub theta: f64,
+}
+
+impl RobotPose {
+    /// A pose from its parts.
+    pub fn new(x: f64, y: f64, theta: f64) -> Self {
+        Self { x, y, theta }
+    }
+}
+
+/// Poses and velocities of every robot slot, structure-of-arrays, indexed by [`RobotId::index`].
+/// Positions and velocities are those of the axle centre (the pose point), world frame.
+/// Free and quarantined slots hold their last value.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Kinematics {
+    /// x (m).
+    pub x: Vec<f64>,
+    /// y (m).
+    pub y: Vec<f64>,
+    /// Heading (rad) in (−π, π].
+    pub theta: Vec<f64>,
+    /// Velocity x (m/s).
+    pub vx: Vec<f64>,
+    /// Velocity y (m/s).
+    pub vy: Vec<f64>,
+    /// Yaw rate (rad/s).
+    pub omega: Vec<f64>,
+}
+
+impl Kinematics {
+    fn resize(&mut self, n: usize) {
+        for v in [
+            &mut self.x,
+            &mut self.y,
+            &mut self.theta,
+            &mut self.vx,
+            &mut self.vy,
+            &mut self.omega,
+        ] {
+            v.resize(n, 0.0);
+        }
+    }
+
+    fn set_pose(&mut self, i: usize, p: RobotPose) {
+        self.x[i] = p.x;
+        self.y[i] = p.y;
+        self.theta[i] = p.theta;
+        self.vx[i] = 0.0;
+        self.vy[i] = 0.0;
+        self.omega[i] = 0.0;
+    }
+
+    /// The pose in slot `i`.
+    pub fn pose(&self, i: usize) -> RobotPose {
+        RobotPose {
+            x: self.x[i],
+            y: self.y[i],
+            theta: self.theta[i],
+        }
+    }
+}
+
+/// A world of ER1 robots: the rapier state plus the per-robot buffers of the wheel model,
+/// sensing and odometry.
+///
+/// Robot slots are indexed by [`RobotId`]; every per-robot buffer here and in the
+/// [`SensorFrame`] uses the same index. Iteration is always in slot order.
+pub struct PhysicsWorld {
+    /// The rapier state (bodies, colliders, broad phase, …), public so a renderer or a test can
+    /// look at it. Each robot's body and collider carry its slot index in `user_data`. Changing
+    /// robot bodies behind the world's back is allowed (the world re-reads them every step) but
+    /// bypasses its validation.
+    pub rapier: RapierWorld,
+    config: WorldConfig,
+    geom: WheelGeometry,
+    /// Body of each slot; `None` for a free slot.
+    bodies: Vec<Option<RigidBodyHandle>>,
+    /// Whether the slot's robot was quarantined (its body is disabled).
+    is_quarantined: Vec<bool>,
+    commands: Vec<WheelSpeeds>,
+    /// External force (N, world frame) at the axle centre for the next step only.
+    pushes: Vec<[f64; 2]>,
+    truth: Kinematics,
+    estimate: Kinematics,
+    /// Longitudinal patch ground speeds of the last step, `[left, right]` (m/s), noise-free.
+    wheel_ground_speeds: Vec<[f64; 2]>,
+    /// Per-robot, per-wheel odometry scale error (dimensionless).
+    odo_scale: Vec<[f64; 2]>,
+    /// Heading of each body at the start of the current step (scratch).
+    pre_theta: Vec<f64>,
+    free: BTreeSet<u32>,
+    quarantined: Vec<RobotId>,
+    sense_rng: ChaCha8Rng,
+    odo_rng: ChaCha8Rng,
+    /// Sensing scratch: (true squared distance, slot) of the candidates of one robot.
+    candidates: Vec<(f64, u32)>,
+    /// Sensing scratch: (measured squared distance, dx, dy) in the robot frame.
+    readings: Vec<(f64, f64, f64)>,
+    /// Robots were added or removed since rapier last updated its broad phase.
+    broad_phase_stale: bool,
+    time: f64,
+}
+
+impl PhysicsWorld {
+    /// Builds an empty world (walls and obstacles, no robots) from a validated configuration.
+    pub fn new(config: WorldConfig) -> Result<Self, WorldError> {
+        config.validate()?;
+        let robot = &config.robot;
+        let geom = WheelGeometry {
+            mass: robot.mass(),
+            inertia: robot.inertia(),
+            half_track: 0.5 * robot.track_width,
+            com_x: robot.center_of_mass_x,
+            traction_limit: robot.traction_limit(),
+            friction_limit: robot.wheel_friction_limit(),
+        };
+        let mut rapier = RapierWorld::new();
+        // Top-down world: the floor is the plane of the simulation, so gravity only enters
+        // through the wheel loads, never as a force in the plane.
+        rapier.gravity = Vector::ZERO;
+        rapier.integration_parameters.dt = config.dt as f32;
+        add_walls(&mut rapier, &config);
+        for o in &config.obstacles {
+            add_obstacle(&mut rapier, o);
+        }
+        let mut sense_rng = ChaCha8Rng::seed_from_u64(config.seed);
+        sense_rng.set_stream(1);
+        let mut odo_rng = ChaCha8Rng::seed_from_u64(config.seed);
+        odo_rng.set_stream(2);
+        Ok(Self {
+            rapier,
+            config,
+            geom,
+            bodies: Vec::new(),
+            is_quarantined: Vec::new(),
+            commands: Vec::new(),
+            pushes: Vec::new(),
+            truth: Kinematics::default(),
+            estimate: Kinematics::default(),
+            wheel_ground_speeds: Vec::new(),
+            odo_scale: Vec::new(),
+            pre_theta: Vec::new(),
+            free: BTreeSet::new(),
+            quarantined: Vec::new(),
+            sense_rng,
+            odo_rng,
+            candidates: Vec::new(),
+            readings: Vec::new(),
+            broad_phase_stale: false,
+            time: 0.0,
+        })
+    }
+
+    /// The configuration the world was built with.
+    pub fn config(&self) -> &WorldConfig {
+        &self.config
+    }
+
+    /// Simulated time since construction (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The fixed physics step (s).
+    pub fn dt(&self) -> f64 {
+        self.config.dt
+    }
+
+    /// Number of robot slots (occupied, quarantined or free): the length of every per-robot buffer.
+    pub fn slot_count(&self) -> usize {
+        self.bodies.len()
+    }
+
+    /// Number of robots being simulated (not free, not quarantined).
+    pub fn robot_count(&self) -> usize {
+        (0..self.bodies.len()).filter(|&i| self.active(i)).count()
+    }
+
+    /// Whether `id` names a robot being simulated.
+    pub fn is_active(&self, id: RobotId) -> bool {
+        id.index() < self.bodies.len() && self.active(id.index())
+    }
+
+    fn active(&self, i: usize) -> bool {
+        self.bodies[i].is_some() && !self.is_quarantined[i]
+    }
+
+    /// Ids of the robots being simulated, in id order.
+    pub fn robot_ids(&self) -> impl Iterator<Item = RobotId> + '_ {
+        (0..self.bodies.len())
+            .filter(|&i| self.active(i))
+            .map(|i| RobotId(i as u32))
+    }
+
+    /// The rapier body of a robot (quarantined robots keep theirs, disabled).
+    pub fn body_handle(&self, id: RobotId) -> Option<RigidBodyHandle> {
+        self.bodies.get(id.index()).copied().flatten()
+    }
+
+    /// Adds a robot at rest at `pose` and returns its id: the lowest free slot.
+    ///
+    /// Its odometry starts at the true pose (a robot knows where it was put down).
+    pub fn add_robot(&mut self, pose: RobotPose) -> Result<RobotId, WorldError> {
+        for (n, v) in [
+            ("pose.x", pose.x),
+            ("pose.y", pose.y),
+            ("pose.theta", pose.theta),
+        ] {
+            crate::error::finite(n, v)?;
+        }
+        if !self.config.arena.contains(pose.x, pose.y) {
+            return Err(invalid(
+                "pose",
+                format!("({}, {}) is outside the arena", pose.x, pose.y),
+            ));
+        }
+        let slot = match self.free.pop_first() {
+            Some(s) => s as usize,
+            None => {
+                let n = self.bodies.len() + 1;
+                self.bodies.push(None);
+                self.is_quarantined.push(false);
+                self.commands.push(WheelSpeeds::default());
+                self.pushes.push([0.0; 2]);
+                self.truth.resize(n);
+                self.estimate.resize(n);
+                self.wheel_ground_speeds.push([0.0; 2]);
+                self.odo_scale.push([0.0; 2]);
+                self.pre_theta.push(0.0);
+                n - 1
+            }
+        };
+        let theta = wrap_angle(pose.theta);
+        let pose = RobotPose { theta, ..pose };
+        let r = &self.config.robot;
+        let body = RigidBodyBuilder::dynamic()
+            .pose(Pose::new(
+                Vector::new(pose.x as f32, pose.y as f32),
+                theta as f32,
+            ))
+            // Every robot is driven every step; sleeping would only add wake-up bookkeeping.
+            .can_sleep(false)
+            .user_data(slot as u128)
+            .build();
+        // Mass properties are set, not computed from the box: the mass is not uniform (battery
+        // and motors on the axle), and the wheel model must use exactly the same m, I, com.
+        let local_com = Vector::new((r.center_of_mass_x - r.footprint_center_x) as f32, 0.0);
+        let collider = ColliderBuilder::cuboid(
+            0.5 * r.footprint_length as f32,
+            0.5 * r.footprint_width as f32,
+        )
+        .translation(Vector::new(r.footprint_center_x as f32, 0.0))
+        .mass_properties(MassProperties::new(
+            local_com,
+            r.mass() as f32,
+            r.inertia() as f32,
+        ))
+        .friction(r.chassis_friction as f32)
+        .restitution(0.0)
+        .user_data(slot as u128);
+        let (h, _) = self.rapier.insert(body, collider);
+        self.bodies[slot] = Some(h);
+        self.is_quarantined[slot] = false;
+        self.commands[slot] = WheelSpeeds::default();
+        self.pushes[slot] = [0.0; 2];
+        self.truth.set_pose(slot, pose);
+        self.estimate.set_pose(slot, pose);
+        self.wheel_ground_speeds[slot] = [0.0; 2];
+        let s = self.config.odometry.scale_error_std;
+        self.odo_scale[slot] = [
+            s * gaussian(&mut self.odo_rng),
+            s * gaussian(&mut self.odo_rng),
+        ];
+        self.broad_phase_stale = true;
+        Ok(RobotId(slot as u32))
+    }
+
+    /// Removes a robot (simulated or quarantined); its slot becomes free for the next `add_robot`.
+    pub fn remove_robot(&mut self, id: RobotId) -> Result<(), WorldError> {
+        let i = id.index();
+        let h = self
+            .bodies
+            .get(i)
+            .copied()
+            .flatten()
+            .ok_or(WorldError::UnknownRobot(id))?;
+        self.rapier.remove_body(h);
+        self.bodies[i] = None;
+        self.is_quarantined[i] = false;
+        self.commands[i] = WheelSpeeds::default();
+        self.pushes[i] = [0.0; 2];
+        self.quarantined.retain(|&q| q != id);
+        self.free.insert(id.0);
+        self.broad_phase_stale = true;
+        Ok(())
+    }
+
+    /// Sets one robot's commanded wheel rim speeds (m/s), held until changed. Speeds beyond
+    /// the drive's `max_wheel_speed` are clamped. A NaN or infinite command stops the robot and
+    /// is reported as an error.
+    pub fn set_wheel_speeds(&mut self, id: RobotId, cmd: WheelSpeeds) -> Result<(), WorldError> {
+        let i = id.index();
+        if !self.bodies.get(i).is_some_and(|b| b.is_some()) {
+            return Err(WorldError::UnknownRobot(id));
+        }
+        self.set_command(i, cmd)
+    }
+
+    fn set_command(&mut self, i: usize, cmd: WheelSpeeds) -> Result<(), WorldError> {
+        if cmd.left.is_finite() && cmd.right.is_finite() {
+            let m = self.config.robot.max_wheel_speed;
+            self.commands[i] = WheelSpeeds {
+                left: cmd.left.clamp(-m, m),
+                right: cmd.right.clamp(-m, m),
+            };
+            Ok(())
+        } else {
+            self.commands[i] = WheelSpeeds::default();
+            Err(WorldError::NonFiniteCommand {
+                robot: RobotId(i as u32),
+                left: cmd.left,
+                right: cmd.right,
+            })
+        }
+    }
+
+    /// Sets every slot's command at once (`cmds.len()` must equal [`Self::slot_count`]; free
+    /// slots are ignored). All finite commands are applied; the first non-finite one, if any,
+    /// is reported after the others were applied (its robot, like every other non-finite one,
+    /// is stopped).
+    pub fn set_commands(&mut self, cmds: &[WheelSpeeds]) -> Result<(), WorldError> {
+        if cmds.len() != self.bodies.len() {
+            return Err(WorldError::LengthMismatch {
+                what: "cmds",
+                expected: self.bodies.len(),
+                got: cmds.len(),
+            });
+        }
+        let mut first_err = None;
+        for (i, &c) in cmds.iter().enumerate() {
+            if self.bodies[i].is_some()
+                && let Err(e) = self.set_command(i, c)
+                && first_err.is_none()
+            {
+                first_err = Some(e);
+            }
+        }
+        first_err.map_or(Ok(()), Err)
+    }
+
+    /// The command a robot is driving with (after clamping).
+    pub fn wheel_speeds(&self, id: RobotId) -> Result<WheelSpeeds, WorldError> {
+        self.commands
+            .get(id.index())
+            .copied()
+            .filter(|_| self.bodies[id.index()].is_some())
+            .ok_or(WorldError::UnknownRobot(id))
+    }
+
+    /// Applies an external force (N, world frame) at a robot's axle centre during the next step
+    /// only: a push by a hand or a test. It acts together with the floor friction, so a push the
+    /// tyres can hold leaves the robot where it is.
+    pub fn apply_force(&mut self, id: RobotId, fx: f64, fy: f64) -> Result<(), WorldError> {
+        let i = id.index();
+        if !self.bodies.get(i).is_some_and(|b| b.is_some()) {
+            return Err(WorldError::UnknownRobot(id));
+        }
+        crate::error::finite("force.x", fx)?;
+        crate::error::finite("force.y", fy)?;
+        self.pushes[i] = [fx, fy];
+        Ok(())
+    }
+
+    /// Ground truth of every slot: axle-centre poses and velocities after the last step.
+    pub fn true_poses(&self) -> &Kinematics {
+        &self.truth
+    }
+
+    /// The odometry estimate of every slot (what [`Self::sense`] reports when odometry is on).
+    pub fn estimated_poses(&self) -> &Kinematics {
+        &self.estimate
+    }
+
+    /// Ground-truth pose of one robot.
+    pub fn true_pose(&self, id: RobotId) -> Result<RobotPose, WorldError> {
+        match self.bodies.get(id.index()) {
+            Some(Some(_)) => Ok(self.truth.pose(id.index())),
+            _ => Err(WorldError::UnknownRobot(id)),
+        }
+    }
+
+    /// Longitudinal ground speeds of each slot's wheel patches during the last step,
+    /// `[left, right]` (m/s), before encoder noise: what perfect encoders would read.
+    pub fn wheel_ground_speeds(&self) -> &[[f64; 2]] {
+        &self.wheel_ground_speeds
+    }
+
+    /// Every robot currently quarantined, in the order it happened.
+    pub fn quarantined(&self) -> &[RobotId] {
+        &self.quarantined
+    }
+
+    /// Advances the world by one fixed step `dt`.
+    ///
+    /// Order: wheel-patch impulses from the current commands and pushes; rapier's step
+    /// (contacts with walls, obstacles and other robots; integration); ground truth and
+    /// odometry from the new state.
+    ///
+    /// Returns [`WorldError::Quarantined`] if some robots' state went non-finite during this
+    /// step: they were disabled and marked inactive, and everything else stepped normally, so
+    /// the world can keep going.
+    pub fn step(&mut self) -> Result<(), WorldError> {
+        let dt = self.config.dt;
+        let geom = self.geom;
+        for i in 0..self.bodies.len() {
+            let Some(h) = self.bodies[i] else { continue };
+            if self.is_quarantined[i] {
+                continue;
+            }
+            let Some(body) = self.rapier.bodies.get_mut(h) else {
+                continue;
+            };
+            let lv = body.linvel();
+            let theta = body.rotation().angle() as f64;
+            self.pre_theta[i] = theta;
+            let mut v = BodyVelocity {
+                vx: lv.x as f64,
+                vy: lv.y as f64,
+                omega: body.angvel() as f64,
+            };
+            let push = self.pushes[i];
+            if push != [0.0; 2] {
+                // Folded into the velocity before the floor impulses so friction sees it in the
+                // same step (a force rapier integrated later would get one step of free slide).
+                let (s, c) = theta.sin_cos();
+                let r = [-c * geom.com_x, -s * geom.com_x];
+                v.apply(
+                    [push[0] * dt, push[1] * dt],
+                    r,
+                    1.0 / geom.mass,
+                    1.0 / geom.inertia,
+                );
+                self.pushes[i] = [0.0; 2];
+            }
+            apply_wheel_patches(&mut v, theta, &geom, self.commands[i], dt);
+            if v.vx.is_finite() && v.vy.is_finite() && v.omega.is_finite() {
+                body.set_linvel(Vector::new(v.vx as f32, v.vy as f32), true);
+                body.set_angvel(v.omega as f32, true);
+            }
+            // A non-finite state is left for the checks after the step to quarantine.
+        }
+
+        self.rapier.step();
+        self.broad_phase_stale = false;
+        self.time += dt;
+
+        let mut newly: Vec<RobotId> = Vec::new(); // allocates only if something is quarantined
+        for &h in self.rapier.quarantine().bodies() {
+            if let Some(b) = self.rapier.bodies.get(h) {
+                let slot = b.user_data as usize;
+                if slot < self.bodies.len()
+                    && self.bodies[slot] == Some(h)
+                    && !self.is_quarantined[slot]
+                {
+                    self.is_quarantined[slot] = true;
+                    newly.push(RobotId(slot as u32));
+                }
+            }
+        }
+        let odo = self.config.odometry;
+        let track = self.config.robot.track_width;
+        for i in 0..self.bodies.len() {
+            let Some(h) = self.bodies[i] else { continue };
+            if self.is_quarantined[i] {
+                continue;
+            }
+            let Some(body) = self.rapier.bodies.get(h) else {
+                continue;
+            };
+            let pos = body.position();
+            let (x, y) = (pos.translation.x as f64, pos.translation.y as f64);
+            let theta = pos.rotation.angle() as f64;
+            let lv = body.linvel();
+            let v = BodyVelocity {
+                vx: lv.x as f64,
+                vy: lv.y as f64,
+                omega: body.angvel() as f64,
+            };
+            let finite = x.is_finite()
+                && y.is_finite()
+                && theta.is_finite()
+                && v.vx.is_finite()
+                && v.vy.is_finite()
+                && v.omega.is_finite();
+            if !finite || !body.is_enabled() {
+                self.is_quarantined[i] = true;
+                newly.push(RobotId(i as u32));
+                continue;
+            }
+            // Axle-centre velocity: centre-of-mass velocity plus ω × (axle − com).
+            let (s, c) = theta.sin_cos();
+            let axle_v = v.at([-c * geom.com_x, -s * geom.com_x]);
+            self.truth.x[i] = x;
+            self.truth.y[i] = y;
+            self.truth.theta[i] = theta;
+            self.truth.vx[i] = axle_v[0];
+            self.truth.vy[i] = axle_v[1];
+            self.truth.omega[i] = v.omega;
+
+            // Encoders: the velocity that moved the body this step, seen from the wheels'
+            // directions at the start of the step (rapier integrates the step with the
+            // post-solve velocity from the start pose).
+            let ground = patch_ground_speeds(&v, self.pre_theta[i], &geom);
+            self.wheel_ground_speeds[i] = ground;
+            let mut meas = ground;
+            for w in 0..2 {
+                meas[w] *= 1.0 + self.odo_scale[i][w];
+                if odo.encoder_noise_std > 0.0 {
+                    meas[w] += odo.encoder_noise_std * gaussian(&mut self.odo_rng);
+                }
+            }
+            let fwd = 0.5 * (meas[0] + meas[1]);
+            let yaw = (meas[1] - meas[0]) / track;
+            // Forward Euler from the start-of-step heading: the same discretisation the
+            // physics uses, so noise-free odometry follows the simulated path step for step.
+            let th = self.estimate.theta[i];
+            let (s, c) = th.sin_cos();
+            self.estimate.x[i] += fwd * c * dt;
+            self.estimate.y[i] += fwd * s * dt;
+            let th = wrap_angle(th + yaw * dt);
+            self.estimate.theta[i] = th;
+            self.estimate.vx[i] = fwd * th.cos();
+            self.estimate.vy[i] = fwd * th.sin();
+            self.estimate.omega[i] = yaw;
+        }
+        if newly.is_empty() {
+            return Ok(());
+        }
+        newly.sort_unstable();
+        newly.dedup();
+        for &id in &newly {
+            let i = id.index();
+            self.commands[i] = WheelSpeeds::default();
+            if let Some(b) = self.bodies[i].and_then(|h| self.rapier.bodies.get_mut(h)) {
+                b.set_enabled(false);
+            }
+            self.quarantined.push(id);
+        }
+        self.broad_phase_stale = true;
+        Err(WorldError::Quarantined { robots: newly })
+    }
+
+    /// Fills `frame` with what each robot knows: its pose and velocity (the odometry estimate,
+    /// or ground truth when odometry is disabled) and the neighbours it senses.
+    ///
+    /// A neighbour is sensed when its axle centre is within `sensing.range` of the robot's
+    /// (true positions: range is physics); it is then reported, with Gaussian noise of
+    /// `noise_std` on each coordinate and unless dropped out, as a relative position in the
+    /// robot's own frame. Up to `min(sensing.max_neighbours, frame.max_neighbours)` are kept,
+    /// nearest (as measured) first. Candidates come from rapier's broad-phase BVH (an AABB
+    /// query around each robot), never from a scan over all pairs.
+    ///
+    /// `frame` is resized to [`Self::slot_count`] if needed; free and quarantined slots are
+    /// marked inactive with no neighbours.
+    pub fn sense(&mut self, frame: &mut SensorFrame) {
+        let n = self.bodies.len();
+        if frame.len() != n {
+            frame.resize(n);
+        }
+        if self.broad_phase_stale {
+            // Robots added since the last step are not in the BVH yet.
+            self.rapier.detect_collisions(&(), &());
+            self.broad_phase_stale = false;
+        }
+        let params = self.config.sensing;
+        let k = params.max_neighbours.min(frame.max_neighbours);
+        let fk = frame.max_neighbours;
+        let range2 = params.range * params.range;
+        // The BVH holds f32 boxes: widen the query a little so rounding never loses a neighbour
+        // exactly at range; the exact f64 distance test below decides.
+        let reach = (params.range + 1e-3 + 1e-6 * params.range) as f32;
+        let reported = if self.config.odometry.enabled {
+            &self.estimate
+        } else {
+            &self.truth
+        };
+        let query = self.rapier.broad_phase.as_query_pipeline(
+            self.rapier.narrow_phase.query_dispatcher(),
+            &self.rapier.bodies,
+            &self.rapier.colliders,
+            QueryFilter::only_dynamic(),
+        );
+        for i in 0..n {
+            let active = self.bodies[i].is_some() && !self.is_quarantined[i];
+            frame.active[i] = active;
+            frame.neighbour_count[i] = 0;
+            if !active {
+                continue;
+            }
+            frame.x[i] = reported.x[i];
+            frame.y[i] = reported.y[i];
+            frame.theta[i] = reported.theta[i];
+            frame.vx[i] = reported.vx[i];
+            frame.vy[i] = reported.vy[i];
+            frame.omega[i] = reported.omega[i];
+            if k == 0 {
+                continue;
+            }
+            let (x, y) = (self.truth.x[i], self.truth.y[i]);
+            let centre = Vector::new(x as f32, y as f32);
+            let aabb = Aabb::new(centre - Vector::splat(reach), centre + Vector::splat(reach));
+            self.candidates.clear();
+            for (_, co) in query.intersect_aabb_conservative(aabb) {
+                let j = co.user_data as usize;
+                if j == i || j >= n || self.bodies[j].is_none() || self.is_quarantined[j] {
+                    continue;
+                }
+                let dx = self.truth.x[j] - x;
+                let dy = self.truth.y[j] - y;
+                let d2 = dx * dx + dy * dy;
+                if d2 <= range2 {
+                    self.candidates.push((d2, j as u32));
+                }
+            }
+            // Sorted by true distance (ties by id) so the noise draws do not depend on the
+            // BVH's traversal order.
+            self.candidates
+                .sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            let (s, c) = self.truth.theta[i].sin_cos();
+            self.readings.clear();
+            for &(_, j) in &self.candidates {
+                let j = j as usize;
+                if params.dropout > 0.0
+                    && rand::Rng::random_bool(&mut self.sense_rng, params.dropout)
+                {
+                    continue;
+                }
+                let dx = self.truth.x[j] - x;
+                let dy = self.truth.y[j] - y;
+                // Into the robot's own frame (x forward, y left), where its sensor is mounted.
+                let mut rx = c * dx + s * dy;
+                let mut ry = -s * dx + c * dy;
+                if params.noise_std > 0.0 {
+                    rx += params.noise_std * gaussian(&mut self.sense_rng);
+                    ry += params.noise_std * gaussian(&mut self.sense_rng);
+                }
+                self.readings.push((rx * rx + ry * ry, rx, ry));
+            }
+            // Stable: equal measured distances keep the id order.
+            self.readings.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let m = self.readings.len().min(k);
+            for (slot, r) in self.readings[..m].iter().enumerate() {
+                frame.neighbour_dx[i * fk + slot] = r.1;
+                frame.neighbour_dy[i * fk + slot] = r.2;
+            }
+            frame.neighbour_count[i] = m as u32;
+        }
+    }
+}
+
+/// Wraps an angle to (−π, π].
+pub(crate) fn wrap_angle(a: f64) -> f64 {
+    let t = std::f64::consts::TAU;
+    let mut r = a.rem_euclid(t);
+    if r > std::f64::consts::PI {
+        r -= t;
+    }
+    r
+}
+
+/// Four thick static walls around the arena, overlapping at the corners so nothing slips out
+/// between them.
+fn add_walls(rapier: &mut RapierWorld, config: &WorldConfig) {
+    let a = config.arena;
+    let t = config.wall_thickness;
+    let (w, h) = (a.max_x - a.min_x, a.max_y - a.min_y);
+    let (cx, cy) = (0.5 * (a.min_x + a.max_x), 0.5 * (a.min_y + a.max_y));
+    let walls = [
+        (cx, a.min_y - 0.5 * t, 0.5 * w + t, 0.5 * t),
+        (cx, a.max_y + 0.5 * t, 0.5 * w + t, 0.5 * t),
+        (a.min_x - 0.5 * t, cy, 0.5 * t, 0.5 * h + t),
+        (a.max_x + 0.5 * t, cy, 0.5 * t, 0.5 * h + t),
+    ];
+    for (x, y, hx, hy) in walls {
+        let c = ColliderBuilder::cuboid(hx as f32, hy as f32)
+            .translation(Vector::new(x as f32, y as f32))
+            .friction(config.robot.chassis_friction as f32)
+            .user_data(u128::MAX);
+        rapier.insert_collider(c, None);
+    }
+}
+
+fn add_obstacle(rapier: &mut RapierWorld, o: &Obstacle) {
+    let builder = match o {
+        Obstacle::Circle { x, y, radius } => Some(
+            ColliderBuilder::ball(*radius as f32).translation(Vector::new(*x as f32, *y as f32)),
+        ),
+        Obstacle::Polygon { points } => {
+            let pts: Vec<Vector> = points
+                .iter()
+                .map(|p| Vector::new(p[0] as f32, p[1] as f32))
+                .collect();
+            if is_convex(points) {
+                ColliderBuilder::convex_hull(&pts)
+            } else {
+                let n = pts.len() as u32;
+                let idx: Vec<[u32; 2]> = (0..n).map(|i| [i, (i + 1) % n]).collect();
+                Some(ColliderBuilder::convex_decomposition(&pts, &idx))
+            }
+        }
+    };
+    if let Some(b) = builder {
+        rapier.insert_collider(b.user_data(u128::MAX), None);
+    }
+}
