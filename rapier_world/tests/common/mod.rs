@@ -1,0 +1,69 @@
+//! Helpers shared by the integration tests (each test file uses some of them).
+#![allow(dead_code)]
+
+use isoswarm_core::WheelSpeeds;
+use isoswarm_world::{Arena, PhysicsWorld, RobotId, RobotPose, WorldConfig};
+
+/// A world in an arena of half-size `half` (m) with default everything else.
+pub fn world_in(half: f64) -> PhysicsWorld {
+    let config = WorldConfig {
+        arena: Arena {
+            min_x: -half,
+            min_y: -half,
+            max_x: half,
+            max_y: half,
+        },
+        ..WorldConfig::default()
+    };
+    PhysicsWorld::new(config).unwrap()
+}
+
+/// Sets a command and steps `n` times.
+pub fn drive(world: &mut PhysicsWorld, id: RobotId, left: f64, right: f64, n: usize) {
+    world
+        .set_wheel_speeds(id, WheelSpeeds { left, right })
+        .unwrap();
+    for _ in 0..n {
+        world.step().unwrap();
+    }
+}
+
+/// True axle-centre velocity of a robot in its own frame: (forward, lateral) (m/s).
+pub fn body_velocity(world: &PhysicsWorld, id: RobotId) -> (f64, f64) {
+    let t = world.true_poses();
+    let i = id.index();
+    let (s, c) = t.theta[i].sin_cos();
+    (c * t.vx[i] + s * t.vy[i], -s * t.vx[i] + c * t.vy[i])
+}
+
+/// The four corners of a robot's footprint in the world frame (m).
+pub fn footprint_corners(world: &PhysicsWorld, pose: RobotPose) -> [[f64; 2]; 4] {
+    let r = &world.config().robot;
+    let (hl, hw) = (0.5 * r.footprint_length, 0.5 * r.footprint_width);
+    let cx = r.footprint_center_x;
+    let (s, c) = pose.theta.sin_cos();
+    let mut out = [[0.0; 2]; 4];
+    for (k, (bx, by)) in [(cx - hl, -hw), (cx + hl, -hw), (cx + hl, hw), (cx - hl, hw)]
+        .into_iter()
+        .enumerate()
+    {
+        out[k] = [pose.x + c * bx - s * by, pose.y + s * bx + c * by];
+    }
+    out
+}
+
+/// Signed distance between two robots' colliders (m); negative when they overlap.
+pub fn gap(world: &PhysicsWorld, a: RobotId, b: RobotId) -> f64 {
+    let ca = collider_of(world, a);
+    let cb = collider_of(world, b);
+    let c =
+        rapier2d::parry::query::contact(ca.position(), ca.shape(), cb.position(), cb.shape(), 1.0)
+            .unwrap();
+    c.map_or(f64::INFINITY, |c| c.dist as f64)
+}
+
+fn collider_of(world: &PhysicsWorld, id: RobotId) -> &rapier2d::geometry::Collider {
+    let h = world.body_handle(id).unwrap();
+    let ch = world.rapier.bodies[h].colliders()[0];
+    &world.rapier.colliders[ch]
+}
