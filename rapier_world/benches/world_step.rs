@@ -1,1 +1,106 @@
-fn main(){}
+//! One physics step plus sensing for N ER1 robots on a 1 m grid, all driving.
+//!
+//! `cargo bench -p isoswarm-world --bench world_step` (add `--features parallel` for rapier's
+//! multi-threaded pipeline). Besides criterion's figures it prints ms per step and the
+//! real-time factor at 60 Hz for each N, measured over 120 steps after warm-up.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use isoswarm_core::{SensorFrame, WheelSpeeds};
+use isoswarm_world::{Arena, PhysicsWorld, RobotPose, SensingParams, WorldConfig};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// N robots on a square grid 1 m apart (footprints 0.45 × 0.40 m: no overlap at the start),
+/// random headings, each driving its own circle (rim speeds 0.2–0.5 m/s), so robots bump
+/// into their neighbours but the crowd keeps its density. Warmed up for 30 steps.
+fn world(n: usize) -> (PhysicsWorld, SensorFrame) {
+    let side = (n as f64).sqrt().ceil() as usize;
+    let half = 0.5 * side as f64 + 1.0;
+    let config = WorldConfig {
+        arena: Arena {
+            min_x: -half,
+            min_y: -half,
+            max_x: half,
+            max_y: half,
+        },
+        sensing: SensingParams {
+            range: 2.0,
+            max_neighbours: 8,
+            noise_std: 0.01,
+            dropout: 0.05,
+        },
+        ..WorldConfig::default()
+    };
+    let mut world = PhysicsWorld::new(config).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(42);
+    for i in 0..n {
+        let (gx, gy) = ((i % side) as f64, (i / side) as f64);
+        let pose = RobotPose::new(
+            -half + 1.5 + gx,
+            -half + 1.5 + gy,
+            rng.random_range(-3.1..3.1),
+        );
+        let id = world.add_robot(pose).unwrap();
+        let cmd = WheelSpeeds {
+            left: rng.random_range(0.2..0.5),
+            right: rng.random_range(0.2..0.5),
+        };
+        world.set_wheel_speeds(id, cmd).unwrap();
+    }
+    let frame = SensorFrame::new(world.slot_count(), 8);
+    for _ in 0..30 {
+        world.step().unwrap();
+    }
+    (world, frame)
+}
+
+fn report(n: usize) {
+    let (mut w, mut frame) = world(n);
+    let steps = 120;
+    let t0 = Instant::now();
+    for _ in 0..steps {
+        w.step().unwrap();
+    }
+    let step_ms = t0.elapsed().as_secs_f64() * 1e3 / steps as f64;
+    let t0 = Instant::now();
+    for _ in 0..steps {
+        w.sense(&mut frame);
+    }
+    let sense_ms = t0.elapsed().as_secs_f64() * 1e3 / steps as f64;
+    let total = step_ms + sense_ms;
+    let mean_neighbours = frame.neighbour_count.iter().map(|&c| c as f64).sum::<f64>() / n as f64;
+    println!(
+        "N = {n:>6}: step {step_ms:8.3} ms + sense {sense_ms:7.3} ms = {total:8.3} ms per step; \
+         real-time factor at 60 Hz {:7.1}; {mean_neighbours:.1} neighbours per robot",
+        (1000.0 / 60.0) / total
+    );
+}
+
+fn bench(c: &mut Criterion) {
+    for n in [100, 1_000, 10_000] {
+        report(n);
+    }
+    let mut group = c.benchmark_group("world");
+    group.sample_size(20);
+    for n in [100, 1_000, 10_000] {
+        let (mut w, mut frame) = world(n);
+        group.bench_with_input(BenchmarkId::new("step_and_sense", n), &n, |b, _| {
+            b.iter(|| {
+                w.step().unwrap();
+                w.sense(black_box(&mut frame));
+            })
+        });
+        let (mut w, _) = world(n);
+        group.bench_with_input(BenchmarkId::new("rapier_step_only", n), &n, |b, _| {
+            // The same bodies stepped by rapier alone, without wheel model, odometry or sensing.
+            b.iter(|| w.rapier.step())
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -541,10 +541,10 @@ impl PhysicsWorld {
             let ground = patch_ground_speeds(&v, self.pre_theta[i], &geom);
             self.wheel_ground_speeds[i] = ground;
             let mut meas = ground;
-            for w in 0..2 {
-                meas[w] *= 1.0 + self.odo_scale[i][w];
+            for (m, scale) in meas.iter_mut().zip(self.odo_scale[i]) {
+                *m *= 1.0 + scale;
                 if odo.encoder_noise_std > 0.0 {
-                    meas[w] += odo.encoder_noise_std * gaussian(&mut self.odo_rng);
+                    *m += odo.encoder_noise_std * gaussian(&mut self.odo_rng);
                 }
             }
             let fwd = 0.5 * (meas[0] + meas[1]);

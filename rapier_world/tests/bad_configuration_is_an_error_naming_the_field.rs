@@ -13,24 +13,37 @@ fn field_of(e: WorldError) -> String {
 
 #[test]
 fn negative_mass_zero_track_and_nan_are_named() {
-    let mut p = Er1Params::default();
-    p.chassis_mass = -1.0;
+    let p = Er1Params {
+        chassis_mass: -1.0,
+        ..Er1Params::default()
+    };
     assert_eq!(field_of(p.validate().unwrap_err()), "chassis_mass");
-    let mut p = Er1Params::default();
-    p.track_width = 0.0;
+    let p = Er1Params {
+        track_width: 0.0,
+        ..Er1Params::default()
+    };
     assert_eq!(field_of(p.validate().unwrap_err()), "track_width");
-    let mut p = Er1Params::default();
-    p.tyre_friction = f64::NAN;
+    let p = Er1Params {
+        tyre_friction: f64::NAN,
+        ..Er1Params::default()
+    };
     assert_eq!(field_of(p.validate().unwrap_err()), "tyre_friction");
-    let mut p = Er1Params::default();
-    p.center_of_mass_x = -0.5; // behind the caster: the robot would tip
+    let p = Er1Params {
+        center_of_mass_x: -0.5,
+        ..Er1Params::default()
+    }; // behind the caster: the robot would tip
     assert_eq!(field_of(p.validate().unwrap_err()), "center_of_mass_x");
 }
 
 #[test]
 fn world_config_errors_carry_the_path() {
-    let mut c = WorldConfig::default();
-    c.robot.laptop_mass = -2.0;
+    let c = WorldConfig {
+        robot: Er1Params {
+            laptop_mass: -2.0,
+            ..Er1Params::default()
+        },
+        ..WorldConfig::default()
+    };
     assert_eq!(
         field_of(PhysicsWorld::new(c).err().unwrap()),
         "robot.laptop_mass"
