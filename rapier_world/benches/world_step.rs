@@ -71,11 +71,30 @@ fn report(n: usize) {
     }
     let sense_ms = t0.elapsed().as_secs_f64() * 1e3 / steps as f64;
     let total = step_ms + sense_ms;
+    // Baselines on the same crowd: rapier alone, and rapier with every body touched through
+    // `get_mut` (what setting wheel velocities costs in rapier's change tracking).
+    let t0 = Instant::now();
+    for _ in 0..steps {
+        w.rapier.step();
+    }
+    let rapier_ms = t0.elapsed().as_secs_f64() * 1e3 / steps as f64;
+    let handles: Vec<_> = w.robot_ids().map(|id| w.body_handle(id).unwrap()).collect();
+    let t0 = Instant::now();
+    for _ in 0..steps {
+        for &h in &handles {
+            let _ = w.rapier.bodies.get_mut(h);
+        }
+        w.rapier.step();
+    }
+    let touched_ms = t0.elapsed().as_secs_f64() * 1e3 / steps as f64;
     let mean_neighbours = frame.neighbour_count.iter().map(|&c| c as f64).sum::<f64>() / n as f64;
     println!(
         "N = {n:>6}: step {step_ms:8.3} ms + sense {sense_ms:7.3} ms = {total:8.3} ms per step; \
          real-time factor at 60 Hz {:7.1}; {mean_neighbours:.1} neighbours per robot",
         (1000.0 / 60.0) / total
+    );
+    println!(
+        "           rapier step alone {rapier_ms:8.3} ms; with every body touched by get_mut {touched_ms:8.3} ms"
     );
 }
 

@@ -1,11 +1,9 @@
-//! Seeded Gaussian noise, without another dependency.
+//! Seeded Gaussian noise.
 
 use rand::Rng;
+use rand_distr::{Distribution, StandardNormal};
 
-/// A standard normal sample (Box–Muller; one of the pair is discarded for simplicity).
+/// A standard normal sample (ziggurat method: a table look-up and a multiply in the common case).
 pub(crate) fn gaussian<R: Rng>(rng: &mut R) -> f64 {
-    // 1 - u is in (0, 1], so the logarithm is finite.
-    let u1: f64 = 1.0 - rng.random::<f64>();
-    let u2: f64 = rng.random::<f64>();
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    StandardNormal.sample(rng)
 }

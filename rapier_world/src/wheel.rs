@@ -59,8 +59,9 @@ pub struct WheelGeometry {
     pub friction_limit: f64,
 }
 
-/// Gauss–Seidel sweeps. The coupling between the four constraints is weak for an ER1 (the
-/// off-diagonal terms are a few percent of the diagonal), so 8 sweeps converge to ~1e-9.
+/// Most Gauss–Seidel sweeps. The coupling between the four constraints is weak for an ER1 (the
+/// off-diagonal terms are a few percent of the diagonal), so a few sweeps converge; the loop
+/// stops as soon as a sweep changes nothing.
 const SWEEPS: usize = 8;
 
 /// Floor impulses applied to one robot in one step (N s): `[left, right]`, each
@@ -103,8 +104,12 @@ pub fn apply_wheel_patches(
             k_inv[w][d] = 1.0 / (inv_m + rc * rc * inv_i);
         }
     }
+    if let Some(acc) = exact_unsaturated(vel, t, n, geom, cmd, long_max, circle) {
+        return acc;
+    }
     let mut acc: PatchImpulses = [[0.0; 2]; 2];
     for _ in 0..SWEEPS {
+        let mut change: f64 = 0.0;
         for w in 0..2 {
             let old = acc[w];
             // Longitudinal: toward the commanded rim speed, within the motor's and tyre's cap.
@@ -128,9 +133,60 @@ pub fn apply_wheel_patches(
             }
             vel.apply(scale(n, lat - old[1]), r[w], inv_m, inv_i);
             acc[w] = [long_c, lat];
+            change = change
+                .max((long_c - old[0]).abs())
+                .max((lat - old[1]).abs());
+        }
+        // Converged: a further sweep would move no velocity by more than ~1e-9 m/s.
+        if change < 1e-9 * geom.mass {
+            break;
         }
     }
     acc
+}
+
+/// The fast path, taken by every robot whose tyres grip: the velocity a rolling robot must have
+/// is known in closed form (axle centre at the mean rim speed along the heading, no sideways
+/// speed, yaw rate `(v_r − v_l) / track`), and so is the least-norm split of the impulse that
+/// produces it between the two patches (sideways impulse shared equally, the difference of the
+/// longitudinal ones making the torque). If that split is inside every cap, it is what the
+/// Gauss–Seidel iteration would converge to, computed exactly and at a tenth of the cost;
+/// otherwise `None`, and the iteration handles the saturated case.
+fn exact_unsaturated(
+    vel: &mut BodyVelocity,
+    t: [f64; 2],
+    n: [f64; 2],
+    geom: &WheelGeometry,
+    cmd: WheelSpeeds,
+    long_max: f64,
+    circle: f64,
+) -> Option<PatchImpulses> {
+    let h = geom.half_track;
+    let cx = geom.com_x;
+    // Current centre-of-mass velocity in the body frame.
+    let ux = dot([vel.vx, vel.vy], t);
+    let uy = dot([vel.vx, vel.vy], n);
+    let w_target = (cmd.right - cmd.left) / (2.0 * h);
+    let v_target = 0.5 * (cmd.left + cmd.right);
+    // Centre of mass velocity of the rolling robot: axle velocity plus ω × (com − axle).
+    let (px, py) = (
+        geom.mass * (v_target - ux),
+        geom.mass * (w_target * cx - uy),
+    );
+    let dl = geom.inertia * (w_target - vel.omega);
+    // Patches at (−cx, ±h) from the centre of mass: the torque of the impulses is
+    // −cx (b_l + b_r) + h (a_r − a_l) = ΔL.
+    let diff = (dl + cx * py) / h;
+    let (a_l, a_r) = (0.5 * (px - diff), 0.5 * (px + diff));
+    let b = 0.5 * py;
+    let fits = |a: f64| a.abs() <= long_max && a * a + b * b <= circle * circle;
+    if !(fits(a_l) && fits(a_r)) {
+        return None;
+    }
+    vel.vx += (px * t[0] + py * n[0]) / geom.mass;
+    vel.vy += (px * t[1] + py * n[1]) / geom.mass;
+    vel.omega = w_target;
+    Some([[a_l, b], [a_r, b]])
 }
 
 /// Longitudinal ground speed of each wheel patch (m/s) for a body with velocity `vel` and
@@ -197,6 +253,60 @@ mod tests {
             "{s:?}"
         );
         assert!((v.omega - 0.1 / 0.38).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_closed_form_agrees_with_the_iteration() {
+        let g = geom();
+        let dt = 1.0 / 60.0;
+        let theta: f64 = 0.7;
+        let (s, c) = theta.sin_cos();
+        // Rolling a little slower and straighter than commanded, and slipping sideways a bit.
+        let start = BodyVelocity {
+            vx: 0.23 * c + 0.005 * s,
+            vy: 0.23 * s - 0.005 * c,
+            omega: 0.06,
+        };
+        let cmd = WheelSpeeds {
+            left: 0.22,
+            right: 0.25,
+        };
+        let mut fast = start;
+        assert!(
+            exact_unsaturated(
+                &mut fast,
+                [c, s],
+                [-s, c],
+                &g,
+                cmd,
+                g.traction_limit * dt,
+                g.friction_limit * dt
+            )
+            .is_some()
+        );
+        // The iteration alone, from the same start.
+        let mut slow = start;
+        let mut acc: PatchImpulses = [[0.0; 2]; 2];
+        let r = |y: f64| [c * -g.com_x - s * y, s * -g.com_x + c * y];
+        for _ in 0..200 {
+            for (w, y) in [g.half_track, -g.half_track].into_iter().enumerate() {
+                let target = if w == 0 { cmd.left } else { cmd.right };
+                for (d, dir) in [[c, s], [-s, c]].into_iter().enumerate() {
+                    let rc = cross(r(y), dir);
+                    let k = 1.0 / (1.0 / g.mass + rc * rc / g.inertia);
+                    let err = dot(slow.at(r(y)), dir) - if d == 0 { target } else { 0.0 };
+                    let dl = -err * k;
+                    acc[w][d] += dl;
+                    slow.apply(scale(dir, dl), r(y), 1.0 / g.mass, 1.0 / g.inertia);
+                }
+            }
+        }
+        assert!(
+            (fast.vx - slow.vx).abs() < 1e-9
+                && (fast.vy - slow.vy).abs() < 1e-9
+                && (fast.omega - slow.omega).abs() < 1e-9,
+            "{fast:?} vs {slow:?}"
+        );
     }
 
     #[test]

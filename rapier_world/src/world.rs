@@ -122,8 +122,9 @@ pub struct PhysicsWorld {
     odo_rng: ChaCha8Rng,
     /// Sensing scratch: (true squared distance, slot) of the candidates of one robot.
     candidates: Vec<(f64, u32)>,
-    /// Sensing scratch: (measured squared distance, dx, dy) in the robot frame.
-    readings: Vec<(f64, f64, f64)>,
+    /// Sensing scratch: (measured squared distance, dx, dy in the robot frame, rank by true
+    /// distance) of the readings of one robot.
+    readings: Vec<(f64, f64, f64, u32)>,
     /// Robots were added or removed since rapier last updated its broad phase.
     broad_phase_stale: bool,
     time: f64,
@@ -616,7 +617,10 @@ impl PhysicsWorld {
             self.rapier.narrow_phase.query_dispatcher(),
             &self.rapier.bodies,
             &self.rapier.colliders,
-            QueryFilter::only_dynamic(),
+            // No filter: rapier's body-type filter looks up each candidate's parent body; the
+            // slot index in the collider's `user_data` (walls and obstacles carry u128::MAX)
+            // tells robots from scenery for free.
+            QueryFilter::default(),
         );
         for i in 0..n {
             let active = self.bodies[i].is_some() && !self.is_quarantined[i];
@@ -656,7 +660,7 @@ impl PhysicsWorld {
                 .sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             let (s, c) = self.truth.theta[i].sin_cos();
             self.readings.clear();
-            for &(_, j) in &self.candidates {
+            for (rank, &(_, j)) in self.candidates.iter().enumerate() {
                 let j = j as usize;
                 if params.dropout > 0.0
                     && rand::Rng::random_bool(&mut self.sense_rng, params.dropout)
@@ -672,10 +676,12 @@ impl PhysicsWorld {
                     rx += params.noise_std * gaussian(&mut self.sense_rng);
                     ry += params.noise_std * gaussian(&mut self.sense_rng);
                 }
-                self.readings.push((rx * rx + ry * ry, rx, ry));
+                self.readings.push((rx * rx + ry * ry, rx, ry, rank as u32));
             }
-            // Stable: equal measured distances keep the id order.
-            self.readings.sort_by(|a, b| a.0.total_cmp(&b.0));
+            // Equal measured distances keep the true-distance order. (Unstable sort with an
+            // explicit tie-break: the stable sort would allocate a merge buffer.)
+            self.readings
+                .sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.3.cmp(&b.3)));
             let m = self.readings.len().min(k);
             for (slot, r) in self.readings[..m].iter().enumerate() {
                 frame.neighbour_dx[i * fk + slot] = r.1;

@@ -1,0 +1,102 @@
+//! The hot path allocates nothing once warmed up: `sense` not at all, and `step` no more than
+//! rapier's own pipeline does for the same bodies (this crate's part of the step allocates nothing).
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use isoswarm_core::{SensorFrame, WheelSpeeds};
+use isoswarm_world::{PhysicsWorld, RobotPose, SensingParams, WorldConfig};
+
+struct Counting;
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn count<T>(f: impl FnOnce() -> T) -> (T, usize) {
+    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let r = f();
+    (r, ALLOCATIONS.load(Ordering::Relaxed) - before)
+}
+
+#[test]
+fn sensing_and_stepping_allocate_nothing_after_warm_up() {
+    let config = WorldConfig {
+        sensing: SensingParams {
+            range: 2.0,
+            max_neighbours: 8,
+            noise_std: 0.01,
+            dropout: 0.1,
+        },
+        ..WorldConfig::default()
+    };
+    let mut world = PhysicsWorld::new(config).unwrap();
+    for i in 0..100 {
+        let id = world
+            .add_robot(RobotPose::new(
+                -5.0 + (i % 10) as f64,
+                -5.0 + (i / 10) as f64,
+                i as f64,
+            ))
+            .unwrap();
+        world
+            .set_wheel_speeds(
+                id,
+                WheelSpeeds {
+                    left: 0.3,
+                    right: 0.2 + 0.002 * i as f64,
+                },
+            )
+            .unwrap();
+    }
+    let mut frame = SensorFrame::new(world.slot_count(), 8);
+    for _ in 0..120 {
+        world.step().unwrap();
+        world.sense(&mut frame);
+    }
+    let handles: Vec<_> = world
+        .robot_ids()
+        .map(|id| world.body_handle(id).unwrap())
+        .collect();
+    let mut sense_allocs = 0;
+    let mut step_allocs = 0;
+    let mut rapier_allocs = 0;
+    for _ in 0..60 {
+        sense_allocs += count(|| world.sense(&mut frame)).1;
+        step_allocs += count(|| world.step().unwrap()).1;
+        // rapier alone, with every body touched through `get_mut` as the wheel model must do
+        // to set velocities: rapier's change tracking hands its modified-bodies list to the
+        // step with `mem::take`, so that list is regrown (about log2 N allocations) each step.
+        rapier_allocs += count(|| {
+            for &h in &handles {
+                let _ = world.rapier.bodies.get_mut(h);
+            }
+            world.rapier.step()
+        })
+        .1;
+    }
+    eprintln!(
+        "allocations over 60 steps: sense {sense_allocs}, world step {step_allocs}, \
+         rapier step alone with bodies touched {rapier_allocs}"
+    );
+    assert_eq!(sense_allocs, 0);
+    // The world's own passes (wheel model, truth, odometry) add nothing to rapier's count.
+    // A small slack absorbs rapier's step-to-step variation (contact pairs come and go).
+    assert!(
+        step_allocs <= rapier_allocs + rapier_allocs / 10 + 10,
+        "world {step_allocs} vs rapier {rapier_allocs}"
+    );
+}
