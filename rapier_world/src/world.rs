@@ -6,8 +6,9 @@ use std::collections::BTreeSet;
 use isoswarm_core::{SensorFrame, WheelSpeeds};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rapier2d::geometry::{Aabb, ColliderBuilder};
+use rapier2d::geometry::ColliderBuilder;
 use rapier2d::math::{Pose, Vector};
+use rapier2d::parry::bounding_volume::BoundingVolume;
 use rapier2d::parry::mass_properties::MassProperties;
 use rapier2d::pipeline::{PhysicsWorld as RapierWorld, QueryFilter};
 use rapier2d::prelude::{RigidBodyBuilder, RigidBodyHandle};
@@ -122,6 +123,14 @@ pub struct PhysicsWorld {
     odo_rng: ChaCha8Rng,
     /// Sensing scratch: (true squared distance, slot) of the candidates of one robot.
     candidates: Vec<(f64, u32)>,
+    /// Sensing scratch: robot pairs (i < j) within range, with their squared distance.
+    pairs: Vec<(u32, u32, f64)>,
+    /// Sensing scratch: start of each robot's bucket in `bucketed` (length slots + 1).
+    pair_offsets: Vec<u32>,
+    /// Sensing scratch: fill cursor of each robot's bucket.
+    pair_cursor: Vec<u32>,
+    /// Sensing scratch: (squared distance, neighbour slot), grouped by sensing robot.
+    bucketed: Vec<(f64, u32)>,
     /// Sensing scratch: (measured squared distance, dx, dy in the robot frame, rank by true
     /// distance) of the readings of one robot.
     readings: Vec<(f64, f64, f64, u32)>,
@@ -174,6 +183,10 @@ impl PhysicsWorld {
             sense_rng,
             odo_rng,
             candidates: Vec::new(),
+            pairs: Vec::new(),
+            pair_offsets: Vec::new(),
+            pair_cursor: Vec::new(),
+            bucketed: Vec::new(),
             readings: Vec::new(),
             broad_phase_stale: false,
             time: 0.0,
@@ -586,8 +599,9 @@ impl PhysicsWorld {
     /// (true positions: range is physics); it is then reported, with Gaussian noise of
     /// `noise_std` on each coordinate and unless dropped out, as a relative position in the
     /// robot's own frame. Up to `min(sensing.max_neighbours, frame.max_neighbours)` are kept,
-    /// nearest (as measured) first. Candidates come from rapier's broad-phase BVH (an AABB
-    /// query around each robot), never from a scan over all pairs.
+    /// nearest (as measured) first. Candidates come from rapier's broad-phase BVH (one
+    /// traversal of the tree against itself, pruned at range R), never from a scan over all
+    /// pairs.
     ///
     /// `frame` is resized to [`Self::slot_count`] if needed; free and quarantined slots are
     /// marked inactive with no neighbours.
@@ -617,11 +631,66 @@ impl PhysicsWorld {
             self.rapier.narrow_phase.query_dispatcher(),
             &self.rapier.bodies,
             &self.rapier.colliders,
-            // No filter: rapier's body-type filter looks up each candidate's parent body; the
-            // slot index in the collider's `user_data` (walls and obstacles carry u128::MAX)
-            // tells robots from scenery for free.
             QueryFilter::default(),
         );
+        // One simultaneous traversal of the broad-phase BVH against itself, pruning node pairs
+        // whose boxes are more than R apart, yields every candidate pair in O(N + pairs) —
+        // cheaper than one top-down query per robot (O(N log N) node visits). Each pair of
+        // robots comes out in both orders; it is kept once (i < j) and stored for both.
+        // A robot's pose point lies inside its collider's box, so no neighbour within R is
+        // pruned.
+        self.pairs.clear();
+        let colliders = &self.rapier.colliders;
+        let slot_of = |leaf: u32| -> Option<usize> {
+            // Walls and obstacles carry u128::MAX in `user_data`, robots their slot.
+            let j = colliders.get_unknown_gen(leaf)?.0.user_data;
+            (j < n as u128).then_some(j as usize)
+        };
+        for (l1, l2) in query.bvh.leaf_pairs(query.bvh, |a, b| {
+            a.aabb().loosened(reach).intersects(&b.aabb())
+        }) {
+            if l1 >= l2 {
+                continue;
+            }
+            let (Some(i), Some(j)) = (slot_of(l1), slot_of(l2)) else {
+                continue;
+            };
+            if self.bodies[i].is_none()
+                || self.is_quarantined[i]
+                || self.bodies[j].is_none()
+                || self.is_quarantined[j]
+            {
+                continue;
+            }
+            let dx = self.truth.x[j] - self.truth.x[i];
+            let dy = self.truth.y[j] - self.truth.y[i];
+            let d2 = dx * dx + dy * dy;
+            if d2 <= range2 {
+                self.pairs.push((i as u32, j as u32, d2));
+            }
+        }
+        // Bucket the pairs by sensing robot (a counting sort: two passes, no comparisons).
+        self.pair_offsets.clear();
+        self.pair_offsets.resize(n + 1, 0);
+        for &(i, j, _) in &self.pairs {
+            self.pair_offsets[i as usize + 1] += 1;
+            self.pair_offsets[j as usize + 1] += 1;
+        }
+        for i in 0..n {
+            self.pair_offsets[i + 1] += self.pair_offsets[i];
+        }
+        self.pair_cursor.clear();
+        self.pair_cursor.extend_from_slice(&self.pair_offsets[..n]);
+        self.bucketed.clear();
+        self.bucketed.resize(2 * self.pairs.len(), (0.0, 0));
+        for &(i, j, d2) in &self.pairs {
+            let ci = &mut self.pair_cursor[i as usize];
+            self.bucketed[*ci as usize] = (d2, j);
+            *ci += 1;
+            let cj = &mut self.pair_cursor[j as usize];
+            self.bucketed[*cj as usize] = (d2, i);
+            *cj += 1;
+        }
         for i in 0..n {
             let active = self.bodies[i].is_some() && !self.is_quarantined[i];
             frame.active[i] = active;
@@ -639,21 +708,12 @@ impl PhysicsWorld {
                 continue;
             }
             let (x, y) = (self.truth.x[i], self.truth.y[i]);
-            let centre = Vector::new(x as f32, y as f32);
-            let aabb = Aabb::new(centre - Vector::splat(reach), centre + Vector::splat(reach));
             self.candidates.clear();
-            for (_, co) in query.intersect_aabb_conservative(aabb) {
-                let j = co.user_data as usize;
-                if j == i || j >= n || self.bodies[j].is_none() || self.is_quarantined[j] {
-                    continue;
-                }
-                let dx = self.truth.x[j] - x;
-                let dy = self.truth.y[j] - y;
-                let d2 = dx * dx + dy * dy;
-                if d2 <= range2 {
-                    self.candidates.push((d2, j as u32));
-                }
-            }
+            let (lo, hi) = (
+                self.pair_offsets[i] as usize,
+                self.pair_offsets[i + 1] as usize,
+            );
+            self.candidates.extend_from_slice(&self.bucketed[lo..hi]);
             // Sorted by true distance (ties by id) so the noise draws do not depend on the
             // BVH's traversal order.
             self.candidates
