@@ -81,6 +81,32 @@ pub fn apply_wheel_patches(
     cmd: WheelSpeeds,
     dt: f64,
 ) -> PatchImpulses {
+    solve(vel, theta, geom, cmd, dt, None)
+}
+
+/// Continues the floor solve of this step after something else (rapier's contacts) changed
+/// `vel`: `acc` holds the floor impulses already applied this step and is updated in place.
+/// The caps apply to the step's total, so a robot whose tyres were already at their limit
+/// gets nothing more, and one standing still can resist a shove with its full grip.
+pub fn continue_wheel_patches(
+    vel: &mut BodyVelocity,
+    theta: f64,
+    geom: &WheelGeometry,
+    cmd: WheelSpeeds,
+    dt: f64,
+    acc: &mut PatchImpulses,
+) {
+    *acc = solve(vel, theta, geom, cmd, dt, Some(*acc));
+}
+
+fn solve(
+    vel: &mut BodyVelocity,
+    theta: f64,
+    geom: &WheelGeometry,
+    cmd: WheelSpeeds,
+    dt: f64,
+    warm: Option<PatchImpulses>,
+) -> PatchImpulses {
     let (s, c) = theta.sin_cos();
     let t = [c, s]; // wheel rolling direction
     let n = [-s, c]; // wheel axis (lateral) direction
@@ -104,10 +130,12 @@ pub fn apply_wheel_patches(
             k_inv[w][d] = 1.0 / (inv_m + rc * rc * inv_i);
         }
     }
-    if let Some(acc) = exact_unsaturated(vel, t, n, geom, cmd, long_max, circle) {
+    if warm.is_none()
+        && let Some(acc) = exact_unsaturated(vel, t, n, geom, cmd, long_max, circle)
+    {
         return acc;
     }
-    let mut acc: PatchImpulses = [[0.0; 2]; 2];
+    let mut acc: PatchImpulses = warm.unwrap_or_default();
     for _ in 0..SWEEPS {
         let mut change: f64 = 0.0;
         for w in 0..2 {

@@ -17,7 +17,10 @@ use serde::{Deserialize, Serialize};
 use crate::config::{Obstacle, WorldConfig, is_convex};
 use crate::error::{RobotId, WorldError, invalid};
 use crate::noise::gaussian;
-use crate::wheel::{BodyVelocity, WheelGeometry, apply_wheel_patches, patch_ground_speeds};
+use crate::wheel::{
+    BodyVelocity, PatchImpulses, WheelGeometry, apply_wheel_patches, continue_wheel_patches,
+    patch_ground_speeds,
+};
 
 /// A planar pose: position of the robot's axle centre and heading (m, rad, world frame).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -102,6 +105,8 @@ pub struct PhysicsWorld {
     pub rapier: RapierWorld,
     config: WorldConfig,
     geom: WheelGeometry,
+    /// Farthest footprint corner from the centre of mass (m).
+    footprint_radius: f64,
     /// Body of each slot; `None` for a free slot.
     bodies: Vec<Option<RigidBodyHandle>>,
     /// Whether the slot's robot was quarantined (its body is disabled).
@@ -117,6 +122,13 @@ pub struct PhysicsWorld {
     odo_scale: Vec<[f64; 2]>,
     /// Heading of each body at the start of the current step (scratch).
     pre_theta: Vec<f64>,
+    /// Velocity of each body after this step's floor impulses, before rapier's solve (scratch).
+    pre_vel: Vec<BodyVelocity>,
+    /// Floor impulses applied before rapier's solve this step (scratch).
+    pre_impulses: Vec<PatchImpulses>,
+    /// Farthest any footprint point was moved by last step's after-contact floor correction
+    /// (m): the broad phase's boxes may lag the bodies by that much until the next step.
+    correction_margin: f64,
     free: BTreeSet<u32>,
     quarantined: Vec<RobotId>,
     sense_rng: ChaCha8Rng,
@@ -152,6 +164,10 @@ impl PhysicsWorld {
             traction_limit: robot.traction_limit(),
             friction_limit: robot.wheel_friction_limit(),
         };
+        let footprint_radius = {
+            let dx = (robot.footprint_center_x - robot.center_of_mass_x).abs() + 0.5 * robot.footprint_length;
+            dx.hypot(0.5 * robot.footprint_width)
+        };
         let mut rapier = RapierWorld::new();
         // Top-down world: the floor is the plane of the simulation, so gravity only enters
         // through the wheel loads, never as a force in the plane.
@@ -169,6 +185,7 @@ impl PhysicsWorld {
             rapier,
             config,
             geom,
+            footprint_radius,
             bodies: Vec::new(),
             is_quarantined: Vec::new(),
             commands: Vec::new(),
@@ -178,6 +195,9 @@ impl PhysicsWorld {
             wheel_ground_speeds: Vec::new(),
             odo_scale: Vec::new(),
             pre_theta: Vec::new(),
+            pre_vel: Vec::new(),
+            pre_impulses: Vec::new(),
+            correction_margin: 0.0,
             free: BTreeSet::new(),
             quarantined: Vec::new(),
             sense_rng,
@@ -269,6 +289,8 @@ impl PhysicsWorld {
                 self.wheel_ground_speeds.push([0.0; 2]);
                 self.odo_scale.push([0.0; 2]);
                 self.pre_theta.push(0.0);
+                self.pre_vel.push(BodyVelocity::default());
+                self.pre_impulses.push([[0.0; 2]; 2]);
                 n - 1
             }
         };
@@ -484,7 +506,8 @@ impl PhysicsWorld {
                 );
                 self.pushes[i] = [0.0; 2];
             }
-            apply_wheel_patches(&mut v, theta, &geom, self.commands[i], dt);
+            self.pre_impulses[i] = apply_wheel_patches(&mut v, theta, &geom, self.commands[i], dt);
+            self.pre_vel[i] = v;
             if v.vx.is_finite() && v.vy.is_finite() && v.omega.is_finite() {
                 body.set_linvel(Vector::new(v.vx as f32, v.vy as f32), true);
                 body.set_angvel(v.omega as f32, true);
@@ -494,6 +517,7 @@ impl PhysicsWorld {
 
         self.rapier.step();
         self.broad_phase_stale = false;
+        self.correction_margin = 0.0;
         self.time += dt;
 
         let mut newly: Vec<RobotId> = Vec::new(); // allocates only if something is quarantined
@@ -520,10 +544,10 @@ impl PhysicsWorld {
                 continue;
             };
             let pos = body.position();
-            let (x, y) = (pos.translation.x as f64, pos.translation.y as f64);
-            let theta = pos.rotation.angle() as f64;
+            let (mut x, mut y) = (pos.translation.x as f64, pos.translation.y as f64);
+            let mut theta = pos.rotation.angle() as f64;
             let lv = body.linvel();
-            let v = BodyVelocity {
+            let mut v = BodyVelocity {
                 vx: lv.x as f64,
                 vy: lv.y as f64,
                 omega: body.angvel() as f64,
@@ -538,6 +562,33 @@ impl PhysicsWorld {
                 self.is_quarantined[i] = true;
                 newly.push(RobotId(i as u32));
                 continue;
+            }
+            // Contacts changed the velocity during rapier's solve: let the tyres react within
+            // what is left of this step's grip, and move the body as if they had acted together
+            // with the contacts. Without this, a robot shoved by another would slide one step's
+            // worth every step (floor friction lagging the contact by a step), so a pusher with
+            // less traction than the pushed robot's grip could still shove it along.
+            let pre = self.pre_vel[i];
+            if (v.vx - pre.vx).abs() + (v.vy - pre.vy).abs() + (v.omega - pre.omega).abs() > 1e-6 {
+                let before = v;
+                continue_wheel_patches(&mut v, theta, &geom, self.commands[i], dt, &mut self.pre_impulses[i]);
+                let (dvx, dvy, dw) = (v.vx - before.vx, v.vy - before.vy, v.omega - before.omega);
+                // Centre of mass and heading moved by the velocity change over the step.
+                let (s, c) = theta.sin_cos();
+                let com = [x + c * geom.com_x + dvx * dt, y + s * geom.com_x + dvy * dt];
+                theta += dw * dt;
+                let (s, c) = theta.sin_cos();
+                x = com[0] - c * geom.com_x;
+                y = com[1] - s * geom.com_x;
+                self.correction_margin = self
+                    .correction_margin
+                    .max((dvx.hypot(dvy) + dw.abs() * self.footprint_radius) * dt);
+                if let Some(body) = self.rapier.bodies.get_mut(h) {
+                    body.set_position(Pose::new(Vector::new(x as f32, y as f32), theta as f32), true);
+                    body.set_linvel(Vector::new(v.vx as f32, v.vy as f32), true);
+                    body.set_angvel(v.omega as f32, true);
+                }
+                theta = wrap_angle(theta);
             }
             // Axle-centre velocity: centre-of-mass velocity plus ω × (axle − com).
             let (s, c) = theta.sin_cos();
@@ -621,7 +672,8 @@ impl PhysicsWorld {
         let range2 = params.range * params.range;
         // The BVH holds f32 boxes: widen the query a little so rounding never loses a neighbour
         // exactly at range; the exact f64 distance test below decides.
-        let reach = (params.range + 1e-3 + 1e-6 * params.range) as f32;
+        // And the last step's floor correction moved some bodies after rapier had boxed them.
+        let reach = (params.range + 1e-3 + 1e-6 * params.range + 2.0 * self.correction_margin) as f32;
         let reported = if self.config.odometry.enabled {
             &self.estimate
         } else {
