@@ -31,7 +31,7 @@ macro_rules! say {
 }
 
 /// The scenario `isoswarm run` uses when none is named.
-const DEFAULT_SCENARIO: &str = "grasp_point_mass";
+const DEFAULT_SCENARIO: &str = "grasp";
 
 #[derive(Parser)]
 #[command(
@@ -141,10 +141,16 @@ fn run(args: RunArgs) -> Result<()> {
             let glyph = render::RobotGlyph::Disc(s.point_mass.radius);
             run_scenario(runner, &s, glyph, &out)?
         }
-        RobotModel::Er1 => bail!(
-            "{}: ER1 scenarios need the physics world (not in this build)",
-            s.origin
-        ),
+        RobotModel::Er1 => {
+            let robot = isoswarm_world::Er1Params::default();
+            let glyph = render::RobotGlyph::Box(
+                robot.footprint_length,
+                robot.footprint_width,
+                robot.footprint_center_x,
+            );
+            let (runner, _shapes) = isoswarm_world::er1_runner_with(&s, robot)?;
+            run_scenario(runner, &s, glyph, &out)?
+        }
     };
     let wall_s = wall.elapsed().as_secs_f64();
     print_table(&s, &phases, wall_s);

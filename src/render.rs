@@ -14,9 +14,9 @@ use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Rect, Stroke, Trans
 pub enum RobotGlyph {
     /// A disc of this radius (m).
     Disc(f64),
-    /// An oriented box, length × width (m), heading along the length.
-    #[allow(dead_code)] // drawn for ER1 runs, which arrive with the physics world
-    Box(f64, f64),
+    /// An oriented box, length × width (m), heading along the length, its centre this far
+    /// ahead of the pose along the heading (m; negative: behind the axle).
+    Box(f64, f64, f64),
 }
 
 /// One picture's content.
@@ -157,10 +157,10 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
             pm.fill_path(&path, &body, FillRule::Winding, Transform::identity(), None);
             pm.stroke_path(&path, &edge, &thin, Transform::identity(), None);
         }
-        if let RobotGlyph::Box(l, _) = scene.glyph {
-            // Heading tick from the centre to the front.
+        if let RobotGlyph::Box(l, _, off) = scene.glyph {
+            // Heading tick from the axle centre to the front.
             let (s, c) = r[2].sin_cos();
-            let (fx, fy) = view.px(r[0] + c * 0.5 * l, r[1] + s * 0.5 * l);
+            let (fx, fy) = view.px(r[0] + c * (off + 0.5 * l), r[1] + s * (off + 0.5 * l));
             let mut pb = PathBuilder::new();
             pb.move_to(cx, cy);
             pb.line_to(fx, fy);

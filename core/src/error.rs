@@ -173,6 +173,9 @@ pub enum ComponentError {
     /// Step size or time not usable.
     #[error("invalid step: {0}")]
     InvalidStep(String),
+    /// The plant refused a step (for example a robot's body became non-finite).
+    #[error("plant: {0}")]
+    Plant(String),
     /// A snapshot did not match this component.
     #[error("snapshot does not fit this component: {0}")]
     BadSnapshot(String),

@@ -43,6 +43,11 @@ pub const BUILTIN: &[(&str, &str)] = &[
         "grasp_point_mass",
         include_str!("../../models/scenarios/grasp_point_mass.toml"),
     ),
+    ("luiz", include_str!("../../models/scenarios/luiz.toml")),
+    (
+        "er1_split",
+        include_str!("../../models/scenarios/er1_split.toml"),
+    ),
 ];
 
 /// A scenario error: where (origin, line, column when known) and what.

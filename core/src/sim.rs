@@ -53,7 +53,7 @@ pub trait Plant {
     /// Fills the controller's inputs with what each robot senses.
     fn sense(&mut self, range: f64, frame: &mut SensorFrame);
     /// Advances one physics step under the held commands.
-    fn step(&mut self, commands: &ControlOutput, dt: f64);
+    fn step(&mut self, commands: &ControlOutput, dt: f64) -> Result<(), ComponentError>;
     /// Ground truth.
     fn truth(&self) -> Truth<'_>;
 }
@@ -65,8 +65,9 @@ impl Plant for PointMassWorld {
     fn sense(&mut self, range: f64, frame: &mut SensorFrame) {
         PointMassWorld::sense(self, range, frame)
     }
-    fn step(&mut self, commands: &ControlOutput, dt: f64) {
-        PointMassWorld::step(self, &commands.ax, &commands.ay, dt)
+    fn step(&mut self, commands: &ControlOutput, dt: f64) -> Result<(), ComponentError> {
+        PointMassWorld::step(self, &commands.ax, &commands.ay, dt);
+        Ok(())
     }
     fn truth(&self) -> Truth<'_> {
         Truth {
@@ -374,7 +375,7 @@ impl<P: Plant> Runner<P> {
         self.controller.step(self.settings.control_dt)?;
         let dt = self.settings.control_dt / self.settings.substeps as f64;
         for _ in 0..self.settings.substeps {
-            self.plant.step(&self.controller.outputs, dt);
+            self.plant.step(&self.controller.outputs, dt)?;
         }
         self.steps += 1;
         let metrics = self.measure();

@@ -82,10 +82,12 @@ pub mod config;
 pub mod er1;
 pub mod error;
 mod noise;
+pub mod run;
 pub mod wheel;
 pub mod world;
 
 pub use config::{Arena, Obstacle, OdometryParams, SensingParams, WorldConfig};
 pub use er1::Er1Params;
 pub use error::{RobotId, WorldError};
+pub use run::{Er1Plant, er1_runner, er1_runner_with};
 pub use world::{Kinematics, PhysicsWorld, RobotPose};

@@ -165,7 +165,8 @@ impl PhysicsWorld {
             friction_limit: robot.wheel_friction_limit(),
         };
         let footprint_radius = {
-            let dx = (robot.footprint_center_x - robot.center_of_mass_x).abs() + 0.5 * robot.footprint_length;
+            let dx = (robot.footprint_center_x - robot.center_of_mass_x).abs()
+                + 0.5 * robot.footprint_length;
             dx.hypot(0.5 * robot.footprint_width)
         };
         let mut rapier = RapierWorld::new();
@@ -571,7 +572,14 @@ impl PhysicsWorld {
             let pre = self.pre_vel[i];
             if (v.vx - pre.vx).abs() + (v.vy - pre.vy).abs() + (v.omega - pre.omega).abs() > 1e-6 {
                 let before = v;
-                continue_wheel_patches(&mut v, theta, &geom, self.commands[i], dt, &mut self.pre_impulses[i]);
+                continue_wheel_patches(
+                    &mut v,
+                    theta,
+                    &geom,
+                    self.commands[i],
+                    dt,
+                    &mut self.pre_impulses[i],
+                );
                 let (dvx, dvy, dw) = (v.vx - before.vx, v.vy - before.vy, v.omega - before.omega);
                 // Centre of mass and heading moved by the velocity change over the step.
                 let (s, c) = theta.sin_cos();
@@ -584,7 +592,10 @@ impl PhysicsWorld {
                     .correction_margin
                     .max((dvx.hypot(dvy) + dw.abs() * self.footprint_radius) * dt);
                 if let Some(body) = self.rapier.bodies.get_mut(h) {
-                    body.set_position(Pose::new(Vector::new(x as f32, y as f32), theta as f32), true);
+                    body.set_position(
+                        Pose::new(Vector::new(x as f32, y as f32), theta as f32),
+                        true,
+                    );
                     body.set_linvel(Vector::new(v.vx as f32, v.vy as f32), true);
                     body.set_angvel(v.omega as f32, true);
                 }
@@ -673,7 +684,8 @@ impl PhysicsWorld {
         // The BVH holds f32 boxes: widen the query a little so rounding never loses a neighbour
         // exactly at range; the exact f64 distance test below decides.
         // And the last step's floor correction moved some bodies after rapier had boxed them.
-        let reach = (params.range + 1e-3 + 1e-6 * params.range + 2.0 * self.correction_margin) as f32;
+        let reach =
+            (params.range + 1e-3 + 1e-6 * params.range + 2.0 * self.correction_margin) as f32;
         let reported = if self.config.odometry.enabled {
             &self.estimate
         } else {
