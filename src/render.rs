@@ -134,13 +134,18 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
             RobotGlyph::Disc(rad) => {
                 PathBuilder::from_circle(cx, cy, (rad as f32 * scale).max(2.0))
             }
-            RobotGlyph::Box(l, w) => {
+            RobotGlyph::Box(l, w, off) => {
                 let (s, c) = r[2].sin_cos();
                 let (hl, hw) = (0.5 * l, 0.5 * w);
                 let mut pb = PathBuilder::new();
-                for (k, (u, v)) in [(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)]
-                    .into_iter()
-                    .enumerate()
+                for (k, (u, v)) in [
+                    (off + hl, hw),
+                    (off - hl, hw),
+                    (off - hl, -hw),
+                    (off + hl, -hw),
+                ]
+                .into_iter()
+                .enumerate()
                 {
                     let (x, y) = view.px(r[0] + c * u - s * v, r[1] + s * u + c * v);
                     if k == 0 {
