@@ -6,12 +6,11 @@ use std::collections::BTreeSet;
 use isoswarm_core::{SensorFrame, WheelSpeeds};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rapier2d::geometry::ColliderBuilder;
+use rapier2d::geometry::{Aabb, ColliderBuilder};
 use rapier2d::math::{Pose, Vector};
-use rapier2d::parry::bounding_volume::BoundingVolume;
 use rapier2d::parry::mass_properties::MassProperties;
 use rapier2d::pipeline::{PhysicsWorld as RapierWorld, QueryFilter};
-use rapier2d::prelude::{RigidBodyBuilder, RigidBodyHandle};
+use rapier2d::prelude::{RigidBodyBuilder, RigidBodyHandle, SpringCoefficients};
 use serde::{Deserialize, Serialize};
 
 use crate::config::{Obstacle, WorldConfig, is_convex};
@@ -124,6 +123,8 @@ pub struct PhysicsWorld {
     pre_theta: Vec<f64>,
     /// Velocity of each body after this step's floor impulses, before rapier's solve (scratch).
     pre_vel: Vec<BodyVelocity>,
+    /// Centre of mass of each body at the start of the step (scratch, m).
+    pre_com: Vec<[f64; 2]>,
     /// Floor impulses applied before rapier's solve this step (scratch).
     pre_impulses: Vec<PatchImpulses>,
     /// Farthest any footprint point was moved by last step's after-contact floor correction
@@ -135,14 +136,6 @@ pub struct PhysicsWorld {
     odo_rng: ChaCha8Rng,
     /// Sensing scratch: (true squared distance, slot) of the candidates of one robot.
     candidates: Vec<(f64, u32)>,
-    /// Sensing scratch: robot pairs (i < j) within range, with their squared distance.
-    pairs: Vec<(u32, u32, f64)>,
-    /// Sensing scratch: start of each robot's bucket in `bucketed` (length slots + 1).
-    pair_offsets: Vec<u32>,
-    /// Sensing scratch: fill cursor of each robot's bucket.
-    pair_cursor: Vec<u32>,
-    /// Sensing scratch: (squared distance, neighbour slot), grouped by sensing robot.
-    bucketed: Vec<(f64, u32)>,
     /// Sensing scratch: (measured squared distance, dx, dy in the robot frame, rank by true
     /// distance) of the readings of one robot.
     readings: Vec<(f64, f64, f64, u32)>,
@@ -165,7 +158,8 @@ impl PhysicsWorld {
             friction_limit: robot.wheel_friction_limit(),
         };
         let footprint_radius = {
-            let dx = (robot.footprint_center_x - robot.center_of_mass_x).abs() + 0.5 * robot.footprint_length;
+            let dx = (robot.footprint_center_x - robot.center_of_mass_x).abs()
+                + 0.5 * robot.footprint_length;
             dx.hypot(0.5 * robot.footprint_width)
         };
         let mut rapier = RapierWorld::new();
@@ -173,6 +167,11 @@ impl PhysicsWorld {
         // through the wheel loads, never as a force in the plane.
         rapier.gravity = Vector::ZERO;
         rapier.integration_parameters.dt = config.dt as f32;
+        // Robot-robot contacts as firm as robot-wall ones: a robot held by its tyres is, to a
+        // pusher, as immovable as a wall, and rapier's softer default for moving pairs lets a
+        // pusher with 36 N of traction sink ~7 mm into it (~2 mm at this stiffness).
+        rapier.integration_parameters.contact_softness =
+            SpringCoefficients::contact_static_defaults();
         add_walls(&mut rapier, &config);
         for o in &config.obstacles {
             add_obstacle(&mut rapier, o);
@@ -196,6 +195,7 @@ impl PhysicsWorld {
             odo_scale: Vec::new(),
             pre_theta: Vec::new(),
             pre_vel: Vec::new(),
+            pre_com: Vec::new(),
             pre_impulses: Vec::new(),
             correction_margin: 0.0,
             free: BTreeSet::new(),
@@ -203,10 +203,6 @@ impl PhysicsWorld {
             sense_rng,
             odo_rng,
             candidates: Vec::new(),
-            pairs: Vec::new(),
-            pair_offsets: Vec::new(),
-            pair_cursor: Vec::new(),
-            bucketed: Vec::new(),
             readings: Vec::new(),
             broad_phase_stale: false,
             time: 0.0,
@@ -290,6 +286,7 @@ impl PhysicsWorld {
                 self.odo_scale.push([0.0; 2]);
                 self.pre_theta.push(0.0);
                 self.pre_vel.push(BodyVelocity::default());
+                self.pre_com.push([0.0; 2]);
                 self.pre_impulses.push([[0.0; 2]; 2]);
                 n - 1
             }
@@ -487,6 +484,8 @@ impl PhysicsWorld {
             let lv = body.linvel();
             let theta = body.rotation().angle() as f64;
             self.pre_theta[i] = theta;
+            let com = body.center_of_mass();
+            self.pre_com[i] = [com.x as f64, com.y as f64];
             let mut v = BodyVelocity {
                 vx: lv.x as f64,
                 vy: lv.y as f64,
@@ -568,14 +567,36 @@ impl PhysicsWorld {
             // with the contacts. Without this, a robot shoved by another would slide one step's
             // worth every step (floor friction lagging the contact by a step), so a pusher with
             // less traction than the pushed robot's grip could still shove it along.
+            // The motion rapier gave the body this step, as a velocity: it includes the push
+            // of rapier's penetration correction, which its final velocity leaves out but which
+            // moves the body all the same, so the tyres must resist it too.
             let pre = self.pre_vel[i];
-            if (v.vx - pre.vx).abs() + (v.vy - pre.vy).abs() + (v.omega - pre.omega).abs() > 1e-6 {
-                let before = v;
-                continue_wheel_patches(&mut v, theta, &geom, self.commands[i], dt, &mut self.pre_impulses[i]);
+            let pc = self.pre_com[i];
+            let (s, c) = theta.sin_cos();
+            let com_now = [x + c * geom.com_x, y + s * geom.com_x];
+            let moved = BodyVelocity {
+                vx: (com_now[0] - pc[0]) / dt,
+                vy: (com_now[1] - pc[1]) / dt,
+                omega: wrap_angle(theta - self.pre_theta[i]) / dt,
+            };
+            let f32_noise = 1e-5 * (1.0 + com_now[0].abs() + com_now[1].abs()) / dt;
+            if (moved.vx - pre.vx).abs() + (moved.vy - pre.vy).abs() > f32_noise
+                || (v.vx - pre.vx).abs() + (v.vy - pre.vy).abs() + (v.omega - pre.omega).abs()
+                    > 1e-6
+            {
+                let before = moved;
+                v = moved;
+                continue_wheel_patches(
+                    &mut v,
+                    theta,
+                    &geom,
+                    self.commands[i],
+                    dt,
+                    &mut self.pre_impulses[i],
+                );
                 let (dvx, dvy, dw) = (v.vx - before.vx, v.vy - before.vy, v.omega - before.omega);
                 // Centre of mass and heading moved by the velocity change over the step.
-                let (s, c) = theta.sin_cos();
-                let com = [x + c * geom.com_x + dvx * dt, y + s * geom.com_x + dvy * dt];
+                let com = [com_now[0] + dvx * dt, com_now[1] + dvy * dt];
                 theta += dw * dt;
                 let (s, c) = theta.sin_cos();
                 x = com[0] - c * geom.com_x;
@@ -584,7 +605,10 @@ impl PhysicsWorld {
                     .correction_margin
                     .max((dvx.hypot(dvy) + dw.abs() * self.footprint_radius) * dt);
                 if let Some(body) = self.rapier.bodies.get_mut(h) {
-                    body.set_position(Pose::new(Vector::new(x as f32, y as f32), theta as f32), true);
+                    body.set_position(
+                        Pose::new(Vector::new(x as f32, y as f32), theta as f32),
+                        true,
+                    );
                     body.set_linvel(Vector::new(v.vx as f32, v.vy as f32), true);
                     body.set_angvel(v.omega as f32, true);
                 }
@@ -650,9 +674,8 @@ impl PhysicsWorld {
     /// (true positions: range is physics); it is then reported, with Gaussian noise of
     /// `noise_std` on each coordinate and unless dropped out, as a relative position in the
     /// robot's own frame. Up to `min(sensing.max_neighbours, frame.max_neighbours)` are kept,
-    /// nearest (as measured) first. Candidates come from rapier's broad-phase BVH (one
-    /// traversal of the tree against itself, pruned at range R), never from a scan over all
-    /// pairs.
+    /// nearest (as measured) first. Candidates come from rapier's broad-phase BVH (a box query
+    /// around each robot), never from a scan over all pairs.
     ///
     /// `frame` is resized to [`Self::slot_count`] if needed; free and quarantined slots are
     /// marked inactive with no neighbours.
@@ -673,7 +696,8 @@ impl PhysicsWorld {
         // The BVH holds f32 boxes: widen the query a little so rounding never loses a neighbour
         // exactly at range; the exact f64 distance test below decides.
         // And the last step's floor correction moved some bodies after rapier had boxed them.
-        let reach = (params.range + 1e-3 + 1e-6 * params.range + 2.0 * self.correction_margin) as f32;
+        let reach =
+            (params.range + 1e-3 + 1e-6 * params.range + 2.0 * self.correction_margin) as f32;
         let reported = if self.config.odometry.enabled {
             &self.estimate
         } else {
@@ -685,64 +709,6 @@ impl PhysicsWorld {
             &self.rapier.colliders,
             QueryFilter::default(),
         );
-        // One simultaneous traversal of the broad-phase BVH against itself, pruning node pairs
-        // whose boxes are more than R apart, yields every candidate pair in O(N + pairs) —
-        // cheaper than one top-down query per robot (O(N log N) node visits). Each pair of
-        // robots comes out in both orders; it is kept once (i < j) and stored for both.
-        // A robot's pose point lies inside its collider's box, so no neighbour within R is
-        // pruned.
-        self.pairs.clear();
-        let colliders = &self.rapier.colliders;
-        let slot_of = |leaf: u32| -> Option<usize> {
-            // Walls and obstacles carry u128::MAX in `user_data`, robots their slot.
-            let j = colliders.get_unknown_gen(leaf)?.0.user_data;
-            (j < n as u128).then_some(j as usize)
-        };
-        for (l1, l2) in query.bvh.leaf_pairs(query.bvh, |a, b| {
-            a.aabb().loosened(reach).intersects(&b.aabb())
-        }) {
-            if l1 >= l2 {
-                continue;
-            }
-            let (Some(i), Some(j)) = (slot_of(l1), slot_of(l2)) else {
-                continue;
-            };
-            if self.bodies[i].is_none()
-                || self.is_quarantined[i]
-                || self.bodies[j].is_none()
-                || self.is_quarantined[j]
-            {
-                continue;
-            }
-            let dx = self.truth.x[j] - self.truth.x[i];
-            let dy = self.truth.y[j] - self.truth.y[i];
-            let d2 = dx * dx + dy * dy;
-            if d2 <= range2 {
-                self.pairs.push((i as u32, j as u32, d2));
-            }
-        }
-        // Bucket the pairs by sensing robot (a counting sort: two passes, no comparisons).
-        self.pair_offsets.clear();
-        self.pair_offsets.resize(n + 1, 0);
-        for &(i, j, _) in &self.pairs {
-            self.pair_offsets[i as usize + 1] += 1;
-            self.pair_offsets[j as usize + 1] += 1;
-        }
-        for i in 0..n {
-            self.pair_offsets[i + 1] += self.pair_offsets[i];
-        }
-        self.pair_cursor.clear();
-        self.pair_cursor.extend_from_slice(&self.pair_offsets[..n]);
-        self.bucketed.clear();
-        self.bucketed.resize(2 * self.pairs.len(), (0.0, 0));
-        for &(i, j, d2) in &self.pairs {
-            let ci = &mut self.pair_cursor[i as usize];
-            self.bucketed[*ci as usize] = (d2, j);
-            *ci += 1;
-            let cj = &mut self.pair_cursor[j as usize];
-            self.bucketed[*cj as usize] = (d2, i);
-            *cj += 1;
-        }
         for i in 0..n {
             let active = self.bodies[i].is_some() && !self.is_quarantined[i];
             frame.active[i] = active;
@@ -760,12 +726,30 @@ impl PhysicsWorld {
                 continue;
             }
             let (x, y) = (self.truth.x[i], self.truth.y[i]);
+            // One top-down BVH query per robot, a box of half-size R around it. A robot's pose
+            // point lies inside its collider's box, so no neighbour within R is missed. (A
+            // single traversal of the tree against itself was tried: no faster here, and its
+            // deeper traversal stack spills to the heap.)
+            let centre = Vector::new(x as f32, y as f32);
+            let aabb = Aabb::new(centre - Vector::splat(reach), centre + Vector::splat(reach));
             self.candidates.clear();
-            let (lo, hi) = (
-                self.pair_offsets[i] as usize,
-                self.pair_offsets[i + 1] as usize,
-            );
-            self.candidates.extend_from_slice(&self.bucketed[lo..hi]);
+            for (_, co) in query.intersect_aabb_conservative(aabb) {
+                // Walls and obstacles carry u128::MAX in `user_data`, robots their slot.
+                let j = co.user_data;
+                if j >= n as u128 {
+                    continue;
+                }
+                let j = j as usize;
+                if j == i || self.bodies[j].is_none() || self.is_quarantined[j] {
+                    continue;
+                }
+                let dx = self.truth.x[j] - x;
+                let dy = self.truth.y[j] - y;
+                let d2 = dx * dx + dy * dy;
+                if d2 <= range2 {
+                    self.candidates.push((d2, j as u32));
+                }
+            }
             // Sorted by true distance (ties by id) so the noise draws do not depend on the
             // BVH's traversal order.
             self.candidates
