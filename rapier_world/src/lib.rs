@@ -52,15 +52,26 @@
 //! chassis by joints whose force and torque are capped). It was not taken because its caps act
 //! on the whole robot, a linear and an angular one, not on each wheel: it cannot tell a push at
 //! the axle from one at the nose, gives no per-wheel slip for the encoders, and in rapier would
-//! add a second body and two joints per robot to the solver (a 10,000-robot swarm would triple
-//! the solver's work). Per-wheel impulses are exact Coulomb friction per step, cost a few dozen
-//! flops per robot, and leave rapier's solver with only the real contacts.
+//! add a second body and two capped joints per robot to the solver. Per-wheel impulses are
+//! exact Coulomb friction per step, cost a few dozen flops per robot (a closed form while the
+//! tyres grip, a small projected Gauss–Seidel loop when they slide), and leave rapier's solver
+//! with only the real contacts. (rapier's joint motors were also considered as
+//! solver-integrated patches; but a free-axis joint applies its force on the first body at the
+//! second body's anchor, in the first body's axes, so every wheel joint would need its frames
+//! rewritten every step.)
 //!
-//! The price: floor friction is applied before rapier's contact solve, not inside it, so an
-//! impulse a collision gives in one step is resisted by friction from the next step on (the
-//! momentum balance holds over steps; a robot shoved by another slides at most one step's
-//! worth before the tyres act). External pushes through [`PhysicsWorld::apply_force`] are
-//! folded in before the friction solve, so the static-friction threshold is exact for them.
+//! Floor and contacts are solved in two passes around rapier's step, sharing one budget per
+//! wheel per step: before it, the impulses that drive toward the commanded rim speeds (and
+//! absorb pushes from [`PhysicsWorld::apply_force`], so the static-friction threshold is exact
+//! for them); after it, for robots whose motion rapier changed through contacts, the same
+//! accumulated impulses continue against that change — including the displacement of rapier's
+//! penetration correction, which moves bodies without showing in their final velocity — and
+//! the body is moved as if the tyres had acted together with the contact. Without the second
+//! pass, floor friction would lag every contact by a step and a robot with 36 N of traction
+//! could shove a robot whose tyres hold 65 N sideways along at 5 cm/s (the regression test
+//! `a_pusher_weaker_than_the_tyres_grip_cannot_shove_a_robot_sideways`). Robot–robot contacts
+//! use rapier's firmer wall-contact softness, since a robot held by its tyres is, to a pusher,
+//! as immovable as a wall.
 //!
 //! ## Sensing and odometry
 //!
