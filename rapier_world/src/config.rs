@@ -272,3 +272,61 @@ impl WorldConfig {
         self.odometry.validate()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_world_config_reads_from_toml_with_defaults_filled_in() {
+        let text = r#"
+            dt = 0.01
+            seed = 7
+            [arena]
+            min_x = -5.0
+            min_y = -4.0
+            max_x = 5.0
+            max_y = 4.0
+            [sensing]
+            range = 1.5
+            [[obstacles]]
+            type = "circle"
+            x = 1.0
+            y = 2.0
+            radius = 0.3
+            [[obstacles]]
+            type = "polygon"
+            points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]
+        "#;
+        let c: WorldConfig = toml::from_str(text).unwrap();
+        c.validate().unwrap();
+        assert_eq!(c.dt, 0.01);
+        assert_eq!(c.sensing.range, 1.5);
+        assert_eq!(
+            c.sensing.max_neighbours,
+            SensingParams::default().max_neighbours
+        );
+        assert_eq!(c.obstacles.len(), 2);
+        assert_eq!(c.robot, Er1Params::default());
+        assert!(matches!(c.obstacles[0], Obstacle::Circle { radius, .. } if radius == 0.3));
+        let err =
+            toml::from_str::<WorldConfig>("[sensing]\nrange = 1.0\nrnage = 2.0\n").unwrap_err();
+        assert!(err.to_string().contains("rnage"), "{err}");
+    }
+
+    #[test]
+    fn convexity_and_area() {
+        let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        assert!(is_convex(&square));
+        assert!((signed_area(&square) - 1.0).abs() < 1e-12);
+        let l = [
+            [0.0, 0.0],
+            [2.0, 0.0],
+            [2.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 2.0],
+            [0.0, 2.0],
+        ];
+        assert!(!is_convex(&l));
+    }
+}
