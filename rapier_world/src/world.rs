@@ -562,14 +562,14 @@ impl PhysicsWorld {
                 newly.push(RobotId(i as u32));
                 continue;
             }
-            // Contacts changed the velocity during rapier's solve: let the tyres react within
-            // what is left of this step's grip, and move the body as if they had acted together
-            // with the contacts. Without this, a robot shoved by another would slide one step's
-            // worth every step (floor friction lagging the contact by a step), so a pusher with
-            // less traction than the pushed robot's grip could still shove it along.
-            // The motion rapier gave the body this step, as a velocity: it includes the push
-            // of rapier's penetration correction, which its final velocity leaves out but which
-            // moves the body all the same, so the tyres must resist it too.
+            // If contacts changed the body's motion during rapier's solve, let the tyres react
+            // within what is left of this step's grip, and move the body as if they had acted
+            // together with the contacts. Without this, a robot shoved by another would slide
+            // one step's worth every step (floor friction lagging the contact by a step), so a
+            // pusher with less traction than the pushed robot's grip could still shove it along.
+            // The motion is taken from the displacement, not the final velocity: rapier's
+            // penetration correction moves bodies without leaving velocity behind, and the
+            // tyres must resist that push too.
             let pre = self.pre_vel[i];
             let pc = self.pre_com[i];
             let (s, c) = theta.sin_cos();
@@ -579,6 +579,7 @@ impl PhysicsWorld {
                 vy: (com_now[1] - pc[1]) / dt,
                 omega: wrap_angle(theta - self.pre_theta[i]) / dt,
             };
+            // Positions are f32 in rapier: below this, a displacement difference is rounding.
             let f32_noise = 1e-5 * (1.0 + com_now[0].abs() + com_now[1].abs()) / dt;
             if (moved.vx - pre.vx).abs() + (moved.vy - pre.vy).abs() > f32_noise
                 || (v.vx - pre.vx).abs() + (v.vy - pre.vy).abs() + (v.omega - pre.omega).abs()
