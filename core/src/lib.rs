@@ -36,9 +36,11 @@ pub mod implicit;
 pub mod metrics;
 pub mod params;
 pub mod pointmass;
+pub mod record;
 pub mod scenario;
 pub mod shapes;
 pub mod sim;
+pub mod trace;
 
 pub use component::{Component, Variable, VariableTable};
 pub use controller::{LibraryEntry, SwarmController};
