@@ -349,7 +349,7 @@ impl Default for RecordOptions {
         Self {
             truth_hz: 10.0,
             scene_hz: 10.0,
-            grid_resolution: 0.1,
+            grid_resolution: 0.2,
             contour_resolution: crate::sim::CONTOUR_RESOLUTION,
             chunk_size: 1024 * 1024,
         }
@@ -534,7 +534,7 @@ fn put_varint(buf: &mut Vec<u8>, mut v: u64) {
 
 #[inline]
 fn varint_len(v: u64) -> usize {
-    ((64 - (v | 1).leading_zeros() as usize) + 6) / 7
+    (64 - (v | 1).leading_zeros() as usize).div_ceil(7)
 }
 
 #[inline]
@@ -1116,7 +1116,7 @@ impl std::fmt::Debug for Recorder {
 
 /// Simulated time (s) to nanoseconds.
 pub fn time_ns(t: f64, topic: &'static str) -> Result<u64, RecordError> {
-    if !(t.is_finite() && t >= 0.0 && t < 1.8e10) {
+    if !(0.0..1.8e10).contains(&t) {
         return Err(RecordError::BadTime { t, topic });
     }
     Ok((t * 1e9).round() as u64)

@@ -32,7 +32,7 @@ use std::path::Path;
 use mcap::records::{self, Record};
 use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
 use prost::Message as _;
-use prost_types::field_descriptor_proto::{Label, Type};
+use prost_types::field_descriptor_proto::Type;
 use prost_types::{FieldDescriptorProto, FileDescriptorSet};
 use serde::Deserialize;
 
@@ -433,6 +433,33 @@ impl Source {
     }
 }
 
+/// The summary section of a complete file (seeking to it; `None` for a truncated or damaged
+/// file, which is then read from the start only).
+fn read_summary(path: &Path) -> Option<mcap::Summary> {
+    use mcap::sans_io::summary_reader::{SummaryReadEvent, SummaryReader, SummaryReaderOptions};
+    use std::io::Seek;
+    let mut f = File::open(path).ok()?;
+    let size = f.metadata().ok()?.len();
+    let mut r = SummaryReader::new_with_options(
+        SummaryReaderOptions::default()
+            .with_file_size(size)
+            .with_record_length_limit(RECORD_LIMIT),
+    );
+    while let Some(event) = r.next_event() {
+        match event.ok()? {
+            SummaryReadEvent::ReadRequest(n) => {
+                let got = f.read(r.insert(n.clamp(1, MAX_READ))).ok()?;
+                r.notify_read(got);
+            }
+            SummaryReadEvent::SeekRequest(to) => {
+                let pos = f.seek(to).ok()?;
+                r.notify_seeked(pos);
+            }
+        }
+    }
+    r.finish()
+}
+
 // ---------------------------------------------------------------------------------------------
 // Protobuf decoding by descriptor
 
@@ -500,7 +527,6 @@ impl ProtoDecoder {
             let Some((ty, kind)) = field_kind(f) else {
                 continue; // unsupported types are skipped on the wire
             };
-            let _repeated = f.label() == Label::Repeated;
             by_number.insert(f.number() as u32, fields.len());
             fields.push(FieldDesc {
                 name: f.name().to_string(),
@@ -708,6 +734,13 @@ const TRUTH_FIELDS: &[(&str, ValueType)] = &[
 // ---------------------------------------------------------------------------------------------
 // The reader
 
+/// What a known channel must carry: schema name, schema encoding, required fields.
+type Expected = (
+    &'static str,
+    &'static str,
+    &'static [(&'static str, ValueType)],
+);
+
 #[derive(Debug, Clone)]
 enum Decoder {
     Inputs(ProtoDecoder),
@@ -789,6 +822,7 @@ impl TraceReader {
         if got < magic.len() || magic != mcap::MAGIC {
             return Err(TraceError::NotMcap { path: shown });
         }
+        let summary = read_summary(path);
         let file = File::open(path).map_err(&io)?;
         let mut r = Self {
             path: shown,
@@ -813,6 +847,29 @@ impl TraceReader {
             done: false,
             truncated: None,
         };
+        // A complete file's summary lists every channel, wherever it was first declared.
+        if let Some(sm) = summary {
+            let mut chans: Vec<_> = sm.channels.values().collect();
+            chans.sort_by_key(|c| c.id);
+            for c in chans {
+                let schema_id = c.schema.as_ref().map_or(0, |sc| sc.id);
+                if let Some(sc) = &c.schema {
+                    r.register(Rec::Schema {
+                        id: sc.id,
+                        name: sc.name.clone(),
+                        encoding: sc.encoding.clone(),
+                        data: sc.data.to_vec(),
+                    });
+                }
+                r.register(Rec::Channel(records::Channel {
+                    id: c.id,
+                    schema_id,
+                    topic: c.topic.clone(),
+                    message_encoding: c.message_encoding.clone(),
+                    metadata: c.metadata.clone(),
+                }));
+            }
+        }
         let mut metadata: Vec<records::Metadata> = Vec::new();
         // Everything before the first message: metadata, schemas, channels.
         let mut eof_error = None;
@@ -969,7 +1026,7 @@ impl TraceReader {
     fn bind(&mut self, id: u16) -> Result<(), TraceError> {
         let st = &self.channels[&id];
         let info = st.info.clone();
-        let expected: Option<(&str, &str, &[(&str, ValueType)])> = match info.topic.as_str() {
+        let expected: Option<Expected> = match info.topic.as_str() {
             topics::INPUTS => Some((schema_names::INPUTS, "protobuf", INPUT_FIELDS)),
             topics::OUTPUTS => Some((schema_names::OUTPUTS, "protobuf", OUTPUT_FIELDS)),
             topics::PARAMETERS => Some((schema_names::PARAMETERS, "protobuf", &[])),
@@ -1144,11 +1201,10 @@ impl TraceReader {
                 let x = take_reals(&mut f, d, "x");
                 let n = x.len();
                 let neighbour_dx = take_reals(&mut f, d, "neighbour_dx");
-                let k = if n > 0 {
-                    neighbour_dx.len() / n
-                } else {
-                    self.meta.max_neighbours
-                };
+                let k = neighbour_dx
+                    .len()
+                    .checked_div(n)
+                    .unwrap_or(self.meta.max_neighbours);
                 let inputs = SensorFrame {
                     max_neighbours: k,
                     active: take_bools(&mut f, d, "active"),
