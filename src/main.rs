@@ -10,6 +10,7 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use isoswarm_core::contour::ZeroContour;
+use isoswarm_core::record;
 use isoswarm_core::scenario::{RobotModel, Scenario};
 use isoswarm_core::shapes::Shape;
 use isoswarm_core::sim::{CONTOUR_RESOLUTION, PhaseSummary, Plant, Runner, point_mass_runner};
@@ -139,7 +140,13 @@ fn run(args: RunArgs) -> Result<()> {
         RobotModel::PointMass => {
             let (runner, _shapes) = point_mass_runner(&s)?;
             let glyph = render::RobotGlyph::Disc(s.point_mass.radius);
-            run_scenario(runner, &s, glyph, &out)?
+            run_scenario(
+                runner,
+                &s,
+                glyph,
+                record::RobotGlyph::for_scenario(&s),
+                &out,
+            )?
         }
         RobotModel::Er1 => {
             let robot = isoswarm_world::Er1Params::default();
@@ -148,8 +155,14 @@ fn run(args: RunArgs) -> Result<()> {
                 robot.footprint_width,
                 robot.footprint_center_x,
             );
+            // The recorded box: the ER1 footprint, about 0.6 m tall (2002 press material).
+            let box3 = record::RobotGlyph::Box {
+                length: robot.footprint_length,
+                width: robot.footprint_width,
+                height: 0.6,
+            };
             let (runner, _shapes) = isoswarm_world::er1_runner_with(&s, robot)?;
-            run_scenario(runner, &s, glyph, &out)?
+            run_scenario(runner, &s, glyph, box3, &out)?
         }
     };
     let wall_s = wall.elapsed().as_secs_f64();
@@ -176,6 +189,7 @@ fn run_scenario<P: Plant>(
     mut runner: Runner<P>,
     s: &Scenario,
     glyph: render::RobotGlyph,
+    recorded_glyph: record::RobotGlyph,
     out: &std::path::Path,
 ) -> Result<Vec<PhaseSummary>> {
     let mut pictures: Vec<(usize, Vec<[f64; 3]>)> = Vec::new();
@@ -185,7 +199,25 @@ fn run_scenario<P: Plant>(
         .map(|p| p.end.min(s.duration_s()))
         .collect();
     let dt = runner.settings.control_dt;
-    let summaries = runner.run(s.duration_s(), |r, _| {
+    let trace = out.join("trace.mcap");
+    let meta = record::RecordingMeta::from_scenario(s, &runner.controller, recorded_glyph);
+    let options = record::RecordOptions::from_scenario(s);
+    let mut rec = record::Recorder::create(&trace, &meta, options, &runner.controller)?;
+    record::install_interrupt_handler()?;
+    let bar = indicatif::ProgressBar::new((s.duration_s() * 10.0).round() as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {msg}")
+            .expect("static template")
+            .progress_chars("=> "),
+    );
+    let started = Instant::now();
+    let run = record::run_recorded(&mut runner, &mut rec, s.duration_s(), |r, _| {
+        if r.steps() % 10 == 0 {
+            let t = r.time();
+            let rtf = t / started.elapsed().as_secs_f64().max(1e-9);
+            bar.set_position((t * 10.0).round() as u64);
+            bar.set_message(format!("t = {t:.0} s, real-time factor {rtf:.0}"));
+        }
         if let Some(p) = r.phase()
             && (r.time() - ends[p]).abs() < 0.5 * dt
         {
@@ -196,7 +228,24 @@ fn run_scenario<P: Plant>(
                 .collect();
             pictures.push((p, poses));
         }
-    })?;
+    });
+    bar.finish_and_clear();
+    // Finish the file whatever happened, so a failed or interrupted run still leaves a valid
+    // trace of what it did.
+    let written = rec.finish()?;
+    let (outcome, summaries) = run?;
+    say!(
+        "wrote {} ({:.1} MB, {} messages)",
+        trace.display(),
+        written.bytes as f64 / 1e6,
+        written.total_messages()
+    );
+    if outcome.interrupted {
+        say!(
+            "interrupted at t = {:.1} s: the trace and summary cover the run so far",
+            outcome.t_end
+        );
+    }
     for (p, poses) in pictures {
         let ph = &runner.phases[p];
         let f = runner.controller.library()[ph.index as usize]

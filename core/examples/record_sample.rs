@@ -42,7 +42,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         &runner.controller,
     )?;
     record::install_interrupt_handler()?;
-    let out = record::run_recorded(&mut runner, &mut rec, s.duration_s(), |_, _| {})?;
+    let (out, _) = record::run_recorded(&mut runner, &mut rec, s.duration_s(), |_, _| {})?;
     let summary = rec.finish()?;
     let per = summary.bytes as f64 / (robots as f64 * out.steps.max(1) as f64);
     println!(

@@ -97,7 +97,7 @@ use crate::error::ComponentError;
 use crate::implicit::ImplicitFunction;
 use crate::metrics::StepMetrics;
 use crate::scenario::{RobotModel, Scenario};
-use crate::sim::{Plant, Runner, Truth};
+use crate::sim::{PhaseSummary, Plant, Runner, Truth};
 
 /// Version of the trace layout (channels, schemas, metadata). A reader refuses other versions.
 pub const TRACE_FORMAT_VERSION: u32 = 1;
@@ -1677,44 +1677,57 @@ pub struct RunOutcome {
 /// change), each function switch, the controller's inputs and outputs every step, truth and
 /// scene at their rates, and the metrics; `observe` is called after each step. Stops early,
 /// with a complete file still to [`Recorder::finish`], when [`interrupted`] becomes true.
+/// Returns how the run ended and the summary of every phase (as [`Runner::run`]).
 pub fn run_recorded<P: Plant>(
     runner: &mut Runner<P>,
     rec: &mut Recorder,
     until: f64,
     mut observe: impl FnMut(&Runner<P>, &crate::sim::MacroStep),
-) -> Result<RunOutcome, RecordError> {
-    let half = 0.5 * runner.settings.control_dt;
+) -> Result<(RunOutcome, Vec<PhaseSummary>), RecordError> {
     let t0 = runner.time();
     rec.log_parameters(t0, &runner.controller)?;
     let truth = runner.plant.truth();
     rec.log_truth(t0, &truth)?;
     rec.log_scene(t0, &truth)?;
+    let dt = runner.settings.control_dt;
     let mut steps = 0;
-    let mut stopped = false;
-    while runner.time() + half < until {
-        if interrupted() {
-            stopped = true;
-            break;
-        }
-        let t = runner.time();
-        let m = runner.step()?;
+    let mut failed = None;
+    let (summaries, completed) = runner.run_while(until, |r, m| {
         steps += 1;
-        if m.phase_started.is_some() {
-            rec.log_function(t, &runner.controller)?;
+        if let Err(e) = log_step(rec, r, m, m.metrics.t - dt) {
+            failed = Some(e);
+            return false;
         }
-        rec.log_parameters(t, &runner.controller)?;
-        rec.log_controller(t, &runner.controller)?;
-        let truth = runner.plant.truth();
-        rec.log_truth(m.metrics.t, &truth)?;
-        rec.log_scene(m.metrics.t, &truth)?;
-        rec.log_metrics(&m.metrics)?;
-        observe(runner, &m);
+        observe(r, m);
+        !interrupted()
+    })?;
+    if let Some(e) = failed {
+        return Err(e);
     }
-    Ok(RunOutcome {
+    let outcome = RunOutcome {
         steps,
         t_end: runner.time(),
-        interrupted: stopped,
-    })
+        interrupted: !completed,
+    };
+    Ok((outcome, summaries))
+}
+
+/// Records one macro step that started at `t` (s).
+fn log_step<P: Plant>(
+    rec: &mut Recorder,
+    r: &Runner<P>,
+    m: &crate::sim::MacroStep,
+    t: f64,
+) -> Result<(), RecordError> {
+    if m.phase_started.is_some() {
+        rec.log_function(t, &r.controller)?;
+    }
+    rec.log_parameters(t, &r.controller)?;
+    rec.log_controller(t, &r.controller)?;
+    let truth = r.plant.truth();
+    rec.log_truth(m.metrics.t, &truth)?;
+    rec.log_scene(m.metrics.t, &truth)?;
+    rec.log_metrics(&m.metrics)
 }
 
 #[cfg(test)]

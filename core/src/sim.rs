@@ -266,8 +266,24 @@ impl<P: Plant> Runner<P> {
         until: f64,
         mut observe: impl FnMut(&Self, &MacroStep),
     ) -> Result<Vec<PhaseSummary>, ComponentError> {
+        Ok(self
+            .run_while(until, |r, m| {
+                observe(r, m);
+                true
+            })?
+            .0)
+    }
+
+    /// [`Self::run`] with an observer that may stop the run early by returning `false`.
+    /// Returns the phase summaries (the last one as of the stop) and whether `until` was reached.
+    pub fn run_while(
+        &mut self,
+        until: f64,
+        mut observe: impl FnMut(&Self, &MacroStep) -> bool,
+    ) -> Result<(Vec<PhaseSummary>, bool), ComponentError> {
         let mut out = Vec::new();
         let half = 0.5 * self.settings.control_dt;
+        let mut completed = true;
         while self.time() + half < until {
             // A phase ending now is summarised before the next one switches in.
             if let Some(p) = self.phase
@@ -279,12 +295,15 @@ impl<P: Plant> Runner<P> {
                 out.push(self.summarize(p));
             }
             let m = self.step()?;
-            observe(self, &m);
+            if !observe(self, &m) {
+                completed = false;
+                break;
+            }
         }
         if let Some(p) = self.phase {
             out.push(self.summarize(p));
         }
-        Ok(out)
+        Ok((out, completed))
     }
 
     /// The figures of phase `p` as of now.

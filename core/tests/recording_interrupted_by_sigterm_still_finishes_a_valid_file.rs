@@ -23,7 +23,7 @@ fn recording_interrupted_by_sigterm_still_finishes_a_valid_file() {
     .unwrap();
     record::install_interrupt_handler().unwrap();
     assert!(!record::interrupted());
-    let out = record::run_recorded(&mut runner, &mut rec, s.duration_s(), |r, _| {
+    let (out, _) = record::run_recorded(&mut runner, &mut rec, s.duration_s(), |r, _| {
         if r.steps() == 25 {
             signal_hook::low_level::raise(signal_hook::consts::SIGTERM).unwrap();
         }
