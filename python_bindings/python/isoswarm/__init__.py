@@ -1,0 +1,51 @@
+"""isoswarm: swarms of robots shaped by interpolated implicit functions.
+
+A Rust implementation of *Controlling Swarms of Robots Using Interpolated Implicit Functions*
+(Chaimowicz, Michael, Kumar) with a typed Python face for co-simulation orchestrators:
+
+- :class:`Shape`, :class:`ImplicitFunction`, :class:`Similarity` -- load a shipped shape or fit
+  one from NumPy arrays, evaluate value and gradient on ``(N, 2)`` arrays, transform it;
+- :class:`SwarmController` -- the controller as a stepping component (variable table, ``get``/
+  ``set`` by name or value reference, ``do_step``, ``reset``, ``snapshot``/``restore``);
+- :class:`Simulation` -- a scenario's plant and controller coupled by the native run loop.
+
+Every error is an :class:`Error` (:class:`FitError`, :class:`ShapeError`,
+:class:`ComponentError`, :class:`ScenarioError`, :class:`RecordError`, :class:`InternalError`)
+carrying the Rust error's message. Stepping and batched evaluation release the GIL.
+"""
+
+from ._isoswarm import (
+    ComponentError,
+    Error,
+    FitError,
+    FitReport,
+    ImplicitFunction,
+    InternalError,
+    RecordError,
+    ScenarioError,
+    Shape,
+    ShapeError,
+    Similarity,
+    Simulation,
+    SwarmController,
+    Variable,
+    __version__,
+)
+
+__all__ = [
+    "ComponentError",
+    "Error",
+    "FitError",
+    "FitReport",
+    "ImplicitFunction",
+    "InternalError",
+    "RecordError",
+    "ScenarioError",
+    "Shape",
+    "ShapeError",
+    "Similarity",
+    "Simulation",
+    "SwarmController",
+    "Variable",
+    "__version__",
+]

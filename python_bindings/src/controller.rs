@@ -1,0 +1,342 @@
+//! `SwarmController`: the controller component, a thin wrapper over
+//! `isoswarm_core::SwarmController`.
+
+use isoswarm_core::component::Causality;
+use isoswarm_core::shapes::Shape;
+use isoswarm_core::{Component, ControllerParams, LibraryEntry, RobotKind, SwarmController};
+use numpy::PyArray1;
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyBytes, PyString};
+
+use crate::component::{self, PyVariable};
+use crate::convert::{from_py, to_py};
+use crate::errors::{PyResultExt, catch, guard, internal};
+use crate::shape::{PyImplicitFunction, PyShape, PySimilarity, similarity_arg};
+
+/// Library entries from a Python list of shape names/paths, `Shape`s, `ImplicitFunction`s or
+/// `(name, ImplicitFunction)` pairs.
+pub fn library_arg(py: Python<'_>, shapes: &[Bound<'_, PyAny>]) -> PyResult<Vec<LibraryEntry>> {
+    let mut out = Vec::with_capacity(shapes.len());
+    for (i, s) in shapes.iter().enumerate() {
+        if let Ok(name) = s.cast::<PyString>() {
+            let name = name.to_str()?.to_string();
+            let shape = py
+                .detach(|| catch(|| Shape::load(&name)))
+                .map_err(internal)?
+                .py()?;
+            out.push(LibraryEntry {
+                name,
+                function: shape.function,
+            });
+        } else if let Ok(sh) = s.cast::<PyShape>() {
+            let sh = &sh.get().inner;
+            out.push(LibraryEntry {
+                name: sh.name.clone(),
+                function: sh.function.clone(),
+            });
+        } else if let Ok(f) = s.cast::<PyImplicitFunction>() {
+            out.push(LibraryEntry {
+                name: format!("function {i}"),
+                function: f.get().inner.clone(),
+            });
+        } else if let Ok((name, f)) = s.extract::<(String, Bound<'_, PyImplicitFunction>)>() {
+            out.push(LibraryEntry {
+                name,
+                function: f.get().inner.clone(),
+            });
+        } else {
+            return Err(PyTypeError::new_err(format!(
+                "shapes[{i}] must be a shape name or path, a Shape, an ImplicitFunction or a \
+                 (name, ImplicitFunction) pair, got {}",
+                s.get_type().name()?
+            )));
+        }
+    }
+    Ok(out)
+}
+
+/// Parses `"point-mass"` / `"unicycle"` (also `"er1"`).
+pub fn robot_kind_arg(robot: &str) -> PyResult<RobotKind> {
+    match robot {
+        "point-mass" | "point_mass" => Ok(RobotKind::PointMass),
+        "unicycle" | "er1" => Ok(RobotKind::Unicycle),
+        _ => Err(PyValueError::new_err(format!(
+            "robot must be 'point-mass' or 'unicycle' (or 'er1'), got {robot:?}"
+        ))),
+    }
+}
+
+/// The paper's decentralised swarm controller for N robot slots, as a stepping component.
+///
+/// Each robot's command depends only on its own slot of the inputs (pose estimate, velocity,
+/// sensed neighbours) and the broadcast function parameters. Set inputs with `set`, call
+/// `do_step(t, dt)`, read outputs with `get`. The variable table (`variables`, `inputs`,
+/// `outputs`, `parameters`) is fixed at construction.
+#[pyclass(module = "isoswarm", name = "SwarmController")]
+pub struct PySwarmController {
+    pub inner: SwarmController,
+}
+
+#[pymethods]
+impl PySwarmController {
+    /// `SwarmController(robots, shapes=("er1_ellipse",), *, max_neighbours=8,
+    /// robot="point-mass", params=None, seed=0)`.
+    ///
+    /// `shapes` is the library the broadcast `shape` index selects from: shape names or paths,
+    /// `Shape`s, `ImplicitFunction`s, or `(name, ImplicitFunction)` pairs. `params` is a dict
+    /// of controller parameters in the scenario files' `[controller]` layout (`k`, `c`,
+    /// `repulsion = {range = …}`, …); missing keys keep their defaults, unknown keys are an
+    /// error. Raises `ComponentError` for invalid parameters.
+    #[new]
+    #[pyo3(signature = (robots, shapes = None, *, max_neighbours = 8, robot = "point-mass", params = None, seed = 0))]
+    fn new(
+        py: Python<'_>,
+        robots: usize,
+        shapes: Option<Vec<Bound<'_, PyAny>>>,
+        max_neighbours: usize,
+        robot: &str,
+        params: Option<&Bound<'_, PyAny>>,
+        seed: u64,
+    ) -> PyResult<Self> {
+        let library = match shapes {
+            Some(s) => library_arg(py, &s)?,
+            None => library_arg(py, &[PyString::new(py, "er1_ellipse").into_any()])?,
+        };
+        let mut p: ControllerParams = match params {
+            Some(d) if !d.is_none() => from_py(d, "params")?,
+            _ => ControllerParams::default(),
+        };
+        p.robot = robot_kind_arg(robot)?;
+        p.seed = seed;
+        let inner = guard(|| SwarmController::new(robots, max_neighbours, p, library).py())?;
+        Ok(Self { inner })
+    }
+
+    /// Number of robot slots.
+    #[getter]
+    fn robots(&self) -> usize {
+        self.inner.robots()
+    }
+
+    /// Neighbours sensed per robot (K).
+    #[getter]
+    fn max_neighbours(&self) -> usize {
+        self.inner.inputs.max_neighbours
+    }
+
+    /// Simulated time (s) reached by the steps so far.
+    #[getter]
+    fn time(&self) -> f64 {
+        self.inner.time()
+    }
+
+    /// Every variable, in value-reference order.
+    #[getter]
+    fn variables(&self) -> Vec<PyVariable> {
+        component::variables(&self.inner)
+    }
+
+    /// The input variables (set before each step).
+    #[getter]
+    fn inputs(&self) -> Vec<PyVariable> {
+        component::with_causality(&self.inner, &[Causality::Input])
+    }
+
+    /// The output variables (read after each step).
+    #[getter]
+    fn outputs(&self) -> Vec<PyVariable> {
+        component::with_causality(&self.inner, &[Causality::Output])
+    }
+
+    /// The parameters (structural, fixed and tunable).
+    #[getter]
+    fn parameters(&self) -> Vec<PyVariable> {
+        component::with_causality(
+            &self.inner,
+            &[Causality::Parameter, Causality::StructuralParameter],
+        )
+    }
+
+    /// The variable with this name or value reference. Raises `ComponentError` if none.
+    fn variable(&self, key: &Bound<'_, PyAny>) -> PyResult<PyVariable> {
+        component::lookup(&self.inner, key).map(|inner| PyVariable { inner })
+    }
+
+    /// Reads a variable by name or value reference: a Python scalar, or a new NumPy array
+    /// shaped like the variable (1-D of `count` elements from `start` for a part).
+    #[pyo3(signature = (key, start = 0, count = None))]
+    fn get<'py>(
+        &self,
+        py: Python<'py>,
+        key: &Bound<'py, PyAny>,
+        start: usize,
+        count: Option<usize>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        component::get(py, &self.inner, key, start, count)
+    }
+
+    /// Reads an array variable into `out` (a C-contiguous array of its dtype), allocating
+    /// nothing.
+    #[pyo3(signature = (key, out, start = 0))]
+    fn get_into(
+        &self,
+        key: &Bound<'_, PyAny>,
+        out: &Bound<'_, PyAny>,
+        start: usize,
+    ) -> PyResult<()> {
+        component::get_into(&self.inner, key, out, start)
+    }
+
+    /// Writes a variable by name or value reference: a scalar (broadcast over an array from
+    /// `start`) or an array of the variable's dtype and shape. Raises `TypeError` for a wrong
+    /// dtype, `ValueError` for a wrong shape, `ComponentError` for what the component refuses
+    /// (an output, a non-finite input, an out-of-range value).
+    #[pyo3(signature = (key, value, start = 0))]
+    fn set(
+        &mut self,
+        key: &Bound<'_, PyAny>,
+        value: &Bound<'_, PyAny>,
+        start: usize,
+    ) -> PyResult<()> {
+        component::set(&mut self.inner, key, value, start)
+    }
+
+    /// Sets several variables at once: `set_many({"x": xs, "y": ys, …})`.
+    fn set_many(&mut self, values: &Bound<'_, pyo3::types::PyDict>) -> PyResult<()> {
+        for (k, v) in values.iter() {
+            component::set(&mut self.inner, &k, &v, 0)?;
+        }
+        Ok(())
+    }
+
+    /// Advances from `t` to `t + dt` (s): computes every active robot's command from the
+    /// inputs. The GIL is released. Raises `ComponentError` for a bad `dt` or a non-finite
+    /// input of an active robot.
+    fn do_step(&mut self, py: Python<'_>, t: f64, dt: f64) -> PyResult<()> {
+        let c = &mut self.inner;
+        py.detach(|| catch(|| c.do_step(t, dt)))
+            .map_err(internal)?
+            .py()
+    }
+
+    /// Back to the state right after construction.
+    fn reset(&mut self) {
+        self.inner.reset();
+    }
+
+    /// The whole state as bytes (restorable with `restore`, also in another process).
+    fn snapshot<'py>(&self, py: Python<'py>) -> Bound<'py, PyBytes> {
+        PyBytes::new(py, &self.inner.snapshot())
+    }
+
+    /// Restores a state from `snapshot`. Raises `ComponentError` if it does not fit.
+    fn restore(&mut self, state: &[u8]) -> PyResult<()> {
+        guard(|| self.inner.restore(state).py())
+    }
+
+    /// Switches to library shape `shape` (index or name) under `transform` (a `Similarity`,
+    /// a `(tx, ty, rotation, scale)` tuple or `None`): a broadcast of new parameters.
+    #[pyo3(signature = (shape, transform = None))]
+    fn select(
+        &mut self,
+        shape: &Bound<'_, PyAny>,
+        transform: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let index = match shape.cast::<PyString>() {
+            Ok(name) => {
+                let name = name.to_str()?;
+                self.inner
+                    .library()
+                    .iter()
+                    .position(|e| e.name == name)
+                    .ok_or_else(|| {
+                        crate::errors::ComponentError::new_err(format!(
+                            "no shape '{name}' in the library ({})",
+                            self.library().join(", ")
+                        ))
+                    })? as i64
+            }
+            Err(_) => shape.extract::<i64>().map_err(|_| {
+                PyTypeError::new_err("shape must be a library index (int) or name (str)")
+            })?,
+        };
+        let t = similarity_arg(transform)?;
+        self.inner.select(index, t).py()
+    }
+
+    /// Broadcasts an arbitrary function (shape frame; the current transform still applies).
+    fn set_function(&mut self, function: &Bound<'_, PyImplicitFunction>) {
+        self.inner.set_function(function.get().inner.clone());
+    }
+
+    /// Names of the library shapes, in index order.
+    #[getter]
+    fn library(&self) -> Vec<String> {
+        self.inner
+            .library()
+            .iter()
+            .map(|e| e.name.clone())
+            .collect()
+    }
+
+    /// Index of the selected library shape (−1 while a custom function is broadcast).
+    #[getter]
+    fn shape_index(&self) -> i64 {
+        self.inner.shape_index()
+    }
+
+    /// The formation transform.
+    #[getter]
+    fn transform(&self) -> PySimilarity {
+        PySimilarity {
+            inner: self.inner.transform(),
+        }
+    }
+
+    /// The function the robots currently descend (library shape or custom, transformed).
+    #[getter]
+    fn function(&self) -> PyImplicitFunction {
+        PyImplicitFunction::wrap(self.inner.function().clone(), None)
+    }
+
+    /// The controller parameters as a dict (the `[controller]` layout of scenario files).
+    #[getter]
+    fn params<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_py(py, self.inner.params())
+    }
+
+    /// Replaces the parameters (a broadcast of new gains): a dict like `params`, merged over
+    /// the defaults. The robot kind and seed cannot change.
+    fn set_params(&mut self, params: &Bound<'_, PyAny>) -> PyResult<()> {
+        let mut p: ControllerParams = from_py(params, "params")?;
+        p.robot = self.inner.params().robot;
+        p.seed = self.inner.params().seed;
+        self.inner.set_params(p).py()
+    }
+
+    /// Commanded wheel rim speeds `(robots, 2)` (left, right) of the last step, m/s.
+    #[getter]
+    fn wheel_speeds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
+        let o = &self.inner.outputs;
+        let flat: Vec<f64> = o
+            .wheel_left
+            .iter()
+            .zip(&o.wheel_right)
+            .flat_map(|(l, r)| [*l, *r])
+            .collect();
+        Ok(numpy::PyArrayMethods::reshape(
+            &PyArray1::from_vec(py, flat),
+            [o.len(), 2],
+        )?)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "SwarmController(robots={}, library={:?}, t={})",
+            self.inner.robots(),
+            self.library(),
+            self.inner.time()
+        )
+    }
+}

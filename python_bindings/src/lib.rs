@@ -1,0 +1,48 @@
+//! # isoswarm-py
+//!
+//! The Python face of isoswarm: the `isoswarm._isoswarm` extension module that the `isoswarm`
+//! Python package re-exports. Every class is a thin wrapper that translates Python objects and
+//! NumPy arrays into the same component calls the FMU and the command line make:
+//!
+//! - `Shape`, `ImplicitFunction`, `Similarity`: load, fit, evaluate and transform functions;
+//! - `SwarmController` (and the ER1 world, once merged): the component contract, variable
+//!   table, get/set, `do_step`, `reset`, `snapshot`/`restore`;
+//! - `Simulation`: a scenario coupled by the native run loop.
+//!
+//! Errors map to a hierarchy rooted at `isoswarm.Error` with the Rust message; no panic reaches
+//! Python; the GIL is released while stepping and evaluating.
+#![warn(missing_docs)]
+
+mod component;
+mod controller;
+mod convert;
+mod errors;
+mod shape;
+mod sim;
+
+use pyo3::prelude::*;
+
+/// Raises `isoswarm.InternalError` from a deliberate panic: lets the tests check that no panic
+/// reaches Python.
+#[pyfunction]
+fn _panic_for_test(py: Python<'_>, message: &str) -> PyResult<()> {
+    let m = message.to_string();
+    py.detach(|| errors::catch(|| -> () { panic!("{m}") }))
+        .map_err(errors::internal)
+}
+
+/// The extension module.
+#[pymodule]
+fn _isoswarm(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    errors::register(m)?;
+    m.add_class::<shape::PySimilarity>()?;
+    m.add_class::<shape::PyFitReport>()?;
+    m.add_class::<shape::PyImplicitFunction>()?;
+    m.add_class::<shape::PyShape>()?;
+    m.add_class::<component::PyVariable>()?;
+    m.add_class::<controller::PySwarmController>()?;
+    m.add_class::<sim::PySimulation>()?;
+    m.add_function(wrap_pyfunction!(_panic_for_test, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

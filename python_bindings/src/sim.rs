@@ -1,0 +1,521 @@
+//! `Simulation`: a scenario's plant and controller coupled by the core's run loop
+//! (`isoswarm_core::sim::Runner`), stepped with the GIL released.
+
+use isoswarm_core::metrics::StepMetrics;
+use isoswarm_core::pointmass::PointMassWorld;
+use isoswarm_core::scenario::{RobotModel, Scenario};
+use isoswarm_core::shapes::Shape;
+use isoswarm_core::sim::{Phase, PhaseSummary, Runner, point_mass_runner};
+use isoswarm_core::{Component, LibraryEntry, SwarmController};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
+use pyo3::exceptions::{PyIndexError, PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyString};
+
+use crate::convert::{from_py, to_py};
+use crate::errors::{PyResultExt, ScenarioError, catch, internal};
+use crate::shape::{PyImplicitFunction, PyShape, similarity_arg};
+
+/// The coupled run of one plant kind.
+pub enum Coupled {
+    /// Point masses (the core's plant).
+    PointMass(Box<Runner<PointMassWorld>>),
+}
+
+/// Runs `$body` with `$r` bound to the runner, whatever the plant.
+macro_rules! with_runner {
+    ($coupled:expr, $r:ident => $body:expr) => {
+        match $coupled {
+            Coupled::PointMass($r) => $body,
+        }
+    };
+}
+
+/// Applies the command line's overrides to a scenario.
+pub fn apply_overrides(
+    s: &mut Scenario,
+    seed: Option<u64>,
+    robots: Option<usize>,
+    duration: Option<f64>,
+) -> PyResult<()> {
+    if let Some(seed) = seed {
+        s.seed = seed;
+    }
+    if let Some(n) = robots {
+        if n == 0 {
+            return Err(PyValueError::new_err("robots must be at least 1"));
+        }
+        s.robots.count = toml::Spanned::new(0..0, n);
+    }
+    if let Some(d) = duration {
+        if !(d.is_finite() && d > 0.0) {
+            return Err(PyValueError::new_err(format!(
+                "duration must be a positive number of seconds, got {d}"
+            )));
+        }
+        s.duration = toml::Spanned::new(0..0, d);
+    }
+    Ok(())
+}
+
+fn couple(s: &Scenario) -> PyResult<Coupled> {
+    match s.robots.model {
+        RobotModel::PointMass => {
+            let (runner, _shapes) = point_mass_runner(s).py()?;
+            Ok(Coupled::PointMass(Box::new(runner)))
+        }
+        RobotModel::Er1 => Err(ScenarioError::new_err(format!(
+            "{}: ER1 scenarios need the physics world (not in this build)",
+            s.origin
+        ))),
+    }
+}
+
+/// A scenario's robots and controller coupled by the native run loop: sense, switch functions
+/// on schedule, control at the controller rate, physics substeps, metrics. Stepping releases
+/// the GIL, so simulations in different threads run in parallel.
+#[pyclass(module = "isoswarm", name = "Simulation")]
+pub struct PySimulation {
+    coupled: Coupled,
+    scenario: Scenario,
+    last: Option<StepMetrics>,
+    summaries: Vec<PhaseSummary>,
+}
+
+impl PySimulation {
+    fn build(s: Scenario) -> PyResult<Self> {
+        let coupled = couple(&s)?;
+        Ok(Self {
+            coupled,
+            scenario: s,
+            last: None,
+            summaries: Vec::new(),
+        })
+    }
+}
+
+#[pymethods]
+impl PySimulation {
+    /// `Simulation(shapes=("G",), *, robots=30, model="point-mass", seed=0, duration=60.0,
+    /// switch_every=30.0, region=8.0, arena=12.0, controller=None, controller_hz=10.0,
+    /// physics_hz=100.0, delta=0.2)`: a scenario from keyword arguments. The shapes are
+    /// scheduled in turn every `switch_every` seconds; robots start uniform in the square
+    /// `[-region, region]²` inside walls at `±arena`. `controller` is a dict in the scenario
+    /// files' `[controller]` layout.
+    #[new]
+    #[pyo3(signature = (shapes = None, *, robots = 30, model = "point-mass", seed = 0, duration = 60.0, switch_every = 30.0, region = 8.0, arena = 12.0, controller = None, controller_hz = 10.0, physics_hz = 100.0, delta = 0.2))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        shapes: Option<Vec<String>>,
+        robots: usize,
+        model: &str,
+        seed: u64,
+        duration: f64,
+        switch_every: f64,
+        region: f64,
+        arena: f64,
+        controller: Option<&Bound<'_, PyAny>>,
+        controller_hz: f64,
+        physics_hz: f64,
+        delta: f64,
+    ) -> PyResult<Self> {
+        let shapes = shapes.unwrap_or_else(|| vec!["G".to_string()]);
+        if shapes.is_empty() {
+            return Err(PyValueError::new_err("shapes must name at least one shape"));
+        }
+        if !(switch_every.is_finite() && switch_every > 0.0) {
+            return Err(PyValueError::new_err(format!(
+                "switch_every must be > 0, got {switch_every}"
+            )));
+        }
+        let ctrl: serde_json::Value = match controller {
+            Some(c) if !c.is_none() => from_py(c, "controller")?,
+            _ => serde_json::json!({}),
+        };
+        let square = |h: f64| serde_json::json!({"min_x": -h, "min_y": -h, "max_x": h, "max_y": h});
+        let schedule: Vec<serde_json::Value> = shapes
+            .iter()
+            .enumerate()
+            .map(|(i, s)| serde_json::json!({"at": i as f64 * switch_every, "shape": s}))
+            .collect();
+        let spec = serde_json::json!({
+            "name": "keywords",
+            "seed": seed,
+            "duration": duration,
+            "robots": {
+                "count": robots,
+                "model": model,
+                "initial": {"kind": "uniform", "region": square(region), "min_separation": 0.6},
+            },
+            "arena": square(arena),
+            "controller": ctrl,
+            "rates": {"physics_hz": physics_hz, "controller_hz": controller_hz},
+            "metrics": {"delta": delta},
+            "schedule": schedule,
+        });
+        let text = toml::to_string(&spec)
+            .map_err(|e| PyValueError::new_err(format!("cannot build a scenario: {e}")))?;
+        let s = py
+            .detach(|| catch(|| Scenario::from_toml_str(&text, "Simulation(...)")))
+            .map_err(internal)?
+            .py()?;
+        Self::build(s)
+    }
+
+    /// A simulation of a shipped scenario (`grasp_point_mass`, `grasp`) or a scenario TOML
+    /// file, with the command line's overrides. Raises `ScenarioError` with the file, line and
+    /// column of what is wrong.
+    #[staticmethod]
+    #[pyo3(signature = (scenario = None, *, seed = None, robots = None, duration = None))]
+    fn from_scenario(
+        py: Python<'_>,
+        scenario: Option<std::path::PathBuf>,
+        seed: Option<u64>,
+        robots: Option<usize>,
+        duration: Option<f64>,
+    ) -> PyResult<Self> {
+        let name = scenario
+            .map(|p| p.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "grasp_point_mass".to_string());
+        let mut s = py
+            .detach(|| catch(|| Scenario::load(&name)))
+            .map_err(internal)?
+            .py()?;
+        apply_overrides(&mut s, seed, robots, duration)?;
+        Self::build(s)
+    }
+
+    /// A simulation of scenario TOML text; `origin` prefixes every error.
+    #[staticmethod]
+    #[pyo3(signature = (text, origin = "<string>", *, seed = None, robots = None, duration = None))]
+    fn from_toml(
+        text: &str,
+        origin: &str,
+        seed: Option<u64>,
+        robots: Option<usize>,
+        duration: Option<f64>,
+    ) -> PyResult<Self> {
+        let mut s = Scenario::from_toml_str(text, origin).py()?;
+        apply_overrides(&mut s, seed, robots, duration)?;
+        Self::build(s)
+    }
+
+    /// Names of the shipped scenarios.
+    #[staticmethod]
+    fn scenario_names() -> Vec<&'static str> {
+        Scenario::builtin_names()
+    }
+
+    /// Scenario name.
+    #[getter]
+    fn name(&self) -> &str {
+        &self.scenario.name
+    }
+
+    /// `"point-mass"` or `"er1"`.
+    #[getter]
+    fn model(&self) -> &'static str {
+        match self.scenario.robots.model {
+            RobotModel::PointMass => "point-mass",
+            RobotModel::Er1 => "er1",
+        }
+    }
+
+    /// The scenario's seed.
+    #[getter]
+    fn seed(&self) -> u64 {
+        self.scenario.seed
+    }
+
+    /// The scenario's duration (s).
+    #[getter]
+    fn duration(&self) -> f64 {
+        self.scenario.duration_s()
+    }
+
+    /// Controller period (s): one `step()`.
+    #[getter]
+    fn control_dt(&self) -> f64 {
+        with_runner!(&self.coupled, r => r.settings.control_dt)
+    }
+
+    /// Simulated time (s).
+    #[getter]
+    fn time(&self) -> f64 {
+        with_runner!(&self.coupled, r => r.time())
+    }
+
+    /// Macro steps taken.
+    #[getter]
+    fn steps(&self) -> u64 {
+        with_runner!(&self.coupled, r => r.steps())
+    }
+
+    /// Robot slots (active or not).
+    #[getter]
+    fn slots(&self) -> usize {
+        with_runner!(&self.coupled, r => isoswarm_core::sim::Plant::len(&r.plant))
+    }
+
+    /// Active robots.
+    #[getter]
+    fn robots(&self) -> usize {
+        with_runner!(&self.coupled, r => isoswarm_core::sim::Plant::truth(&r.plant).active.iter().filter(|a| **a).count())
+    }
+
+    /// Ground-truth poses `(slots, 3)`: x (m), y (m), heading (rad); see `active`.
+    #[getter]
+    fn poses<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        with_runner!(&self.coupled, r => {
+            let t = isoswarm_core::sim::Plant::truth(&r.plant);
+            let flat: Vec<f64> = (0..t.x.len()).flat_map(|i| [t.x[i], t.y[i], t.theta[i]]).collect();
+            Ok(PyArray1::from_vec(py, flat).reshape([t.x.len(), 3])?)
+        })
+    }
+
+    /// Ground-truth velocities `(slots, 2)` (m/s).
+    #[getter]
+    fn velocities<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        with_runner!(&self.coupled, r => {
+            let t = isoswarm_core::sim::Plant::truth(&r.plant);
+            let flat: Vec<f64> = (0..t.x.len()).flat_map(|i| [t.vx[i], t.vy[i]]).collect();
+            Ok(PyArray1::from_vec(py, flat).reshape([t.x.len(), 2])?)
+        })
+    }
+
+    /// Which slots hold a robot `(slots,)`.
+    #[getter]
+    fn active<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
+        with_runner!(&self.coupled, r => PyArray1::from_slice(py, isoswarm_core::sim::Plant::truth(&r.plant).active))
+    }
+
+    /// Distance of each slot's robot to the current curve as of the last step `(slots,)` (m).
+    #[getter]
+    fn distances<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        with_runner!(&self.coupled, r => PyArray1::from_slice(py, r.distances()))
+    }
+
+    /// Metrics of the last step (`t`, `robots`, `energy`, `lyapunov`, `mean_distance`,
+    /// `max_distance`, `fraction_within`), or `None` before the first step.
+    #[getter]
+    fn metrics<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        match &self.last {
+            Some(m) => to_py(py, m),
+            None => Ok(py.None().into_bound(py)),
+        }
+    }
+
+    /// Index of the current phase of the schedule (`None` before the first step).
+    #[getter]
+    fn phase(&self) -> Option<usize> {
+        with_runner!(&self.coupled, r => r.phase())
+    }
+
+    /// The schedule: a list of dicts (`name`, `index`, `transform`, `start`, `end`).
+    #[getter]
+    fn phases<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        with_runner!(&self.coupled, r => r.phases.iter().map(|p| {
+            let d = PyDict::new(py);
+            d.set_item("name", &p.name)?;
+            d.set_item("index", p.index)?;
+            d.set_item("transform", crate::shape::PySimilarity { inner: p.transform })?;
+            d.set_item("start", p.start)?;
+            d.set_item("end", p.end)?;
+            Ok(d)
+        }).collect())
+    }
+
+    /// Names of the controller's library shapes, in index order.
+    #[getter]
+    fn library(&self) -> Vec<String> {
+        with_runner!(&self.coupled, r => r.controller.library().iter().map(|e| e.name.clone()).collect())
+    }
+
+    /// The function the robots currently descend.
+    #[getter]
+    fn function(&self) -> PyImplicitFunction {
+        with_runner!(&self.coupled, r => PyImplicitFunction::wrap(r.controller.function().clone(), None))
+    }
+
+    /// One controller period: switch on schedule, sense, control, physics substeps, metrics.
+    /// Returns the step's metrics (see `metrics`). The GIL is released.
+    fn step<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let m = with_runner!(&mut self.coupled, r => {
+            let r = &mut **r;
+            py.detach(|| catch(|| r.step())).map_err(internal)?.py()?
+        });
+        self.last = Some(m.metrics);
+        to_py(py, &m.metrics)
+    }
+
+    /// Runs until simulated time `until` (s), default the scenario's duration. Returns the
+    /// summary of every phase that ended on the way and of the one running at `until` (dicts:
+    /// `shape`, `convergence_time_s`, `fraction_within_delta`, `spacing_cv`, `coverage`, …).
+    /// The GIL is released for the whole run.
+    #[pyo3(signature = (until = None))]
+    fn run<'py>(&mut self, py: Python<'py>, until: Option<f64>) -> PyResult<Bound<'py, PyAny>> {
+        let until = until.unwrap_or(self.scenario.duration_s());
+        if !until.is_finite() {
+            return Err(PyValueError::new_err(format!(
+                "until must be finite, got {until}"
+            )));
+        }
+        let mut last = self.last;
+        let out = with_runner!(&mut self.coupled, r => {
+            let r = &mut **r;
+            py.detach(|| catch(|| r.run(until, |_, m| last = Some(m.metrics))))
+                .map_err(internal)?
+                .py()?
+        });
+        self.last = last;
+        self.summaries.extend(out.iter().cloned());
+        to_py(py, &out)
+    }
+
+    /// The figures of the current phase as of now (a dict like those `run` returns).
+    fn summary<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let s = with_runner!(&mut self.coupled, r => {
+            let p = r.phase().ok_or_else(|| PyValueError::new_err("no phase has started: step first"))?;
+            r.summarize(p)
+        });
+        to_py(py, &s)
+    }
+
+    /// Switches the robots to `shape` under `transform` from now on (a broadcast of new
+    /// function parameters), replacing the rest of the schedule. `shape` is a library index or
+    /// name, a shipped shape name or path, a `Shape`, or an `ImplicitFunction`.
+    #[pyo3(signature = (shape, transform = None))]
+    fn switch(
+        &mut self,
+        py: Python<'_>,
+        shape: &Bound<'_, PyAny>,
+        transform: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let t = similarity_arg(transform)?;
+        let library = self.library();
+        let (name, index, new_entry) = if let Ok(i) = shape.extract::<i64>() {
+            if shape.is_instance_of::<pyo3::types::PyBool>() || i < 0 || i as usize >= library.len()
+            {
+                return Err(PyIndexError::new_err(format!(
+                    "shape index {i} is not in the library (0..{})",
+                    library.len()
+                )));
+            }
+            (library[i as usize].clone(), i, None)
+        } else if let Ok(s) = shape.cast::<PyString>() {
+            let s = s.to_str()?.to_string();
+            match library.iter().position(|n| *n == s) {
+                Some(i) => (s, i as i64, None),
+                None => {
+                    let sh = py
+                        .detach(|| catch(|| Shape::load(&s)))
+                        .map_err(internal)?
+                        .py()?;
+                    (
+                        s.clone(),
+                        library.len() as i64,
+                        Some(LibraryEntry {
+                            name: s,
+                            function: sh.function,
+                        }),
+                    )
+                }
+            }
+        } else if let Ok(sh) = shape.cast::<PyShape>() {
+            let sh = &sh.get().inner;
+            (
+                sh.name.clone(),
+                library.len() as i64,
+                Some(LibraryEntry {
+                    name: sh.name.clone(),
+                    function: sh.function.clone(),
+                }),
+            )
+        } else if let Ok(f) = shape.cast::<PyImplicitFunction>() {
+            let name = format!("function {}", library.len());
+            (
+                name.clone(),
+                library.len() as i64,
+                Some(LibraryEntry {
+                    name,
+                    function: f.get().inner.clone(),
+                }),
+            )
+        } else {
+            return Err(PyTypeError::new_err(format!(
+                "shape must be a library index or name, a shape name or path, a Shape or an ImplicitFunction, got {}",
+                shape.get_type().name()?
+            )));
+        };
+        with_runner!(&mut self.coupled, r => {
+            if let Some(entry) = new_entry {
+                // The library is fixed at instantiation: a controller with the longer library
+                // takes over the old one's whole state.
+                let old = &r.controller;
+                let mut lib = old.library().to_vec();
+                lib.push(entry);
+                let mut c = SwarmController::new(old.robots(), old.inputs.max_neighbours, *old.params(), lib).py()?;
+                c.restore(&old.snapshot()).py()?;
+                r.controller = c;
+            }
+            let now = r.time();
+            let keep = r.phase().map_or(0, |p| p + 1);
+            r.phases.truncate(keep);
+            if let Some(p) = r.phases.last_mut() {
+                p.end = now;
+            }
+            r.phases.push(Phase { name, index, transform: t, start: now, end: f64::INFINITY });
+        });
+        Ok(())
+    }
+
+    /// Adds a robot at rest at (`x`, `y`) with heading `theta`; returns its slot (a free slot
+    /// if there is one). The controller grows with the plant.
+    #[pyo3(signature = (x, y, theta = 0.0))]
+    fn add_robot(&mut self, x: f64, y: f64, theta: f64) -> PyResult<usize> {
+        if !(x.is_finite() && y.is_finite() && theta.is_finite()) {
+            return Err(PyValueError::new_err(format!(
+                "the pose ({x}, {y}, {theta}) must be finite"
+            )));
+        }
+        Ok(match &mut self.coupled {
+            Coupled::PointMass(r) => {
+                let slot = r.plant.add_robot(x, y);
+                if r.plant.len() > r.controller.robots() {
+                    r.controller.resize(r.plant.len());
+                }
+                slot
+            }
+        })
+    }
+
+    /// Removes the robot in `slot` (the slot becomes inactive; robots are anonymous).
+    fn remove_robot(&mut self, slot: usize) -> PyResult<()> {
+        let n = self.slots();
+        if slot >= n {
+            return Err(PyIndexError::new_err(format!(
+                "slot {slot} is not a robot slot (0..{n})"
+            )));
+        }
+        match &mut self.coupled {
+            Coupled::PointMass(r) => r.plant.remove_robot(slot),
+        }
+        Ok(())
+    }
+
+    /// The controller's state as bytes (the controller component's `snapshot`).
+    fn controller_snapshot<'py>(&self, py: Python<'py>) -> Bound<'py, pyo3::types::PyBytes> {
+        with_runner!(&self.coupled, r => pyo3::types::PyBytes::new(py, &r.controller.snapshot()))
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Simulation(name={:?}, model={:?}, robots={}, t={})",
+            self.scenario.name,
+            self.model(),
+            self.robots(),
+            self.time()
+        )
+    }
+}
