@@ -14,9 +14,9 @@ use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Rect, Stroke, Trans
 pub enum RobotGlyph {
     /// A disc of this radius (m).
     Disc(f64),
-    /// An oriented box, length × width (m), heading along the length.
-    #[allow(dead_code)] // drawn for ER1 runs, which arrive with the physics world
-    Box(f64, f64),
+    /// An oriented box, length × width (m), heading along the length, its centre this far
+    /// ahead of the pose along the heading (m; negative: behind the axle).
+    Box(f64, f64, f64),
 }
 
 /// One picture's content.
@@ -134,13 +134,18 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
             RobotGlyph::Disc(rad) => {
                 PathBuilder::from_circle(cx, cy, (rad as f32 * scale).max(2.0))
             }
-            RobotGlyph::Box(l, w) => {
+            RobotGlyph::Box(l, w, off) => {
                 let (s, c) = r[2].sin_cos();
                 let (hl, hw) = (0.5 * l, 0.5 * w);
                 let mut pb = PathBuilder::new();
-                for (k, (u, v)) in [(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)]
-                    .into_iter()
-                    .enumerate()
+                for (k, (u, v)) in [
+                    (off + hl, hw),
+                    (off - hl, hw),
+                    (off - hl, -hw),
+                    (off + hl, -hw),
+                ]
+                .into_iter()
+                .enumerate()
                 {
                     let (x, y) = view.px(r[0] + c * u - s * v, r[1] + s * u + c * v);
                     if k == 0 {
@@ -157,10 +162,10 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
             pm.fill_path(&path, &body, FillRule::Winding, Transform::identity(), None);
             pm.stroke_path(&path, &edge, &thin, Transform::identity(), None);
         }
-        if let RobotGlyph::Box(l, _) = scene.glyph {
-            // Heading tick from the centre to the front.
+        if let RobotGlyph::Box(l, _, off) = scene.glyph {
+            // Heading tick from the axle centre to the front.
             let (s, c) = r[2].sin_cos();
-            let (fx, fy) = view.px(r[0] + c * 0.5 * l, r[1] + s * 0.5 * l);
+            let (fx, fy) = view.px(r[0] + c * (off + 0.5 * l), r[1] + s * (off + 0.5 * l));
             let mut pb = PathBuilder::new();
             pb.move_to(cx, cy);
             pb.line_to(fx, fy);

@@ -19,6 +19,7 @@ mod convert;
 mod errors;
 mod shape;
 mod sim;
+mod world;
 
 use pyo3::prelude::*;
 
@@ -42,6 +43,7 @@ fn _isoswarm(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<component::PyVariable>()?;
     m.add_class::<controller::PySwarmController>()?;
     m.add_class::<sim::PySimulation>()?;
+    m.add_class::<world::PyWorld>()?;
     m.add_function(wrap_pyfunction!(_panic_for_test, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

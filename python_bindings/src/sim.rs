@@ -13,13 +13,17 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 
 use crate::convert::{from_py, to_py};
-use crate::errors::{PyResultExt, ScenarioError, catch, internal};
+use isoswarm_world::{Er1Plant, RobotPose, er1_runner};
+
+use crate::errors::{PyResultExt, catch, internal};
 use crate::shape::{PyImplicitFunction, PyShape, similarity_arg};
 
 /// The coupled run of one plant kind.
 pub enum Coupled {
     /// Point masses (the core's plant).
     PointMass(Box<Runner<PointMassWorld>>),
+    /// ER1s in the rapier world.
+    Er1(Box<Runner<Er1Plant>>),
 }
 
 /// Runs `$body` with `$r` bound to the runner, whatever the plant.
@@ -27,6 +31,7 @@ macro_rules! with_runner {
     ($coupled:expr, $r:ident => $body:expr) => {
         match $coupled {
             Coupled::PointMass($r) => $body,
+            Coupled::Er1($r) => $body,
         }
     };
 }
@@ -64,10 +69,10 @@ fn couple(s: &Scenario) -> PyResult<Coupled> {
             let (runner, _shapes) = point_mass_runner(s).py()?;
             Ok(Coupled::PointMass(Box::new(runner)))
         }
-        RobotModel::Er1 => Err(ScenarioError::new_err(format!(
-            "{}: ER1 scenarios need the physics world (not in this build)",
-            s.origin
-        ))),
+        RobotModel::Er1 => {
+            let (runner, _shapes) = er1_runner(s).py()?;
+            Ok(Coupled::Er1(Box::new(runner)))
+        }
     }
 }
 
@@ -487,6 +492,17 @@ impl PySimulation {
                 }
                 slot
             }
+            Coupled::Er1(r) => {
+                let id = r
+                    .plant
+                    .world
+                    .add_robot(RobotPose::new(x, y, theta))
+                    .map_err(|e| crate::errors::ComponentError::new_err(e.to_string()))?;
+                if r.plant.world.slot_count() > r.controller.robots() {
+                    r.controller.resize(r.plant.world.slot_count());
+                }
+                id.index()
+            }
         })
     }
 
@@ -500,6 +516,11 @@ impl PySimulation {
         }
         match &mut self.coupled {
             Coupled::PointMass(r) => r.plant.remove_robot(slot),
+            Coupled::Er1(r) => r
+                .plant
+                .world
+                .remove_robot(isoswarm_world::RobotId(slot as u32))
+                .map_err(|e| crate::errors::ComponentError::new_err(e.to_string()))?,
         }
         Ok(())
     }
