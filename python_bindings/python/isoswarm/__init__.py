@@ -7,6 +7,7 @@ A Rust implementation of *Controlling Swarms of Robots Using Interpolated Implic
   one from NumPy arrays, evaluate value and gradient on ``(N, 2)`` arrays, transform it;
 - :class:`SwarmController` -- the controller as a stepping component (variable table, ``get``/
   ``set`` by name or value reference, ``do_step``, ``reset``, ``snapshot``/``restore``);
+- :class:`World` -- the ER1 world (rapier2d) as a stepping component, same contract;
 - :class:`Simulation` -- a scenario's plant and controller coupled by the native run loop.
 
 Every error is an :class:`Error` (:class:`FitError`, :class:`ShapeError`,
@@ -29,6 +30,7 @@ from ._isoswarm import (
     Simulation,
     SwarmController,
     Variable,
+    World,
     __version__,
 )
 
@@ -47,5 +49,6 @@ __all__ = [
     "Simulation",
     "SwarmController",
     "Variable",
+    "World",
     "__version__",
 ]

@@ -1,0 +1,199 @@
+"""The controller and world components: variable table, get/set, stepping, rollback, errors."""
+
+import numpy as np
+import pytest
+
+import isoswarm
+
+
+@pytest.fixture
+def ctrl() -> isoswarm.SwarmController:
+    return isoswarm.SwarmController(6, ["er1_ellipse", "G"], max_neighbours=4, seed=1)
+
+
+def test_variable_table(ctrl):
+    names = [v.name for v in ctrl.variables]
+    assert names[:2] == ["robots", "max_neighbours"]
+    refs = [v.value_reference for v in ctrl.variables]
+    assert refs == list(range(1, len(refs) + 1))
+    x = ctrl.variable("x")
+    assert (x.causality, x.variability, x.type, x.dtype, x.unit) == ("input", "continuous", "real", "float64", "m")
+    assert x.shape == [6] and x.dim_names == ["robots"] and x.size == 6 and x.is_array
+    assert ctrl.variable(x.value_reference).name == "x"
+    assert "pose estimate" in x.description and x.start == 0.0 and "Variable(" in repr(x)
+    assert {v.causality for v in ctrl.inputs} == {"input"}
+    assert {v.causality for v in ctrl.outputs} == {"output"}
+    assert {v.causality for v in ctrl.parameters} <= {"parameter", "structuralParameter"}
+    assert ctrl.variable("neighbour_dx").shape == [6, 4]
+
+
+def test_get_set_by_name_and_reference(ctrl):
+    ctrl.set("x", np.arange(6.0))
+    np.testing.assert_array_equal(ctrl.get("x"), np.arange(6.0))
+    vr = ctrl.variable("y").value_reference
+    ctrl.set(vr, np.full(6, 0.5))
+    np.testing.assert_array_equal(ctrl.get(vr), np.full(6, 0.5))
+    ctrl.set("x", 1.5)  # broadcast
+    assert (ctrl.get("x") == 1.5).all()
+    ctrl.set("x", np.array([9.0, 8.0]), start=2)
+    np.testing.assert_array_equal(ctrl.get("x", start=2, count=2), [9.0, 8.0])
+    ctrl.set("k", 2.5)
+    assert ctrl.get("k") == 2.5 and ctrl.params["k"] == 2.5
+    ctrl.set("active", np.array([True, False, True, True, True, True]))
+    assert ctrl.get("active").dtype == np.bool_ and not ctrl.get("active")[1]
+    ctrl.set("neighbour_count", np.zeros(6, dtype=np.int64))
+    assert ctrl.get("neighbour_count").dtype == np.int64
+    assert ctrl.get("robots") == 6 and ctrl.get("repulsion.enabled") in (True, False)
+    ctrl.set("neighbour_dx", np.ones((6, 4)))
+    assert ctrl.get("neighbour_dx").shape == (6, 4)
+    ctrl.set_many({"vx": np.zeros(6), "vy": np.zeros(6)})
+    out = np.empty(6)
+    ctrl.get_into("x", out)
+    np.testing.assert_array_equal(out, ctrl.get("x"))
+
+
+@pytest.mark.parametrize(
+    "key, value, exc, match",
+    [
+        ("x", np.zeros(5), ValueError, r"'x' expects shape \(6,\), got an array of shape \(5,\)"),
+        ("x", np.zeros(6, dtype=np.float32), TypeError, "x must be a float64 array"),
+        ("neighbour_dx", np.zeros((4, 6)), ValueError, r"expects shape \(6, 4\)"),
+        ("active", np.zeros(6), TypeError, "active must be a bool array"),
+        ("shape", 1.5, TypeError, "'shape' is an integer"),
+        ("x", np.array([np.nan] * 6), isoswarm.ComponentError, r"invalid value for 'x\[0\]': NaN is not finite"),
+        ("ax", np.zeros(6), isoswarm.ComponentError, "variable 'ax' \\(output\\) cannot be set"),
+        ("nope", 1.0, isoswarm.ComponentError, "unknown variable 'nope'"),
+        (9999, 1.0, isoswarm.ComponentError, "unknown value reference 9999"),
+        (True, 1.0, TypeError, "not a bool"),
+        ("k", -1.0, isoswarm.ComponentError, "invalid parameter 'k'"),
+        ("shape", 7, isoswarm.ComponentError, "7 is not a shape index"),
+    ],
+)
+def test_set_rejects_bad_input(ctrl, key, value, exc, match):
+    with pytest.raises(exc, match=match):
+        ctrl.set(key, value)
+
+
+def test_get_errors(ctrl):
+    with pytest.raises(ValueError, match="start 7 is past the end"):
+        ctrl.get("x", start=7)
+    with pytest.raises(isoswarm.ComponentError, match="has 6 elements, 9 given"):
+        ctrl.get("x", start=3, count=6)
+    with pytest.raises(TypeError, match="name \\(str\\) or value reference"):
+        ctrl.get(1.5)
+    with pytest.raises(TypeError, match="out must be a float64 array"):
+        ctrl.get_into("x", np.empty(6, dtype=np.int64))
+
+
+def test_step_select_snapshot_restore(ctrl):
+    rng = np.random.default_rng(0)
+    ctrl.set("x", rng.uniform(-3, 3, 6))
+    ctrl.set("y", rng.uniform(-3, 3, 6))
+    state = ctrl.snapshot()
+    assert isinstance(state, bytes)
+    ctrl.do_step(0.0, 0.1)
+    ax = ctrl.get("ax")
+    assert ctrl.time == pytest.approx(0.1) and np.abs(ax).sum() > 0
+    ctrl.restore(state)
+    assert ctrl.time == 0.0
+    ctrl.do_step(0.0, 0.1)
+    np.testing.assert_array_equal(ctrl.get("ax"), ax)  # a retried step is bit-identical
+    ctrl.select("G", isoswarm.Similarity(tx=1.0))
+    assert ctrl.shape_index == 1 and ctrl.transform.tx == 1.0 and ctrl.library == ["er1_ellipse", "G"]
+    ctrl.select(0)
+    ctrl.set_function(isoswarm.Shape.circle(0, 0, 2.0).function)
+    assert ctrl.shape_index == -1 and len(ctrl.function) > 0
+    with pytest.raises(isoswarm.ComponentError, match="no shape 'Q' in the library"):
+        ctrl.select("Q")
+    with pytest.raises(isoswarm.ComponentError, match="invalid step"):
+        ctrl.do_step(0.0, -1.0)
+    with pytest.raises(isoswarm.ComponentError, match="snapshot does not fit"):
+        ctrl.restore(b"garbage")
+    other = isoswarm.SwarmController(3, ["er1_ellipse"])
+    with pytest.raises(isoswarm.ComponentError, match="snapshot has 6 robots"):
+        other.restore(state)
+    ctrl.reset()
+    assert ctrl.time == 0.0 and (ctrl.get("x") == 0).all() and ctrl.shape_index == 0
+
+
+def test_controller_construction_and_params():
+    c = isoswarm.SwarmController(4, [isoswarm.Shape.builtin("P"), ("circle", isoswarm.Shape.circle(0, 0, 1).function)],
+                                 robot="unicycle", params={"k": 1.0, "repulsion": {"range": 1.5}})
+    assert c.library == ["P", "circle"] and c.params["k"] == 1.0 and c.params["repulsion"]["range"] == 1.5
+    assert c.robots == 4 and c.max_neighbours == 8 and c.wheel_speeds.shape == (4, 2)
+    c.set_params({"k": 4.0})
+    assert c.params["k"] == 4.0 and c.params["robot"] == "unicycle"
+    assert "SwarmController(" in repr(c)
+    with pytest.raises(ValueError, match="params: unknown field `kk`"):
+        isoswarm.SwarmController(4, params={"kk": 1.0})
+    with pytest.raises(isoswarm.ComponentError, match="invalid parameter 'c'"):
+        isoswarm.SwarmController(4, params={"c": -1.0})
+    with pytest.raises(ValueError, match="robot must be"):
+        isoswarm.SwarmController(4, robot="tank")
+    with pytest.raises(TypeError, match=r"shapes\[0\] must be"):
+        isoswarm.SwarmController(4, [3])
+    with pytest.raises(isoswarm.ComponentError, match="at least one function"):
+        isoswarm.SwarmController(4, [])
+    with pytest.raises(isoswarm.ShapeError):
+        isoswarm.SwarmController(4, ["nope"])
+
+
+def test_world_component():
+    poses = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 3.0, 1.0]])
+    w = isoswarm.World(poses, arena=10.0, physics_hz=60.0, max_neighbours=4)
+    assert w.robots == 3 and w.max_neighbours == 4 and w.physics_dt == pytest.approx(1 / 60)
+    assert {v.name for v in w.inputs} == {"wheel_left", "wheel_right", "force_x", "force_y"}
+    assert "true_x" in {v.name for v in w.outputs} and w.variable("physics_dt").causality == "parameter"
+    assert [v.name for v in w.parameters] == ["robots", "max_neighbours", "physics_dt"]
+    assert w.get("neighbour_count")[0] == 1
+    w.set("wheel_left", 0.2)
+    w.set_many({"wheel_right": np.full(3, 0.2)})
+    w.do_step(0.0, 1.0)
+    assert w.time == pytest.approx(1.0)
+    x = w.get("true_x")
+    assert 0.1 < x[0] < 0.25
+    out = np.empty(3)
+    w.get_into("x", out)
+    np.testing.assert_allclose(out, x, atol=1e-3)  # odometry estimate vs truth
+    with pytest.raises(isoswarm.ComponentError, match="not a whole multiple"):
+        w.do_step(1.0, 0.01)
+    with pytest.raises(isoswarm.ComponentError, match="'true_x' \\(output\\) cannot be set"):
+        w.set("true_x", np.zeros(3))
+    with pytest.raises(isoswarm.ComponentError, match="cannot snapshot"):
+        w.snapshot()
+    with pytest.raises(isoswarm.ComponentError, match="cannot restore"):
+        w.restore(b"")
+    with pytest.raises(ValueError, match=r"poses must have shape \(N, 3\)"):
+        isoswarm.World(np.zeros((3, 2)))
+    with pytest.raises(ValueError, match="arena must be"):
+        isoswarm.World(poses, arena="big")
+    with pytest.raises(isoswarm.ComponentError, match="robot 0"):
+        isoswarm.World(np.array([[50.0, 0.0, 0.0]]))
+    w.reset()
+    assert w.time == 0.0 and w.get("true_x")[0] == 0.0 and "World(" in repr(w)
+    ws = isoswarm.World.from_scenario("grasp", robots=5, seed=2)
+    assert ws.robots == 5
+
+
+def test_gusts_push_robots():
+    poses = np.array([[0.0, 0.0, 0.0]])
+    calm, windy = isoswarm.World(poses), isoswarm.World(poses)
+    windy.set("force_x", 200.0)
+    for t in range(10):
+        calm.do_step(t * 0.1, 0.1)
+        windy.do_step(t * 0.1, 0.1)
+    assert windy.get("true_x")[0] > calm.get("true_x")[0] + 0.01
+
+
+def test_controller_and_world_couple_by_name():
+    w = isoswarm.World.from_scenario("grasp", robots=8, seed=1)
+    c = isoswarm.SwarmController(8, ["er1_ellipse"], robot="unicycle", max_neighbours=w.max_neighbours)
+    shared = [v.name for v in c.inputs if v.name in {o.name for o in w.outputs}]
+    assert set(shared) >= {"x", "y", "theta", "active", "neighbour_dx"}
+    for k in range(20):
+        c.set_many({n: w.get(n) for n in shared})
+        c.do_step(k * 0.1, 0.1)
+        w.set("wheel_left", c.get("wheel_left"))
+        w.set("wheel_right", c.get("wheel_right"))
+        w.do_step(k * 0.1, 0.1)
+    assert np.abs(w.get("true_vx")).sum() > 0

@@ -1,0 +1,171 @@
+"""Simulation, the command line mirror, the examples, parallel threads and the panic guard."""
+
+import json
+import os
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import isoswarm
+
+HERE = Path(__file__).resolve().parent
+ENV = {**os.environ, "PYTHONPATH": os.pathsep.join([str(HERE.parent / "python"), os.environ.get("PYTHONPATH", "")])}
+
+
+def test_from_scenario_run_and_metrics():
+    assert "grasp_point_mass" in isoswarm.Simulation.scenario_names()
+    sim = isoswarm.Simulation.from_scenario("grasp_point_mass", seed=3, robots=20, duration=4.0)
+    assert (sim.name, sim.model, sim.seed, sim.duration) == ("grasp_point_mass", "point-mass", 3, 4.0)
+    assert sim.metrics is None and sim.phase is None and sim.control_dt == pytest.approx(0.1)
+    m = sim.step()
+    assert m["robots"] == 20 and sim.steps == 1 and sim.phase == 0
+    phases = sim.run()
+    assert sim.time == pytest.approx(4.0) and phases[-1]["shape"] == "G"
+    assert set(phases[0]) >= {"convergence_time_s", "fraction_within_delta", "coverage", "spacing_cv"}
+    assert sim.poses.shape == (20, 3) and sim.velocities.shape == (20, 2)
+    assert sim.active.all() and sim.distances.shape == (20,) and sim.robots == sim.slots == 20
+    assert sim.metrics["t"] == pytest.approx(4.0)
+    assert sim.summary()["shape"] == "G" and sim.phases[0]["name"] == "G"
+    assert sim.library == ["G"] and len(sim.function) > 0  # only phases before the end load
+    assert isinstance(sim.controller_snapshot(), bytes) and "Simulation(" in repr(sim)
+
+
+def test_same_seed_same_trace():
+    a = isoswarm.Simulation.from_scenario("grasp_point_mass", seed=5, robots=15, duration=2.0)
+    b = isoswarm.Simulation.from_scenario("grasp_point_mass", seed=5, robots=15, duration=2.0)
+    a.run()
+    b.run()
+    np.testing.assert_array_equal(a.poses, b.poses)
+
+
+def test_keyword_simulation_switch_and_robots():
+    sim = isoswarm.Simulation(["er1_ellipse"], robots=12, seed=1, duration=20.0, region=5.0)
+    sim.run(until=10.0)
+    assert sim.metrics["fraction_within"] > 0.5
+    sim.switch(isoswarm.Shape.circle(0, 0, 3.0), isoswarm.Similarity(tx=1.0))
+    sim.switch("P")  # a new shape by name: the library grows
+    sim.switch(0, (0.0, 0.0, 0.0, 1.2))
+    assert sim.library[0] == "er1_ellipse" and "P" in sim.library
+    slot = sim.add_robot(0.0, 0.0)
+    assert slot == 12 and sim.slots == 13
+    sim.remove_robot(3)
+    assert sim.robots == 12 and not sim.active[3]
+    sim.run(until=20.0)
+    assert sim.metrics["robots"] == 12
+    with pytest.raises(IndexError, match="slot 99"):
+        sim.remove_robot(99)
+    with pytest.raises(IndexError, match="shape index 9"):
+        sim.switch(9)
+    with pytest.raises(TypeError, match="shape must be"):
+        sim.switch(1.5)
+    with pytest.raises(ValueError, match="must be finite"):
+        sim.add_robot(float("nan"), 0.0)
+    with pytest.raises(isoswarm.ShapeError):
+        sim.switch("nope")
+
+
+def test_er1_simulation_adds_robots():
+    sim = isoswarm.Simulation.from_scenario("grasp", robots=6, duration=1.0)
+    assert sim.model == "er1"
+    sim.step()
+    slot = sim.add_robot(0.0, 0.0, 0.5)
+    sim.run()
+    assert slot == 6 and sim.poses.shape == (7, 3)
+
+
+def test_scenario_errors():
+    with pytest.raises(isoswarm.ScenarioError, match="shipped scenarios"):
+        isoswarm.Simulation.from_scenario("nope")
+    with pytest.raises(isoswarm.ScenarioError, match=r"<string>:1:\d+"):
+        isoswarm.Simulation.from_toml("name = 3")
+    with pytest.raises(ValueError, match="robots must be at least 1"):
+        isoswarm.Simulation.from_scenario("grasp_point_mass", robots=0)
+    with pytest.raises(ValueError, match="duration must be"):
+        isoswarm.Simulation.from_scenario("grasp_point_mass", duration=-1.0)
+    with pytest.raises(isoswarm.ScenarioError, match="whole multiple"):
+        isoswarm.Simulation(physics_hz=55.0)
+    with pytest.raises(isoswarm.ScenarioError):
+        isoswarm.Simulation(["nope"])
+    with pytest.raises(ValueError, match="shapes must name"):
+        isoswarm.Simulation([])
+    with pytest.raises(ValueError, match="until must be finite"):
+        isoswarm.Simulation().run(float("inf"))
+    text = (HERE.parents[1] / "models" / "scenarios" / "grasp_point_mass.toml").read_text()
+    assert isoswarm.Simulation.from_toml(text, robots=5).robots == 5
+
+
+def test_no_panic_reaches_python():
+    with pytest.raises(isoswarm.InternalError, match="internal error .*: boom"):
+        isoswarm._isoswarm._panic_for_test("boom")
+    assert issubclass(isoswarm.InternalError, isoswarm.Error)
+    for e in (isoswarm.FitError, isoswarm.ShapeError, isoswarm.ComponentError,
+              isoswarm.ScenarioError, isoswarm.RecordError):
+        assert issubclass(e, isoswarm.Error) and e.__module__ == "isoswarm"
+
+
+def test_two_simulations_in_two_threads_run_in_parallel():
+    def make():
+        return isoswarm.Simulation.from_scenario("grasp_point_mass", robots=40, duration=30.0)
+
+    t0 = time.perf_counter()
+    make().run(until=15.0)
+    single = time.perf_counter() - t0
+    intervals = []
+
+    def work():
+        s = make()
+        start = time.perf_counter()
+        s.run(until=15.0)
+        intervals.append((start, time.perf_counter()))
+
+    threads = [threading.Thread(target=work) for _ in range(2)]
+    t0 = time.perf_counter()
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    both = time.perf_counter() - t0
+    (a0, a1), (b0, b1) = intervals
+    overlap = min(a1, b1) - max(a0, b0)
+    print(f"one run {single:.2f} s, two threads {both:.2f} s ({both / single:.2f}x), overlap {overlap:.2f} s")
+    # With the GIL held the second run could not start before the first ended.
+    assert overlap > 0.5 * min(a1 - a0, b1 - b0)
+
+
+def test_python_m_isoswarm_run(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "isoswarm", "run", "grasp_point_mass", "--out", str(tmp_path),
+                        "--seed", "2", "--robots", "10", "--duration", "2"],
+                       capture_output=True, text=True, env=ENV, timeout=300)
+    assert r.returncode == 0, r.stderr
+    s = json.loads((tmp_path / "summary.json").read_text())
+    assert (s["scenario"], s["robots"], s["seed"], s["sim_seconds"]) == ("grasp_point_mass", 10, 2, 2.0)
+    assert s["phases"][0]["shape"] == "G" and "wrote" in r.stdout
+    bad = subprocess.run([sys.executable, "-m", "isoswarm", "run", "nope"], capture_output=True, text=True,
+                         env=ENV, timeout=60)
+    assert bad.returncode == 1 and bad.stderr.startswith("isoswarm: error: nope")
+
+
+def test_example_cosim_loop(tmp_path):
+    r = subprocess.run([sys.executable, str(HERE.parent / "examples" / "cosim_loop.py"), "--out", str(tmp_path),
+                        "--robots", "8", "--duration", "6"], capture_output=True, text=True, env=ENV, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "cosim.mcap").stat().st_size > 0 and (tmp_path / "convergence.png").stat().st_size > 0
+    assert "'messages': 60" in r.stdout
+
+
+def test_example_formation_plan():
+    r = subprocess.run([sys.executable, str(HERE.parent / "examples" / "formation_plan.py"), "--robots", "12"],
+                       capture_output=True, text=True, env=ENV, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.count("within δ") == 4
+
+
+def test_help_is_useful():
+    assert "stepping component" in isoswarm.SwarmController.__doc__
+    assert "GIL" in isoswarm.ImplicitFunction.evaluate.__doc__
+    assert isoswarm.__doc__ and isoswarm.World.__doc__ and isoswarm.Simulation.run.__doc__
