@@ -325,10 +325,7 @@ impl PySwarmController {
             .zip(&o.wheel_right)
             .flat_map(|(l, r)| [*l, *r])
             .collect();
-        Ok(numpy::PyArrayMethods::reshape(
-            &PyArray1::from_vec(py, flat),
-            [o.len(), 2],
-        )?)
+        numpy::PyArrayMethods::reshape(&PyArray1::from_vec(py, flat), [o.len(), 2])
     }
 
     fn __repr__(&self) -> String {

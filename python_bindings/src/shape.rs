@@ -10,6 +10,9 @@ use pyo3::prelude::*;
 use crate::convert::{matrix_arg, points, points_arg, value_gradient_arrays, vector_arg};
 use crate::errors::{PyResultExt, catch, guard, internal};
 
+/// `(f (N,), grad (N, 2))` of a batched evaluation.
+type ValueGradient<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>);
+
 /// A similarity transform of the plane, `q = scale · R(rotation) · p + (tx, ty)`: how a plan
 /// moves, turns and resizes a formation without refitting its function.
 #[pyclass(module = "isoswarm", name = "Similarity", frozen, eq, from_py_object)]
@@ -202,7 +205,7 @@ fn constraints_from(
         } else {
             default_value
         };
-        if sign != 0.0 && !(value * sign > 0.0) {
+        if sign != 0.0 && (value * sign).partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
             return Err(PyValueError::new_err(format!(
                 "{name}[{i}] has value {value}: {name} values must be {}",
                 if sign < 0.0 { "negative" } else { "positive" }
@@ -299,7 +302,7 @@ impl PyImplicitFunction {
         &self,
         py: Python<'py>,
         points: &Bound<'py, PyAny>,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+    ) -> PyResult<ValueGradient<'py>> {
         let a = points_arg(points, "points")?;
         let p = crate::convert::points(&a);
         let n = p.x.len();
@@ -417,7 +420,7 @@ impl PyImplicitFunction {
         let v = py
             .detach(|| catch(|| func.sample_grid(x0, y0, dx, dy, nx, ny)))
             .map_err(internal)?;
-        Ok(PyArray1::from_vec(py, v).reshape([ny, nx])?)
+        PyArray1::from_vec(py, v).reshape([ny, nx])
     }
 
     /// The zero contour over the rectangle `(min_x, min_y, max_x, max_y)` (m), extracted at
@@ -435,7 +438,7 @@ impl PyImplicitFunction {
             max_x: bounds.2,
             max_y: bounds.3,
         };
-        if !b.is_valid() || !(resolution.is_finite() && resolution > 0.0) {
+        if !(b.is_valid() && resolution.is_finite() && resolution > 0.0) {
             return Err(PyValueError::new_err(format!(
                 "bounds {bounds:?} must be a non-empty finite rectangle and resolution {resolution} > 0"
             )));
@@ -448,7 +451,7 @@ impl PyImplicitFunction {
             .iter()
             .map(|p| {
                 let flat: Vec<f64> = p.points.iter().flat_map(|q| [q[0], q[1]]).collect();
-                Ok(PyArray1::from_vec(py, flat).reshape([p.points.len(), 2])?)
+                PyArray1::from_vec(py, flat).reshape([p.points.len(), 2])
             })
             .collect()
     }
@@ -463,7 +466,7 @@ impl PyImplicitFunction {
             .zip(f.centres_y())
             .flat_map(|(x, y)| [*x, *y])
             .collect();
-        Ok(PyArray1::from_vec(py, flat).reshape([f.len(), 2])?)
+        PyArray1::from_vec(py, flat).reshape([f.len(), 2])
     }
 
     /// RBF weights `(M,)`.
@@ -631,7 +634,7 @@ impl PyShape {
             .iter()
             .map(|o| {
                 let flat: Vec<f64> = o.iter().flat_map(|p| [p[0], p[1]]).collect();
-                Ok(PyArray1::from_vec(py, flat).reshape([o.len(), 2])?)
+                PyArray1::from_vec(py, flat).reshape([o.len(), 2])
             })
             .collect()
     }
@@ -641,7 +644,7 @@ impl PyShape {
     fn constraints<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let c = &self.inner.constraints;
         let flat: Vec<f64> = c.iter().flat_map(|k| [k.x, k.y, k.value]).collect();
-        Ok(PyArray1::from_vec(py, flat).reshape([c.len(), 3])?)
+        PyArray1::from_vec(py, flat).reshape([c.len(), 3])
     }
 
     /// The fitted implicit function.
@@ -687,7 +690,7 @@ impl PyShape {
         &self,
         py: Python<'py>,
         points: &Bound<'py, PyAny>,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+    ) -> PyResult<ValueGradient<'py>> {
         PyImplicitFunction::wrap(self.inner.function.clone(), None).evaluate(py, points)
     }
 

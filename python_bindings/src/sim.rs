@@ -275,7 +275,7 @@ impl PySimulation {
         with_runner!(&self.coupled, r => {
             let t = isoswarm_core::sim::Plant::truth(&r.plant);
             let flat: Vec<f64> = (0..t.x.len()).flat_map(|i| [t.x[i], t.y[i], t.theta[i]]).collect();
-            Ok(PyArray1::from_vec(py, flat).reshape([t.x.len(), 3])?)
+            PyArray1::from_vec(py, flat).reshape([t.x.len(), 3])
         })
     }
 
@@ -285,7 +285,7 @@ impl PySimulation {
         with_runner!(&self.coupled, r => {
             let t = isoswarm_core::sim::Plant::truth(&r.plant);
             let flat: Vec<f64> = (0..t.x.len()).flat_map(|i| [t.vx[i], t.vy[i]]).collect();
-            Ok(PyArray1::from_vec(py, flat).reshape([t.x.len(), 2])?)
+            PyArray1::from_vec(py, flat).reshape([t.x.len(), 2])
         })
     }
 
