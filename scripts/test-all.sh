@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Runs every test of isoswarm on a fresh machine: formatting, lints, the Rust workspace.
-# It installs what the tests need by itself; CI (.ci/run) calls exactly this script.
+# Runs every test of isoswarm on a fresh machine: formatting, lints, the Rust workspace, then
+# the Python side (the isoswarm package built by maturin into a venv, and the independent
+# readers: the Python `mcap` package). It installs what the tests need itself (a venv with the
+# pinned tools from PyPI); CI (.ci/run) calls exactly this script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+root="$PWD"
 
 echo "== cargo fmt --check"
 cargo fmt --all -- --check
@@ -10,6 +13,16 @@ echo "== cargo clippy"
 cargo clippy --workspace --all-targets --locked -- -D warnings
 echo "== cargo test (workspace)"
 cargo test --workspace --locked
-echo "== doc examples build and run (cargo test --doc above); docs build"
+echo "== docs build"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
+
+echo "== Python venv (.venv) with the pinned test tools"
+venv="$root/.venv"
+[ -x "$venv/bin/python" ] || python3 -m venv "$venv"
+"$venv/bin/pip" install -q --disable-pip-version-check \
+    -r python_bindings/requirements-dev.txt -r tests/python/requirements.txt
+echo "== maturin develop --release (the isoswarm package)"
+(cd python_bindings && VIRTUAL_ENV="$venv" PATH="$venv/bin:$PATH" maturin develop --release --locked -q)
+echo "== pytest"
+"$venv/bin/python" -m pytest -q python_bindings/tests tests/python
 echo "== all tests passed"
