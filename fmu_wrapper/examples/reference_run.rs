@@ -41,9 +41,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             c.set_integer(vr(&*c, "shape"), 0, &[s.as_i64().unwrap()])?;
         }
         let tr = reals("transform");
-        for (i, n) in ["transform.x", "transform.y", "transform.rotation", "transform.scale"]
-            .iter()
-            .enumerate()
+        for (i, n) in [
+            "transform.x",
+            "transform.y",
+            "transform.rotation",
+            "transform.scale",
+        ]
+        .iter()
+        .enumerate()
         {
             if let Some(x) = tr.get(i) {
                 c.set_real(vr(&*c, n), 0, &[*x])?;
@@ -66,7 +71,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         c.do_step(t, h)?;
         t = (k + 1) as f64 * dt;
         let mut o = Map::new();
-        for n in ["wheel_left", "wheel_right", "v_cmd", "omega_cmd", "f", "grad_norm"] {
+        for n in [
+            "wheel_left",
+            "wheel_right",
+            "v_cmd",
+            "omega_cmd",
+            "f",
+            "grad_norm",
+        ] {
             let mut buf = vec![0.0; robots];
             c.get_real(vr(&*c, n), 0, &mut buf)?;
             o.insert(n.into(), serde_json::json!(buf));

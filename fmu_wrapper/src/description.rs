@@ -90,15 +90,18 @@ fn base_unit(unit: &str) -> &'static str {
     }
 }
 
-fn unit_definitions(table: &VariableTable) -> String {
-    let units: BTreeSet<&str> = table
+fn units(table: &VariableTable) -> BTreeSet<&str> {
+    table
         .variables()
         .iter()
         .filter_map(|v| v.unit.as_deref())
         .chain(["s"])
-        .collect();
+        .collect()
+}
+
+fn unit_definitions(table: &VariableTable) -> String {
     let mut o = String::from("  <UnitDefinitions>\n");
-    for u in units {
+    for u in units(table) {
         let _ = writeln!(
             o,
             "    <Unit name=\"{}\"><BaseUnit {}/></Unit>",
@@ -186,15 +189,18 @@ fn header(version: &str, config: &FmuConfig, token_attr: &str, token: &str) -> S
 }
 
 fn default_experiment() -> String {
-    format!(
-        "  <DefaultExperiment startTime=\"0\" stopTime=\"60\" stepSize=\"{DEFAULT_STEP}\"/>\n"
-    )
+    format!("  <DefaultExperiment startTime=\"0\" stopTime=\"60\" stepSize=\"{DEFAULT_STEP}\"/>\n")
 }
 
 /// The FMI 2.0 co-simulation `modelDescription.xml`.
 pub fn fmi2(config: &FmuConfig, table: &VariableTable) -> String {
     let id = config.model.identifier();
-    let mut o = header("2.0", config, "guid", &guid(config, FmiVersion::Fmi2, table));
+    let mut o = header(
+        "2.0",
+        config,
+        "guid",
+        &guid(config, FmiVersion::Fmi2, table),
+    );
     let _ = writeln!(
         o,
         "  <CoSimulation modelIdentifier=\"{id}\" canHandleVariableCommunicationStepSize=\"true\" \
@@ -278,23 +284,35 @@ pub fn fmi3(config: &FmuConfig, table: &VariableTable) -> String {
         o,
         "  <CoSimulation modelIdentifier=\"{id}\" canHandleVariableCommunicationStepSize=\"true\" \
          canBeInstantiatedOnlyOncePerProcess=\"false\" canGetAndSetFMUState=\"true\" \
-         canSerializeFMUState=\"true\" providesDirectionalDerivative=\"false\" \
+         canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"false\" \
          providesAdjointDerivatives=\"false\" hasEventMode=\"false\" \
          providesIntermediateUpdate=\"false\"/>"
     );
     o.push_str(&unit_definitions(table));
+    // Units reach FMI 3 variables through one declared Float64 type per unit (the type carries
+    // the unit), which every FMI 3 reader understands.
+    o.push_str("  <TypeDefinitions>\n");
+    for u in units(table) {
+        let _ = writeln!(
+            o,
+            "    <Float64Type name=\"{}\" unit=\"{}\"/>",
+            escape(u),
+            escape(u)
+        );
+    }
+    o.push_str("  </TypeDefinitions>\n");
     o.push_str(&default_experiment());
     o.push_str("  <ModelVariables>\n");
     o.push_str(
         "    <Float64 name=\"time\" valueReference=\"0\" causality=\"independent\" \
-         variability=\"continuous\" description=\"simulation time\" unit=\"s\"/>\n",
+         variability=\"continuous\" description=\"simulation time\" declaredType=\"s\"/>\n",
     );
     let mut outputs = Vec::new();
     for v in table.variables() {
         let ty = fmi3_type(v);
         let mut attrs = String::new();
         if let (ValueType::Real, Some(u)) = (v.value_type, &v.unit) {
-            let _ = write!(attrs, " unit=\"{}\"", escape(u));
+            let _ = write!(attrs, " declaredType=\"{}\"", escape(u));
         }
         if has_start(v) {
             let one = start_text(v);

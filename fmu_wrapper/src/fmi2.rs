@@ -53,8 +53,8 @@ unsafe fn log_early(functions: *const fmi2CallbackFunctions, name: *const c_char
     // SAFETY: non-null pointer from the importer.
     let f = unsafe { &*functions };
     if let Some(cb) = f.logger {
-        let text = std::ffi::CString::new(msg.replace('\0', "").replace('%', "%%"))
-            .unwrap_or_default();
+        let text =
+            std::ffi::CString::new(msg.replace('\0', "").replace('%', "%%")).unwrap_or_default();
         let name = if name.is_null() { c"?".as_ptr() } else { name };
         // SAFETY: the importer's logger with its own environment.
         unsafe {
@@ -161,10 +161,15 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2EnterInitializationMode", States::INSTANTIATED, |i| {
-            i.state = State::InitializationMode;
-            Ok(Status::Ok)
-        })
+        guard(
+            c,
+            "fmi2EnterInitializationMode",
+            States::INSTANTIATED,
+            |i| {
+                i.state = State::InitializationMode;
+                Ok(Status::Ok)
+            },
+        )
     })
 }
 
@@ -248,7 +253,8 @@ macro_rules! setter {
 // Reading into a Vec keeps the importer's buffer untouched on error.
 getter!(fmi2GetReal, fmi2Real, f64, |v: f64| v);
 getter!(fmi2GetInteger, fmi2Integer, i64, |v: i64| v as fmi2Integer);
-getter!(fmi2GetBoolean, fmi2Boolean, bool, |v: bool| v as fmi2Boolean);
+getter!(fmi2GetBoolean, fmi2Boolean, bool, |v: bool| v
+    as fmi2Boolean);
 setter!(fmi2SetReal, fmi2Real, f64, |v: f64| v);
 setter!(fmi2SetInteger, fmi2Integer, i64, |v: fmi2Integer| v as i64);
 setter!(fmi2SetBoolean, fmi2Boolean, bool, |v: fmi2Boolean| v != 0);
@@ -265,7 +271,9 @@ pub unsafe extern "C" fn fmi2GetString(
             if nvr == 0 {
                 Ok(Status::Ok)
             } else {
-                Err(FmuError::Unsupported("fmi2GetString (the FMU has no string variables)"))
+                Err(FmuError::Unsupported(
+                    "fmi2GetString (the FMU has no string variables)",
+                ))
             }
         })
     })
@@ -283,7 +291,9 @@ pub unsafe extern "C" fn fmi2SetString(
             if nvr == 0 {
                 Ok(Status::Ok)
             } else {
-                Err(FmuError::Unsupported("fmi2SetString (the FMU has no string variables)"))
+                Err(FmuError::Unsupported(
+                    "fmi2SetString (the FMU has no string variables)",
+                ))
             }
         })
     })
@@ -328,7 +338,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) 
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     st(unsafe {
         guard(c, "fmi2FreeFMUstate", States::ANY, |_| {
             if !state.is_null() && !(*state).is_null() {
@@ -382,7 +395,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
                     message: format!("buffer of {size} bytes, the state needs {}", bytes.len()),
                 });
             }
-            let out = slice_mut(serializedState as *mut u8, bytes.len(), "fmi2SerializeFMUstate", "serializedState")?;
+            let out = slice_mut(
+                serializedState as *mut u8,
+                bytes.len(),
+                "fmi2SerializeFMUstate",
+                "serializedState",
+            )?;
             out.copy_from_slice(&bytes);
             Ok(Status::Ok)
         })
@@ -404,7 +422,12 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                     message: "FMUstate is null".into(),
                 });
             }
-            let bytes = slice(serializedState as *const u8, size, "fmi2DeSerializeFMUstate", "serializedState")?;
+            let bytes = slice(
+                serializedState as *const u8,
+                size,
+                "fmi2DeSerializeFMUstate",
+                "serializedState",
+            )?;
             let saved = SavedState::deserialize(bytes)?;
             if (*state).is_null() {
                 *state = Box::into_raw(Box::new(saved)) as fmi2FMUstate;
@@ -538,7 +561,11 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     _s: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    st(unsafe { guard(c, "fmi2GetIntegerStatus", States::ANY, |_| no_status("fmi2GetIntegerStatus")) })
+    st(unsafe {
+        guard(c, "fmi2GetIntegerStatus", States::ANY, |_| {
+            no_status("fmi2GetIntegerStatus")
+        })
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -564,7 +591,11 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     _s: fmi2StatusKind,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    st(unsafe { guard(c, "fmi2GetStringStatus", States::ANY, |_| no_status("fmi2GetStringStatus")) })
+    st(unsafe {
+        guard(c, "fmi2GetStringStatus", States::ANY, |_| {
+            no_status("fmi2GetStringStatus")
+        })
+    })
 }
 
 // Every signature checked against the standard's header at compile time.
@@ -604,4 +635,3 @@ const _: () = {
     let _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
     let _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
 };
-

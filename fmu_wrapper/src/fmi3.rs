@@ -81,8 +81,8 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             message: message.into(),
         };
         let name = unsafe { c_str(instanceName) }.ok_or_else(|| bad("instanceName is null"))?;
-        let token =
-            unsafe { c_str(instantiationToken) }.ok_or_else(|| bad("instantiationToken is null"))?;
+        let token = unsafe { c_str(instantiationToken) }
+            .ok_or_else(|| bad("instantiationToken is null"))?;
         let path = unsafe { c_str(resourcePath) }
             .ok_or_else(|| bad("resourcePath is null: the FMU needs its resources"))?;
         if eventModeUsed {
@@ -154,7 +154,11 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-    let s = unsafe { guard(instance, "fmi3FreeInstance", States::ANY, |_| Ok(Status::Ok)) };
+    let s = unsafe {
+        guard(instance, "fmi3FreeInstance", States::ANY, |_| {
+            Ok(Status::Ok)
+        })
+    };
     if s == Status::Ok {
         // SAFETY: the guard checked this is a live instance of ours.
         drop(unsafe { Box::from_raw(instance as *mut Instance) });
@@ -171,17 +175,22 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     _stopTime: fmi3Float64,
 ) -> fmi3Status {
     st(unsafe {
-        guard(instance, "fmi3EnterInitializationMode", States::INSTANTIATED, |i| {
-            if !startTime.is_finite() {
-                return Err(FmuError::BadArgument {
-                    function: "fmi3EnterInitializationMode",
-                    message: format!("startTime {startTime} is not finite"),
-                });
-            }
-            i.time = startTime;
-            i.state = State::InitializationMode;
-            Ok(Status::Ok)
-        })
+        guard(
+            instance,
+            "fmi3EnterInitializationMode",
+            States::INSTANTIATED,
+            |i| {
+                if !startTime.is_finite() {
+                    return Err(FmuError::BadArgument {
+                        function: "fmi3EnterInitializationMode",
+                        message: format!("startTime {startTime} is not finite"),
+                    });
+                }
+                i.time = startTime;
+                i.state = State::InitializationMode;
+                Ok(Status::Ok)
+            },
+        )
     })
 }
 
@@ -198,7 +207,11 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> f
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
     // Without event mode the instance is in step mode right after initialisation.
-    st(unsafe { guard(instance, "fmi3EnterStepMode", States::STEP, |_| Ok(Status::Ok)) })
+    st(unsafe {
+        guard(instance, "fmi3EnterStepMode", States::STEP, |_| {
+            Ok(Status::Ok)
+        })
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -260,7 +273,12 @@ macro_rules! access {
         ) -> fmi3Status {
             st(unsafe {
                 guard(instance, stringify!($get), States::READABLE, |i| {
-                    let vrs = slice(valueReferences, nValueReferences, stringify!($get), "valueReferences")?;
+                    let vrs = slice(
+                        valueReferences,
+                        nValueReferences,
+                        stringify!($get),
+                        "valueReferences",
+                    )?;
                     let out = slice_mut(values, nValues, stringify!($get), "values")?;
                     let mut buf: Vec<$native> = vec![Default::default(); nValues];
                     i.fmi3_read(vrs, &mut buf, $fmi3)?;
@@ -282,9 +300,17 @@ macro_rules! access {
         ) -> fmi3Status {
             st(unsafe {
                 guard(instance, stringify!($set), States::SETTABLE, |i| {
-                    let vrs = slice(valueReferences, nValueReferences, stringify!($set), "valueReferences")?;
+                    let vrs = slice(
+                        valueReferences,
+                        nValueReferences,
+                        stringify!($set),
+                        "valueReferences",
+                    )?;
                     let vals = slice(values as *const $raw, nValues, stringify!($set), "values")?;
-                    let buf = vals.iter().map(|v| $from_c(v)).collect::<Result<Vec<$native>, FmuError>>()?;
+                    let buf = vals
+                        .iter()
+                        .map(|v| $from_c(v))
+                        .collect::<Result<Vec<$native>, FmuError>>()?;
                     i.fmi3_write(vrs, &buf, $fmi3)?;
                     Ok(Status::Ok)
                 })
@@ -293,8 +319,26 @@ macro_rules! access {
     };
 }
 
-access!(fmi3GetFloat64, fmi3SetFloat64, fmi3Float64, f64, f64, "Float64", |v: f64| v, |v: &f64| Ok(*v));
-access!(fmi3GetInt64, fmi3SetInt64, fmi3Int64, i64, i64, "Int64", |v: i64| v, |v: &i64| Ok(*v));
+access!(
+    fmi3GetFloat64,
+    fmi3SetFloat64,
+    fmi3Float64,
+    f64,
+    f64,
+    "Float64",
+    |v: f64| v,
+    |v: &f64| Ok(*v)
+);
+access!(
+    fmi3GetInt64,
+    fmi3SetInt64,
+    fmi3Int64,
+    i64,
+    i64,
+    "Int64",
+    |v: i64| v,
+    |v: &i64| Ok(*v)
+);
 access!(
     fmi3GetUInt64,
     fmi3SetUInt64,
@@ -439,7 +483,10 @@ pub unsafe extern "C" fn fmi3SetClock(
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe extern "C" fn fmi3GetFMUState(
+    instance: fmi3Instance,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
     st(unsafe {
         guard(instance, "fmi3GetFMUState", States::ANY, |i| {
             if FMUState.is_null() {
@@ -460,7 +507,10 @@ pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut 
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
+pub unsafe extern "C" fn fmi3SetFMUState(
+    instance: fmi3Instance,
+    FMUState: fmi3FMUState,
+) -> fmi3Status {
     st(unsafe {
         guard(instance, "fmi3SetFMUState", States::ANY, |i| {
             if FMUState.is_null() {
@@ -476,7 +526,10 @@ pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3F
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe extern "C" fn fmi3FreeFMUState(
+    instance: fmi3Instance,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
     st(unsafe {
         guard(instance, "fmi3FreeFMUState", States::ANY, |_| {
             if !FMUState.is_null() && !(*FMUState).is_null() {
@@ -530,8 +583,13 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
                     message: format!("buffer of {size} bytes, the state needs {}", bytes.len()),
                 });
             }
-            slice_mut(serializedState, bytes.len(), "fmi3SerializeFMUState", "serializedState")?
-                .copy_from_slice(&bytes);
+            slice_mut(
+                serializedState,
+                bytes.len(),
+                "fmi3SerializeFMUState",
+                "serializedState",
+            )?
+            .copy_from_slice(&bytes);
             Ok(Status::Ok)
         })
     })
@@ -552,7 +610,12 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
                     message: "FMUState is null".into(),
                 });
             }
-            let bytes = slice(serializedState, size, "fmi3DeserializeFMUState", "serializedState")?;
+            let bytes = slice(
+                serializedState,
+                size,
+                "fmi3DeserializeFMUState",
+                "serializedState",
+            )?;
             let saved = SavedState::deserialize(bytes)?;
             if (*FMUState).is_null() {
                 *FMUState = Box::into_raw(Box::new(saved)) as fmi3FMUState;

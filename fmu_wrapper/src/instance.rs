@@ -158,8 +158,12 @@ pub trait Access: Copy + Default {
     /// The table type.
     const TYPE: ValueType;
     /// Reads.
-    fn get(c: &dyn Component, vr: u32, start: usize, out: &mut [Self])
-    -> Result<(), ComponentError>;
+    fn get(
+        c: &dyn Component,
+        vr: u32,
+        start: usize,
+        out: &mut [Self],
+    ) -> Result<(), ComponentError>;
     /// Writes.
     fn set(c: &mut dyn Component, vr: u32, start: usize, v: &[Self]) -> Result<(), ComponentError>;
     /// The value of `time` (vr 0) in this type, if it has it.
@@ -254,7 +258,9 @@ impl Instance {
                 resources.display()
             )));
         }
-        Ok(Self::from_parts(name, config, component, version, logger, debug))
+        Ok(Self::from_parts(
+            name, config, component, version, logger, debug,
+        ))
     }
 
     /// An instance around an already built component (tests, the native reference).
@@ -308,8 +314,8 @@ impl Instance {
             Logger::Fmi2 { callback, env } => {
                 // The FMI 2 logger is printf-like and importers pass it to printf or cannot
                 // expand it at all: hand over the finished text with '%' escaped.
-                let text = CString::new(message.replace('\0', "").replace('%', "%%"))
-                    .unwrap_or_default();
+                let text =
+                    CString::new(message.replace('\0', "").replace('%', "%%")).unwrap_or_default();
                 if let Some(cb) = callback {
                     // SAFETY: the importer gave this callback and environment for this use.
                     unsafe {
@@ -378,12 +384,7 @@ impl Instance {
             }
             let (v, e) = self.flat(vrs[i])?;
             let run = run_length(vrs, i, &self.table().variables()[v], e);
-            T::get(
-                &*self.component,
-                v as u32 + 1,
-                e,
-                &mut out[i..i + run],
-            )?;
+            T::get(&*self.component, v as u32 + 1, e, &mut out[i..i + run])?;
             i += run;
         }
         Ok(())
@@ -433,7 +434,9 @@ impl Instance {
         let mut off = 0;
         for &vr in vrs {
             if vr == 0 && fmi3_type == "Float64" {
-                let slot = out.get_mut(off).ok_or_else(|| count_error(vrs.len(), off + 1))?;
+                let slot = out
+                    .get_mut(off)
+                    .ok_or_else(|| count_error(vrs.len(), off + 1))?;
                 *slot = T::time(self.time).ok_or_else(|| type_error("time", T::TYPE))?;
                 off += 1;
                 continue;
@@ -658,8 +661,12 @@ pub unsafe fn guard(
 ///
 /// # Safety
 /// A non-null `p` points to `n` valid elements.
-pub unsafe fn slice<'a, T>(p: *const T, n: usize, function: &'static str, what: &str)
--> Result<&'a [T], FmuError> {
+pub unsafe fn slice<'a, T>(
+    p: *const T,
+    n: usize,
+    function: &'static str,
+    what: &str,
+) -> Result<&'a [T], FmuError> {
     if n == 0 {
         return Ok(&[]);
     }

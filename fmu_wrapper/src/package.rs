@@ -72,7 +72,10 @@ pub fn locate_cdylib() -> Result<PathBuf, FmuError> {
         }
     }
     if !lib.exists() {
-        return Err(FmuError::Package(format!("{} was not built", lib.display())));
+        return Err(FmuError::Package(format!(
+            "{} was not built",
+            lib.display()
+        )));
     }
     Ok(lib)
 }
@@ -151,9 +154,12 @@ pub fn build_fmu_with(
         &format!("binaries/{platform}/{}.so", model.identifier()),
         &binary,
     )?;
-    add(&format!("resources/{CONFIG_FILE}"), config.to_toml().as_bytes())?;
-    let json = serde_json::to_string(&library)
-        .map_err(|e| FmuError::Package(format!("library: {e}")))?;
+    add(
+        &format!("resources/{CONFIG_FILE}"),
+        config.to_toml().as_bytes(),
+    )?;
+    let json =
+        serde_json::to_string(&library).map_err(|e| FmuError::Package(format!("library: {e}")))?;
     add(&format!("resources/{LIBRARY_FILE}"), json.as_bytes())?;
     let shapes = workspace_root().join("models").join("shapes");
     for name in &config.shapes {

@@ -20,9 +20,16 @@ fn the_rust_fmi_importer_steps_the_fmi3_controller() {
         .expect("instantiate");
 
     let config = FmuConfig::new(ModelKind::Controller, n);
-    let mut native = model::instantiate(&config, model::fit_library(&config, None).unwrap()).unwrap();
+    let mut native =
+        model::instantiate(&config, model::fit_library(&config, None).unwrap()).unwrap();
     let vr = |name: &str| native.variable(name).unwrap().value_reference;
-    let (vx, vy, vth, vwl, vwr) = (vr("x"), vr("y"), vr("theta"), vr("wheel_left"), vr("wheel_right"));
+    let (vx, vy, vth, vwl, vwr) = (
+        vr("x"),
+        vr("y"),
+        vr("theta"),
+        vr("wheel_left"),
+        vr("wheel_right"),
+    );
 
     inst.enter_initialization_mode(None, 0.0, None).unwrap();
     inst.exit_initialization_mode().unwrap();

@@ -8,14 +8,22 @@ use isoswarm_fmu::{FmiVersion, ModelKind, PackageOptions, build_fmu_with};
 /// The cdylib cargo built next to this test binary (`target/<profile>/libisoswarm_fmu.so`).
 pub fn test_cdylib() -> PathBuf {
     let exe = std::env::current_exe().expect("test binary path");
-    let dir = exe.parent().and_then(|d| d.parent()).expect("target/<profile>");
+    let dir = exe
+        .parent()
+        .and_then(|d| d.parent())
+        .expect("target/<profile>");
     let lib = dir.join(isoswarm_fmu::package::CDYLIB_NAME);
     assert!(lib.exists(), "{} is missing", lib.display());
     lib
 }
 
 /// Packages an FMU with the test build's cdylib into `dir`.
-pub fn package(dir: &std::path::Path, model: ModelKind, version: FmiVersion, robots: usize) -> PathBuf {
+pub fn package(
+    dir: &std::path::Path,
+    model: ModelKind,
+    version: FmiVersion,
+    robots: usize,
+) -> PathBuf {
     let out = dir.join(format!("{}_{version:?}_{robots}.fmu", model.identifier()));
     build_fmu_with(
         model,
