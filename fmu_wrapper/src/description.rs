@@ -336,7 +336,7 @@ pub fn fmi3(config: &FmuConfig, table: &VariableTable) -> String {
             o.push_str("/>\n");
             continue;
         }
-        o.push_str(">");
+        o.push('>');
         for (d, n) in v.dims.iter().enumerate() {
             let by = v
                 .dim_names

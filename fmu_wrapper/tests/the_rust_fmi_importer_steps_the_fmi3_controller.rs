@@ -5,7 +5,6 @@ mod common;
 
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
-use isoswarm_core::component::Component;
 use isoswarm_fmu::config::FmuConfig;
 use isoswarm_fmu::{FmiVersion, ModelKind, model};
 
