@@ -7,6 +7,16 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$PWD"
 
+# bindgen (fmi-sys, the FMI C types) needs libclang.
+if ! ldconfig -p 2>/dev/null | grep -q libclang; then
+    echo "== apt-get install libclang-dev"
+    if [ "$(id -u)" = 0 ]; then
+        apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
+    else
+        sudo apt-get update -qq && sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
+    fi
+fi
+
 echo "== cargo fmt --check"
 cargo fmt --all -- --check
 echo "== cargo clippy"
@@ -20,7 +30,8 @@ echo "== Python venv (.venv) with the pinned test tools"
 venv="$root/.venv"
 [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
 "$venv/bin/pip" install -q --disable-pip-version-check \
-    -r python_bindings/requirements-dev.txt -r tests/python/requirements.txt
+    -r python_bindings/requirements-dev.txt -r tests/python/requirements.txt \
+    -r tests/python/requirements-fmu.txt
 echo "== maturin develop --release (the isoswarm package)"
 (cd python_bindings && VIRTUAL_ENV="$venv" PATH="$venv/bin:$PATH" maturin develop --release --locked -q)
 echo "== pytest"

@@ -49,6 +49,21 @@ struct Cli {
 enum Command {
     /// Run a scenario (a shipped name or a TOML file) and report every phase.
     Run(RunArgs),
+    /// Package an FMU (FMI 2.0 or 3.0 co-simulation) that FMI tools load.
+    Fmu {
+        /// Which model: `controller` (poses in, wheel commands out) or `swarm`.
+        #[arg(long, default_value = "controller")]
+        model: String,
+        /// FMI version: 2 or 3.
+        #[arg(long, default_value_t = 3)]
+        fmi: u32,
+        /// Number of robots (fixed in the packaged model description).
+        #[arg(long, default_value_t = 20)]
+        robots: usize,
+        /// Output file (.fmu).
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// List the shipped shapes, or describe one (name or TOML file).
     Shape {
         /// Shape name or path; omitted: list the shipped shapes.
@@ -104,6 +119,20 @@ fn real_main() -> Result<()> {
     match cli.command.unwrap_or(Command::Run(RunArgs::default())) {
         Command::Run(args) => run(args),
         Command::Shape { shape } => shape_info(shape),
+        Command::Fmu {
+            model,
+            fmi,
+            robots,
+            out,
+        } => {
+            let kind = isoswarm_fmu::ModelKind::parse(&model)?;
+            isoswarm_fmu::build_fmu(kind, fmi, robots, &out)?;
+            say!(
+                "wrote {} ({model}, FMI {fmi}, {robots} robots)",
+                out.display()
+            );
+            Ok(())
+        }
     }
 }
 
