@@ -49,6 +49,23 @@ struct Cli {
 enum Command {
     /// Run a scenario (a shipped name or a TOML file) and report every phase.
     Run(RunArgs),
+    /// Render a recorded trace as an animated GIF.
+    Render {
+        /// The trace (`trace.mcap` of `isoswarm run`).
+        trace: PathBuf,
+        /// Output file (.gif).
+        #[arg(long)]
+        out: PathBuf,
+        /// Simulated seconds between frames [default: the run's length / 150].
+        #[arg(long)]
+        every: Option<f64>,
+        /// Frames per second of the animation.
+        #[arg(long, default_value_t = 10)]
+        fps: u16,
+        /// Width in pixels.
+        #[arg(long, default_value_t = 480)]
+        width: u32,
+    },
     /// Package an FMU (FMI 2.0 or 3.0 co-simulation) that FMI tools load.
     Fmu {
         /// Which model: `controller` (poses in, wheel commands out) or `swarm`.
@@ -106,8 +123,11 @@ fn main() {
         // One clear line: the error and its causes, never a panic trace.
         let mut msg = e.to_string();
         for cause in e.chain().skip(1) {
-            msg.push_str(": ");
-            msg.push_str(&cause.to_string());
+            let c = cause.to_string();
+            if !msg.contains(&c) {
+                msg.push_str(": ");
+                msg.push_str(&c);
+            }
         }
         eprintln!("isoswarm: error: {msg}");
         std::process::exit(1);
@@ -119,6 +139,13 @@ fn real_main() -> Result<()> {
     match cli.command.unwrap_or(Command::Run(RunArgs::default())) {
         Command::Run(args) => run(args),
         Command::Shape { shape } => shape_info(shape),
+        Command::Render {
+            trace,
+            out,
+            every,
+            fps,
+            width,
+        } => render_gif(&trace, &out, every, fps, width),
         Command::Fmu {
             model,
             fmi,
@@ -363,6 +390,98 @@ fn print_table(s: &Scenario, phases: &[PhaseSummary], wall_s: f64) {
             p.robots_per_contour
         );
     }
+}
+
+/// Draws the ground truth of a trace frame by frame over the function of the moment.
+fn render_gif(
+    trace: &std::path::Path,
+    out: &std::path::Path,
+    every: Option<f64>,
+    fps: u16,
+    width: u32,
+) -> Result<()> {
+    use isoswarm_core::trace::{TraceEvent, TraceReader};
+    if fps == 0 || !(16..=4096).contains(&width) {
+        bail!("--fps must be at least 1 and --width between 16 and 4096");
+    }
+    let reader = TraceReader::open(trace)?;
+    let meta = reader.meta().clone();
+    let scenario = Scenario::from_toml_str(
+        &meta.scenario_text,
+        &format!("{} (scenario in the trace)", trace.display()),
+    )?;
+    let glyph = match scenario.robots.model {
+        RobotModel::PointMass => render::RobotGlyph::Disc(scenario.point_mass.radius),
+        RobotModel::Er1 => {
+            let r = isoswarm_world::Er1Params::default();
+            render::RobotGlyph::Box(r.footprint_length, r.footprint_width, r.footprint_center_x)
+        }
+    };
+    let every = every.unwrap_or(scenario.duration_s() / 150.0);
+    if !(every.is_finite() && every > 0.0) {
+        bail!("--every must be a positive number of seconds");
+    }
+    let view = scenario.arena;
+    let file =
+        std::fs::File::create(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let mut encoder: Option<gif::Encoder<std::io::BufWriter<std::fs::File>>> = None;
+    let mut file = Some(std::io::BufWriter::new(file));
+    let mut background: Option<tiny_skia::Pixmap> = None;
+    let mut name = String::new();
+    let (mut next, mut frames) = (0.0, 0usize);
+    for event in reader {
+        match event {
+            Err(e) => {
+                // A truncated trace still renders up to its last complete chunk.
+                eprintln!("isoswarm: warning: {e}");
+                break;
+            }
+            Ok(TraceEvent::Function(f)) => {
+                let contour = ZeroContour::extract(&f.function, view, CONTOUR_RESOLUTION);
+                background = Some(render::background(&f.function, &contour, view, width)?);
+                name = f.name.clone();
+            }
+            Ok(TraceEvent::Truth(t)) if t.t + 1e-9 >= next => {
+                let Some(bg) = &background else { continue };
+                next = t.t + every;
+                let poses: Vec<[f64; 3]> = (0..t.x.len())
+                    .filter(|&i| t.active[i])
+                    .map(|i| [t.x[i], t.y[i], t.theta[i]])
+                    .collect();
+                let mut pm = bg.clone();
+                let label = vec![
+                    format!("{name}  t = {:.1} s", t.t),
+                    format!("{} robots", poses.len()),
+                ];
+                render::overlay(&mut pm, view, &poses, glyph, &label);
+                let (w, h) = (pm.width() as u16, pm.height() as u16);
+                if encoder.is_none() {
+                    let mut e =
+                        gif::Encoder::new(file.take().expect("file taken once"), w, h, &[])?;
+                    e.set_repeat(gif::Repeat::Infinite)?;
+                    encoder = Some(e);
+                }
+                let mut rgba = pm.take();
+                let mut frame = gif::Frame::from_rgba_speed(w, h, &mut rgba, 20);
+                frame.delay = (100 / fps).max(1);
+                encoder
+                    .as_mut()
+                    .expect("encoder created above")
+                    .write_frame(&frame)?;
+                frames += 1;
+            }
+            Ok(_) => {}
+        }
+    }
+    if frames == 0 {
+        bail!(
+            "{}: no ground-truth poses after a function broadcast: nothing to draw",
+            trace.display()
+        );
+    }
+    drop(encoder);
+    say!("wrote {} ({frames} frames)", out.display());
+    Ok(())
 }
 
 fn shape_info(shape: Option<String>) -> Result<()> {

@@ -66,7 +66,19 @@ fn colour(f: f64) -> [u8; 3] {
 
 /// Draws `scene` into a new `width`-pixel-wide image (height follows the view's aspect).
 pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
-    let b = scene.view;
+    let mut pm = background(scene.function, scene.contour, scene.view, width)?;
+    overlay(&mut pm, scene.view, scene.robots, scene.glyph, &scene.label);
+    Ok(pm)
+}
+
+/// The function as a heat map with its zero contour: the part of a picture that changes only
+/// when the function does (an animation draws it once per function).
+pub fn background(
+    function: &ImplicitFunction,
+    contour: &ZeroContour,
+    b: Bounds,
+    width: u32,
+) -> Result<Pixmap> {
     let scale = width as f32 / b.width() as f32;
     let height = ((b.height() as f32) * scale).round().max(1.0) as u32;
     let mut pm = Pixmap::new(width, height).context("picture size must be positive")?;
@@ -83,9 +95,7 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
         height.div_ceil(step) as usize,
     );
     let d = step as f64 / scale as f64;
-    let vals = scene
-        .function
-        .sample_grid(b.min_x + 0.5 * d, b.min_y + 0.5 * d, d, d, nx, ny);
+    let vals = function.sample_grid(b.min_x + 0.5 * d, b.min_y + 0.5 * d, d, d, nx, ny);
     let data = pm.data_mut();
     for py in 0..height {
         let gy = ny - 1 - ((py / step) as usize).min(ny - 1);
@@ -103,7 +113,7 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
         width: 2.5,
         ..Stroke::default()
     };
-    for piece in &scene.contour.pieces {
+    for piece in &contour.pieces {
         let mut pb = PathBuilder::new();
         for (k, p) in piece.points.iter().enumerate() {
             let (x, y) = view.px(p[0], p[1]);
@@ -120,7 +130,23 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
             pm.stroke_path(&path, &paint, &stroke, Transform::identity(), None);
         }
     }
+    Ok(pm)
+}
 
+/// Draws the robots and the corner label over a [`background`] of the same view.
+pub fn overlay(
+    pm: &mut Pixmap,
+    b: Bounds,
+    robots: &[[f64; 3]],
+    glyph: RobotGlyph,
+    label: &[String],
+) {
+    let scale = pm.width() as f32 / b.width() as f32;
+    let view = View {
+        b,
+        scale,
+        height: pm.height() as f32,
+    };
     // Robots.
     let body = solid(255, 255, 255, 255);
     let edge = solid(0, 0, 0, 255);
@@ -128,9 +154,9 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
         width: 1.2,
         ..Stroke::default()
     };
-    for r in scene.robots {
+    for r in robots {
         let (cx, cy) = view.px(r[0], r[1]);
-        let path = match scene.glyph {
+        let path = match glyph {
             RobotGlyph::Disc(rad) => {
                 PathBuilder::from_circle(cx, cy, (rad as f32 * scale).max(2.0))
             }
@@ -162,7 +188,7 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
             pm.fill_path(&path, &body, FillRule::Winding, Transform::identity(), None);
             pm.stroke_path(&path, &edge, &thin, Transform::identity(), None);
         }
-        if let RobotGlyph::Box(l, _, off) = scene.glyph {
+        if let RobotGlyph::Box(l, _, off) = glyph {
             // Heading tick from the axle centre to the front.
             let (s, c) = r[2].sin_cos();
             let (fx, fy) = view.px(r[0] + c * (off + 0.5 * l), r[1] + s * (off + 0.5 * l));
@@ -178,8 +204,7 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
     // Corner label on a translucent panel.
     let zoom = 2u32;
     let line_h = 10 * zoom;
-    let w = scene
-        .label
+    let w = label
         .iter()
         .map(|l| l.chars().count() as u32)
         .max()
@@ -187,7 +212,7 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
         * 8
         * zoom
         + 12;
-    let h = scene.label.len() as u32 * line_h + 10;
+    let h = label.len() as u32 * line_h + 10;
     if let Some(rect) = Rect::from_xywh(6.0, 6.0, w as f32, h as f32) {
         pm.fill_rect(
             rect,
@@ -196,10 +221,9 @@ pub fn draw(scene: &Scene, width: u32) -> Result<Pixmap> {
             None,
         );
     }
-    for (i, line) in scene.label.iter().enumerate() {
-        text(&mut pm, line, 12, 11 + i as u32 * line_h, zoom);
+    for (i, line) in label.iter().enumerate() {
+        text(pm, line, 12, 11 + i as u32 * line_h, zoom);
     }
-    Ok(pm)
 }
 
 fn solid(r: u8, g: u8, b: u8, a: u8) -> Paint<'static> {

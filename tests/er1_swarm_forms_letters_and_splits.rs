@@ -1,0 +1,88 @@
+//! End to end with physical ER1 robots (rapier world, wheel contact, collisions): the swarm
+//! forms the first letter of the GRASP scenario, and in the ER1 experiment the group splits
+//! onto the two ellipses with no command to any robot (the paper's Fig. 5 and Fig. 10).
+use std::process::Command;
+
+fn run(args: &[&str], dir: &std::path::Path) -> serde_json::Value {
+    let out = Command::new(env!("CARGO_BIN_EXE_isoswarm"))
+        .args(args)
+        .args(["--out", dir.to_str().unwrap()])
+        .output()
+        .expect("run isoswarm");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn er1_robots_form_the_letter_g() {
+    let dir = std::env::temp_dir().join(format!("isoswarm-er1-g-{}", std::process::id()));
+    let s = run(&["run", "grasp", "--duration", "60"], &dir);
+    let g = &s["phases"][0];
+    assert_eq!(g["shape"], "G");
+    let frac = g["fraction_within_delta"].as_f64().unwrap();
+    assert!(
+        frac >= 0.95,
+        "{:.1}% of 55 ER1s within δ of G",
+        100.0 * frac
+    );
+    assert!(
+        g["convergence_time_s"].as_f64().is_some(),
+        "G never settled"
+    );
+    assert!(dir.join("trace.mcap").exists() && dir.join("01_G.png").exists());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn er1_group_splits_onto_two_ellipses() {
+    let dir = std::env::temp_dir().join(format!("isoswarm-er1-split-{}", std::process::id()));
+    let s = run(&["run", "er1_split"], &dir);
+    let one = &s["phases"][0];
+    assert_eq!(
+        one["robots_per_contour"],
+        serde_json::json!([6]),
+        "all six on the first ellipse"
+    );
+    let two = s["phases"][1]["robots_per_contour"].as_array().unwrap();
+    assert_eq!(two.len(), 2, "the second function has two contours");
+    for (i, c) in two.iter().enumerate() {
+        assert!(
+            c.as_u64().unwrap() >= 2,
+            "contour {i} holds {c} robots: no split"
+        );
+    }
+    // The trace renders as an animation.
+    let gif = dir.join("split.gif");
+    let out = Command::new(env!("CARGO_BIN_EXE_isoswarm"))
+        .args([
+            "render",
+            dir.join("trace.mcap").to_str().unwrap(),
+            "--out",
+            gif.to_str().unwrap(),
+            "--width",
+            "200",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut decoder = gif::DecodeOptions::new();
+    decoder.set_color_output(gif::ColorOutput::RGBA);
+    let mut d = decoder
+        .read_info(std::fs::File::open(&gif).unwrap())
+        .unwrap();
+    let mut frames = 0;
+    while let Some(f) = d.read_next_frame().unwrap() {
+        assert_eq!((f.width, f.height), (200, 200));
+        frames += 1;
+    }
+    assert!(frames >= 100, "{frames} frames");
+    std::fs::remove_dir_all(&dir).ok();
+}
