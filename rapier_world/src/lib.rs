@@ -89,6 +89,7 @@
 //! [rapier2d]: https://rapier.rs
 #![warn(missing_docs)]
 
+pub mod component;
 pub mod config;
 pub mod er1;
 pub mod error;
@@ -97,6 +98,7 @@ pub mod run;
 pub mod wheel;
 pub mod world;
 
+pub use component::WorldComponent;
 pub use config::{Arena, Obstacle, OdometryParams, SensingParams, WorldConfig};
 pub use er1::Er1Params;
 pub use error::{RobotId, WorldError};
