@@ -1694,7 +1694,8 @@ pub fn run_recorded<P: Plant>(
     let mut failed = None;
     let (summaries, completed) = runner.run_while(until, |r, m| {
         steps += 1;
-        if let Err(e) = log_step(rec, r, m, m.metrics.t - dt) {
+        // The step started at (steps − 1)·dt: the master's own time convention, bit for bit.
+        if let Err(e) = log_step(rec, r, m, (r.steps() - 1) as f64 * dt) {
             failed = Some(e);
             return false;
         }
