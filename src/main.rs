@@ -13,7 +13,7 @@ use isoswarm_core::contour::ZeroContour;
 use isoswarm_core::record;
 use isoswarm_core::scenario::{RobotModel, Scenario};
 use isoswarm_core::shapes::Shape;
-use isoswarm_core::sim::{CONTOUR_RESOLUTION, PhaseSummary, Plant, Runner, point_mass_runner};
+use isoswarm_core::sim::{PhaseSummary, Plant, Runner, contour_resolution, point_mass_runner};
 use serde::Serialize;
 
 /// Prints a line to stdout; a closed pipe (`isoswarm … | head`) ends the program quietly
@@ -173,7 +173,31 @@ fn load_scenario(args: &RunArgs) -> Result<Scenario> {
         if n == 0 {
             bail!("--robots must be at least 1");
         }
+        let before = s.robot_count();
         s.robots.count = toml::Spanned::new(0..0, n);
+        // More robots than the scenario was drawn for: keep its density by growing the start
+        // region and the arena about their centres (the shapes keep their size).
+        if n > before
+            && let isoswarm_core::pointmass::InitialDistribution::Uniform { region, .. } =
+                &mut s.robots.initial
+        {
+            let k = (n as f64 / before as f64).sqrt();
+            let grow = |b: &mut isoswarm_core::contour::Bounds| {
+                let (cx, cy) = (0.5 * (b.min_x + b.max_x), 0.5 * (b.min_y + b.max_y));
+                let (hw, hh) = (0.5 * k * b.width(), 0.5 * k * b.height());
+                *b = isoswarm_core::contour::Bounds {
+                    min_x: cx - hw,
+                    min_y: cy - hh,
+                    max_x: cx + hw,
+                    max_y: cy + hh,
+                };
+            };
+            grow(region);
+            grow(&mut s.arena);
+            say!(
+                "{n} robots: start region and arena scaled by {k:.2} to keep the scenario's density"
+            );
+        }
     }
     if let Some(d) = args.duration {
         if !(d.is_finite() && d > 0.0) {
@@ -307,7 +331,7 @@ fn run_scenario<P: Plant>(
         let f = runner.controller.library()[ph.index as usize]
             .function
             .transformed(&ph.transform);
-        let contour = ZeroContour::extract(&f, s.arena, CONTOUR_RESOLUTION);
+        let contour = ZeroContour::extract(&f, s.arena, contour_resolution(&s.arena));
         let scene = render::Scene {
             function: &f,
             contour: &contour,
@@ -437,7 +461,7 @@ fn render_gif(
                 break;
             }
             Ok(TraceEvent::Function(f)) => {
-                let contour = ZeroContour::extract(&f.function, view, CONTOUR_RESOLUTION);
+                let contour = ZeroContour::extract(&f.function, view, contour_resolution(&view));
                 background = Some(render::background(&f.function, &contour, view, width)?);
                 name = f.name.clone();
             }

@@ -504,15 +504,18 @@ impl ImplicitFunction {
         nx: usize,
         ny: usize,
     ) -> Vec<f64> {
+        use rayon::prelude::*;
         let xs: Vec<f64> = (0..nx).map(|i| x0 + i as f64 * dx).collect();
-        let mut row_y = vec![0.0; nx];
-        let (mut f, mut gx, mut gy) = (vec![0.0; nx], vec![0.0; nx], vec![0.0; nx]);
-        let mut out = Vec::with_capacity(nx * ny);
-        for j in 0..ny {
-            row_y.fill(y0 + j as f64 * dy);
-            self.eval_batch(&xs, &row_y, &mut f, &mut gx, &mut gy);
-            out.extend_from_slice(&f);
+        let mut out = vec![0.0; nx * ny];
+        if nx == 0 {
+            return out;
         }
+        // Rows in parallel: each row is computed exactly as it would be serially.
+        out.par_chunks_mut(nx).enumerate().for_each(|(j, row)| {
+            let ys = vec![y0 + j as f64 * dy; nx];
+            let (mut gx, mut gy) = (vec![0.0; nx], vec![0.0; nx]);
+            self.eval_batch(&xs, &ys, row, &mut gx, &mut gy);
+        });
         out
     }
 }

@@ -1457,7 +1457,13 @@ impl Recorder {
         self.emit(self.ids.grid, ns, topics::GRID)?;
 
         // The zero contour as line strips (a closed piece repeats its first point).
-        let contour = ZeroContour::extract(c.function(), a, self.options.contour_resolution);
+        let contour = ZeroContour::extract(
+            c.function(),
+            a,
+            self.options
+                .contour_resolution
+                .max(crate::sim::contour_resolution(&a)),
+        );
         self.buf.clear();
         jentity_open(&mut self.buf, ns, "contour");
         self.buf.extend_from_slice(b",\"lines\":[");

@@ -22,6 +22,16 @@ use crate::shapes::Shape;
 /// Resolution (m) of the zero contour extracted at each switch for the metrics: well below δ.
 pub const CONTOUR_RESOLUTION: f64 = 0.04;
 
+/// Grid step for extracting a zero contour over `b`: [`CONTOUR_RESOLUTION`], coarser for very
+/// large arenas so a grid stays near 1,200 samples a side (the vertices are refined onto the
+/// true zero by Newton steps, so the contour stays accurate).
+pub fn contour_resolution(b: &Bounds) -> f64 {
+    CONTOUR_RESOLUTION.max(b.width().max(b.height()) / 1200.0)
+}
+
+/// Robots whose distance estimate is below this many δ get the exact contour distance.
+pub const NEAR_FACTOR: f64 = 10.0;
+
 /// Spacing of the curve samples used for coverage (m).
 pub const COVERAGE_SPACING: f64 = 0.05;
 
@@ -375,7 +385,7 @@ impl<P: Plant> Runner<P> {
                 self.tracker = ConvergenceTracker::default();
                 started = Some(next);
                 self.contour = self.settings.metric_bounds.map(|b| {
-                    ZeroContour::extract(self.controller.function(), b, CONTOUR_RESOLUTION)
+                    ZeroContour::extract(self.controller.function(), b, contour_resolution(&b))
                 });
                 self.coverage_samples = self
                     .contour
@@ -422,11 +432,16 @@ impl<P: Plant> Runner<P> {
         );
         self.dist.resize(n, 0.0);
         self.piece.resize(n, 0);
+        // The exact distance searches the contour's segment grid ring by ring, which costs the
+        // square of the distance: robots the first-order estimate puts far beyond δ keep the
+        // estimate (it decides nothing there but the mean distance).
+        let far = NEAR_FACTOR * self.settings.delta;
         for i in 0..n {
             self.tgn[i] = self.tgx[i].hypot(self.tgy[i]);
+            let est = distance_estimate(self.tf[i], self.tgn[i]);
             (self.dist[i], self.piece[i]) = match &self.contour {
-                Some(c) if !c.is_empty() => c.distance(truth.x[i], truth.y[i]),
-                _ => (distance_estimate(self.tf[i], self.tgn[i]), 0),
+                Some(c) if !c.is_empty() && est <= far => c.distance(truth.x[i], truth.y[i]),
+                _ => (est, usize::MAX),
             };
         }
         step_metrics(
