@@ -299,7 +299,7 @@ impl RecordingMeta {
 
 /// The TOML text of shape `name`: a shipped shape's embedded text, else the file at that path.
 pub fn shape_source_text(name: &str) -> Option<String> {
-    if let Some((_, t)) = BUILTIN_SHAPE_TEXT.iter().find(|(n, _)| *n == name) {
+    if let Some((_, t)) = crate::shapes::BUILTIN.iter().find(|(n, _)| *n == name) {
         return Some((*t).to_string());
     }
     let p = Path::new(name);
@@ -309,25 +309,6 @@ pub fn shape_source_text(name: &str) -> Option<String> {
         None
     }
 }
-
-/// The shipped shapes' files (the same files `shapes.rs` embeds; a unit test checks every
-/// shipped name has one).
-const BUILTIN_SHAPE_TEXT: &[(&str, &str)] = &[
-    ("G", include_str!("../../models/shapes/G.toml")),
-    ("R", include_str!("../../models/shapes/R.toml")),
-    ("A", include_str!("../../models/shapes/A.toml")),
-    ("S", include_str!("../../models/shapes/S.toml")),
-    ("P", include_str!("../../models/shapes/P.toml")),
-    ("LUIZ", include_str!("../../models/shapes/LUIZ.toml")),
-    (
-        "er1_ellipse",
-        include_str!("../../models/shapes/er1_ellipse.toml"),
-    ),
-    (
-        "er1_two_ellipses",
-        include_str!("../../models/shapes/er1_two_ellipses.toml"),
-    ),
-];
 
 /// Rates and resolutions of a recording.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -83,7 +83,7 @@ use crate::error::ShapeError;
 use crate::implicit::{Constraint, FitReport, ImplicitFunction};
 
 /// The shapes shipped with the library: (name, TOML text).
-const BUILTIN: &[(&str, &str)] = &[
+pub const BUILTIN: &[(&str, &str)] = &[
     ("G", include_str!("../../models/shapes/G.toml")),
     ("R", include_str!("../../models/shapes/R.toml")),
     ("A", include_str!("../../models/shapes/A.toml")),
