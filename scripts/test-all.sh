@@ -22,7 +22,9 @@ cargo fmt --all -- --check
 echo "== cargo clippy"
 cargo clippy --workspace --all-targets --locked -- -D warnings
 echo "== cargo test (workspace)"
-cargo test --workspace --locked
+# The FMU tests package the cdylib itself, which `cargo test` does not build.
+cargo build -p isoswarm-fmu --locked
+cargo test --workspace --locked --no-fail-fast
 echo "== docs build"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
 

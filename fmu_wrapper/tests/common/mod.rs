@@ -13,7 +13,11 @@ pub fn test_cdylib() -> PathBuf {
         .and_then(|d| d.parent())
         .expect("target/<profile>");
     let lib = dir.join(isoswarm_fmu::package::CDYLIB_NAME);
-    assert!(lib.exists(), "{} is missing", lib.display());
+    assert!(
+        lib.exists(),
+        "{} is missing: run `cargo build -p isoswarm-fmu` first (scripts/test-all.sh does)",
+        lib.display()
+    );
     lib
 }
 
