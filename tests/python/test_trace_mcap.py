@@ -4,8 +4,8 @@ Runs `cargo run --release -p isoswarm-core --example record_sample` (honouring
 CARGO_TARGET_DIR), then checks the summary and index, decodes the protobuf channels with the
 descriptors stored in the file, and validates every JSON message against its channel's schema.
 
-    python3 -m venv /work/venv-mcap && /work/venv-mcap/bin/pip install -r tests/python/requirements.txt
-    /work/venv-mcap/bin/pytest tests/python
+    ./scripts/test-all.sh            (everything; it builds the venv .venv)
+    .venv/bin/python -m pytest tests/python
 """
 
 import base64
