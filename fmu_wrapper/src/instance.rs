@@ -680,7 +680,7 @@ pub unsafe fn slice<'a, T>(
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
 }
 
-/// Mutable counterpart of [`slice`].
+/// Mutable counterpart of [`slice()`].
 ///
 /// # Safety
 /// A non-null `p` points to `n` valid, writable elements.
