@@ -1671,11 +1671,7 @@ pub fn run_recorded<P: Plant>(
     until: f64,
     mut observe: impl FnMut(&Runner<P>, &crate::sim::MacroStep),
 ) -> Result<(RunOutcome, Vec<PhaseSummary>), RecordError> {
-    let t0 = runner.time();
-    rec.log_parameters(t0, &runner.controller)?;
-    let truth = runner.plant.truth();
-    rec.log_truth(t0, &truth)?;
-    rec.log_scene(t0, &truth)?;
+    log_start(rec, runner)?;
     let dt = runner.settings.control_dt;
     let mut steps = 0;
     let mut failed = None;
@@ -1700,8 +1696,24 @@ pub fn run_recorded<P: Plant>(
     Ok((outcome, summaries))
 }
 
-/// Records one macro step that started at `t` (s).
-fn log_step<P: Plant>(
+/// Records the state a recording starts from: the parameters, truth and scene at the
+/// runner's current time. [`run_recorded`] calls it first; so does anyone who records a
+/// [`Runner`] they step themselves, before their first [`log_step`].
+pub fn log_start<P: Plant>(rec: &mut Recorder, runner: &Runner<P>) -> Result<(), RecordError> {
+    let t0 = runner.time();
+    rec.log_parameters(t0, &runner.controller)?;
+    let truth = runner.plant.truth();
+    rec.log_truth(t0, &truth)?;
+    rec.log_scene(t0, &truth)?;
+    Ok(())
+}
+
+/// Records one macro step that started at `t` (s): the function broadcast if a phase started,
+/// the parameters if they changed, the controller's inputs and outputs, truth and scene at
+/// their rates, and the metrics. [`run_recorded`] calls it after every step; a caller stepping
+/// a [`Runner`] itself (the Python `Simulation`) calls it the same way, so both write the
+/// same trace.
+pub fn log_step<P: Plant>(
     rec: &mut Recorder,
     r: &Runner<P>,
     m: &crate::sim::MacroStep,

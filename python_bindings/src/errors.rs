@@ -84,6 +84,12 @@ impl IntoPyErr for CoreComponentError {
     }
 }
 
+impl IntoPyErr for isoswarm_core::record::RecordError {
+    fn into_py_err(self) -> PyErr {
+        RecordError::new_err(self.to_string())
+    }
+}
+
 impl IntoPyErr for CoreScenarioError {
     fn into_py_err(self) -> PyErr {
         ScenarioError::new_err(self.to_string())

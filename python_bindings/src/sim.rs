@@ -1,8 +1,12 @@
 //! `Simulation`: a scenario's plant and controller coupled by the core's run loop
 //! (`isoswarm_core::sim::Runner`), stepped with the GIL released.
 
+use std::path::PathBuf;
+use std::sync::Mutex;
+
 use isoswarm_core::metrics::StepMetrics;
 use isoswarm_core::pointmass::PointMassWorld;
+use isoswarm_core::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
 use isoswarm_core::scenario::{RobotModel, Scenario};
 use isoswarm_core::shapes::Shape;
 use isoswarm_core::sim::{Phase, PhaseSummary, Runner, point_mass_runner};
@@ -85,6 +89,9 @@ pub struct PySimulation {
     scenario: Scenario,
     last: Option<StepMetrics>,
     summaries: Vec<PhaseSummary>,
+    /// The MCAP recording in progress, if any. A `Mutex` because the writer's compressor is
+    /// `Send` but not `Sync`, and a `pyclass` must be both.
+    recorder: Mutex<Option<Recorder>>,
 }
 
 impl PySimulation {
@@ -95,6 +102,7 @@ impl PySimulation {
             scenario: s,
             last: None,
             summaries: Vec::new(),
+            recorder: Mutex::new(None),
         })
     }
 }
@@ -346,9 +354,18 @@ impl PySimulation {
     /// One controller period: switch on schedule, sense, control, physics substeps, metrics.
     /// Returns the step's metrics (see `metrics`). The GIL is released.
     fn step<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let rec = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
         let m = with_runner!(&mut self.coupled, r => {
             let r = &mut **r;
-            py.detach(|| catch(|| r.step())).map_err(internal)?.py()?
+            py.detach(|| catch(|| -> PyResult<_> {
+                let m = r.step().py()?;
+                if let Some(rec) = rec.as_mut() {
+                    let t = (r.steps() - 1) as f64 * r.settings.control_dt;
+                    record::log_step(rec, r, &m, t).py()?;
+                }
+                Ok(m)
+            }))
+            .map_err(internal)??
         });
         self.last = Some(m.metrics);
         to_py(py, &m.metrics)
@@ -367,11 +384,34 @@ impl PySimulation {
             )));
         }
         let mut last = self.last;
+        let rec = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
         let out = with_runner!(&mut self.coupled, r => {
             let r = &mut **r;
-            py.detach(|| catch(|| r.run(until, |_, m| last = Some(m.metrics))))
-                .map_err(internal)?
-                .py()?
+            py.detach(|| catch(|| -> PyResult<_> {
+                let Some(rec) = rec.as_mut() else {
+                    return r.run(until, |_, m| last = Some(m.metrics)).py();
+                };
+                // The same per-step logging as `isoswarm run` (core::record::run_recorded).
+                let dt = r.settings.control_dt;
+                let mut failed = None;
+                let (out, _) = r
+                    .run_while(until, |r, m| {
+                        last = Some(m.metrics);
+                        match record::log_step(rec, r, m, (r.steps() - 1) as f64 * dt) {
+                            Ok(()) => true,
+                            Err(e) => {
+                                failed = Some(e);
+                                false
+                            }
+                        }
+                    })
+                    .py()?;
+                match failed {
+                    Some(e) => Err(e).py(),
+                    None => Ok(out),
+                }
+            }))
+            .map_err(internal)??
         });
         self.last = last;
         self.summaries.extend(out.iter().cloned());
@@ -523,6 +563,87 @@ impl PySimulation {
                 .map_err(|e| crate::errors::ComponentError::new_err(e.to_string()))?,
         }
         Ok(())
+    }
+
+    /// Starts recording this simulation to the MCAP file `path`, as `isoswarm run` does: the
+    /// controller's parameters, inputs and outputs every step (protobuf), each function
+    /// switch, ground-truth poses and the Foxglove scene at `truth_hz` / `scene_hz` (default:
+    /// the scenario's `[logging]` rates; 0 logs every step), and the metrics. Every later
+    /// `step` and `run` is logged until `finish_recording`. Raises `RecordError` if a
+    /// recording is already in progress or the file cannot be written.
+    #[pyo3(signature = (path, *, truth_hz = None, scene_hz = None))]
+    fn record(
+        &mut self,
+        py: Python<'_>,
+        path: PathBuf,
+        truth_hz: Option<f64>,
+        scene_hz: Option<f64>,
+    ) -> PyResult<()> {
+        let slot = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
+        if let Some(rec) = slot.as_ref() {
+            return Err(crate::errors::RecordError::new_err(format!(
+                "already recording to {}: call finish_recording() first",
+                rec.path().display()
+            )));
+        }
+        let mut options = RecordOptions::from_scenario(&self.scenario);
+        for (name, v, field) in [
+            ("truth_hz", truth_hz, &mut options.truth_hz),
+            ("scene_hz", scene_hz, &mut options.scene_hz),
+        ] {
+            if let Some(v) = v {
+                if !(v.is_finite() && v >= 0.0) {
+                    return Err(PyValueError::new_err(format!(
+                        "{name} must be a finite rate >= 0 (Hz), got {v}"
+                    )));
+                }
+                *field = v;
+            }
+        }
+        let s = &self.scenario;
+        let rec = with_runner!(&self.coupled, r => {
+            let r = &**r;
+            py.detach(|| catch(|| -> PyResult<Recorder> {
+                let meta = RecordingMeta::from_scenario(s, &r.controller, RobotGlyph::for_scenario(s));
+                let mut rec = Recorder::create(&path, &meta, options, &r.controller).py()?;
+                record::log_start(&mut rec, r).py()?;
+                Ok(rec)
+            }))
+            .map_err(internal)??
+        });
+        *slot = Some(rec);
+        Ok(())
+    }
+
+    /// The path being recorded to, or `None`.
+    #[getter]
+    fn recording(&self) -> Option<String> {
+        let slot = self.recorder.lock().unwrap_or_else(|e| e.into_inner());
+        slot.as_ref().map(|r| r.path().display().to_string())
+    }
+
+    /// Finishes the recording (writes the MCAP summary and index) and returns what it wrote:
+    /// a dict with `path`, `bytes`, `messages` (per topic), `chunks` and `time_range_ns`.
+    /// Raises `RecordError` when nothing is being recorded. A simulation dropped while
+    /// recording still finishes its file, but any error is then lost: call this.
+    fn finish_recording<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let slot = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
+        let Some(rec) = slot.take() else {
+            return Err(crate::errors::RecordError::new_err(
+                "not recording: call record(path) first",
+            ));
+        };
+        let summary = py
+            .detach(|| catch(|| rec.finish()))
+            .map_err(internal)?
+            .py()?;
+        let d = PyDict::new(py);
+        d.set_item("path", summary.path.display().to_string())?;
+        d.set_item("bytes", summary.bytes)?;
+        d.set_item("messages", summary.messages.clone())?;
+        d.set_item("chunks", summary.chunks)?;
+        d.set_item("time_range_ns", summary.time_range_ns)?;
+        Ok(d)
     }
 
     /// The controller's state as bytes (the controller component's `snapshot`).

@@ -169,3 +169,47 @@ def test_help_is_useful():
     assert "stepping component" in isoswarm.SwarmController.__doc__
     assert "GIL" in isoswarm.ImplicitFunction.evaluate.__doc__
     assert isoswarm.__doc__ and isoswarm.World.__doc__ and isoswarm.Simulation.run.__doc__
+
+
+def test_recording_writes_a_trace_the_mcap_reader_decodes(tmp_path):
+    """Simulation.record logs like `isoswarm run`: every step's controller inputs and outputs,
+    the function switch, truth poses and metrics, read back by the independent `mcap` reader."""
+    from mcap.reader import make_reader
+
+    sim = isoswarm.Simulation(["G", "R"], robots=8, seed=2, duration=2.0, switch_every=1.0)
+    assert sim.recording is None
+    with pytest.raises(isoswarm.RecordError, match="not recording"):
+        sim.finish_recording()
+    path = tmp_path / "sim.mcap"
+    sim.record(path, truth_hz=0.0)
+    assert sim.recording == str(path)
+    with pytest.raises(isoswarm.RecordError, match="already recording"):
+        sim.record(tmp_path / "other.mcap")
+    sim.step()
+    sim.run(until=2.0)
+    summary = sim.finish_recording()
+    assert sim.recording is None
+    steps = sim.steps
+    assert steps == 20
+    msgs = summary["messages"]
+    assert msgs["/controller/inputs"] == steps and msgs["/controller/outputs"] == steps
+    assert msgs["/controller/function"] == 2  # G at 0 s, R at 1 s
+    assert msgs["/truth/poses"] == steps + 1  # the start, then every step (truth_hz = 0)
+    assert summary["bytes"] == path.stat().st_size
+    with open(path, "rb") as f:
+        reader = make_reader(f)
+        topics = {}
+        last_t = -1
+        for _schema, channel, message in reader.iter_messages(log_time_order=False):
+            topics[channel.topic] = topics.get(channel.topic, 0) + 1
+            if channel.topic == "/controller/inputs":
+                assert message.log_time > last_t  # simulated time, increasing
+                last_t = message.log_time
+        names = [m.name for m in reader.iter_metadata()]
+    assert topics["/controller/outputs"] == steps and "scenario" in names
+    assert last_t == round((steps - 1) * 0.1 * 1e9)
+    # Bad input: an unwritable path and a negative rate are errors, not crashes.
+    with pytest.raises(isoswarm.RecordError, match="no_such_dir"):
+        sim.record(tmp_path / "no_such_dir" / "x.mcap")
+    with pytest.raises(ValueError, match="scene_hz"):
+        sim.record(tmp_path / "x.mcap", scene_hz=-1.0)
