@@ -16,8 +16,25 @@ use crate::component::{
 use crate::control;
 use crate::error::ComponentError;
 use crate::frame::{ControlOutput, SensorFrame};
+use crate::grid::DisjointSlice;
 use crate::implicit::{ImplicitFunction, Similarity};
 use crate::params::{ControllerParams, RobotKind};
+
+/// Robots per parallel work item of the control loop; fewer robots than this run serially.
+const CONTROL_CHUNK: usize = 1024;
+
+/// Runs `body` over `0..n` in index chunks, on the rayon pool when there is more than one
+/// chunk. `body` must only write its own chunk, so the result is independent of threads.
+fn for_each_chunk(n: usize, body: impl Fn(std::ops::Range<usize>) + Sync + Send) {
+    use rayon::prelude::*;
+    let chunks = n.div_ceil(CONTROL_CHUNK);
+    let range = |c: usize| c * CONTROL_CHUNK..((c + 1) * CONTROL_CHUNK).min(n);
+    if chunks <= 1 {
+        body(0..n);
+    } else {
+        (0..chunks).into_par_iter().for_each(|c| body(range(c)));
+    }
+}
 
 /// A function the controller can be switched to, by index.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -416,85 +433,127 @@ impl SwarmController {
         );
         let fr = &self.inputs;
         let k = fr.max_neighbours;
+        // Three passes, so the per-robot work runs on every core while the trap escape's
+        // random draws stay in robot order (one shared seeded stream): the result is bit for
+        // bit that of one serial loop, for any number of threads.
+        // Pass 1 (parallel): descent and repulsion into ax, ay; inactive slots zeroed.
+        {
+            let ax = DisjointSlice::new(&mut out.ax);
+            let ay = DisjointSlice::new(&mut out.ay);
+            let gnorm = DisjointSlice::new(&mut out.grad_norm);
+            let fv = DisjointSlice::new(&mut out.f);
+            let (gxs, gys) = (&self.gx, &self.gy);
+            for_each_chunk(n, |r| {
+                // SAFETY: chunks are disjoint index ranges.
+                let (ax, ay, gnorm, fv) = unsafe {
+                    (
+                        ax.range_mut(r.start, r.len()),
+                        ay.range_mut(r.start, r.len()),
+                        gnorm.range_mut(r.start, r.len()),
+                        fv.range_mut(r.start, r.len()),
+                    )
+                };
+                for (o, i) in r.enumerate() {
+                    if !fr.active[i] {
+                        (ax[o], ay[o], gnorm[o], fv[o]) = (0.0, 0.0, 0.0, 0.0);
+                        continue;
+                    }
+                    let f = fv[o];
+                    let (gx, gy) = (gxs[i], gys[i]);
+                    gnorm[o] = gx.hypot(gy);
+                    let (mut dax, mut day) = control::descent(p.k, f, gx, gy);
+                    let (s, c) = fr.theta[i].sin_cos();
+                    let cnt = (fr.neighbour_count[i] as usize).min(k);
+                    let nb = (0..cnt).map(|j| {
+                        let (dx, dy) = (fr.neighbour_dx[i * k + j], fr.neighbour_dy[i * k + j]);
+                        (c * dx - s * dy, s * dx + c * dy)
+                    });
+                    let (rx, ry) = control::repulsion(&p.repulsion, f, nb);
+                    dax += rx;
+                    day += ry;
+                    (ax[o], ay[o]) = (dax, day);
+                }
+            });
+        }
+        // Pass 2 (serial, robot order): trap escape (§IV), a plateau of f away from the curve.
         for i in 0..n {
-            if !fr.active[i] {
-                out.ax[i] = 0.0;
-                out.ay[i] = 0.0;
-                out.v[i] = 0.0;
-                out.omega[i] = 0.0;
-                out.wheel_left[i] = 0.0;
-                out.wheel_right[i] = 0.0;
-                out.f[i] = 0.0;
-                out.grad_norm[i] = 0.0;
-                out.trapped[i] = false;
+            if !fr.active[i] || !p.trap.enabled {
                 self.escape_timer[i] = 0.0;
+                out.trapped[i] = false;
                 continue;
             }
-            let f = out.f[i];
-            let (gx, gy) = (self.gx[i], self.gy[i]);
-            let gn = gx.hypot(gy);
-            out.grad_norm[i] = gn;
-            let (mut ax, mut ay) = control::descent(p.k, f, gx, gy);
-            let (s, c) = fr.theta[i].sin_cos();
-            let cnt = (fr.neighbour_count[i] as usize).min(k);
-            let nb = (0..cnt).map(|j| {
-                let (dx, dy) = (fr.neighbour_dx[i * k + j], fr.neighbour_dy[i * k + j]);
-                (c * dx - s * dy, s * dx + c * dy)
-            });
-            let (rx, ry) = control::repulsion(&p.repulsion, f, nb);
-            ax += rx;
-            ay += ry;
-            // Trap escape (§IV): a plateau of f away from the curve.
-            if p.trap.enabled {
-                if self.escape_timer[i] <= 0.0
-                    && gn < p.trap.gradient_threshold
-                    && f.abs() > p.trap.value_threshold
-                {
-                    let a: f64 = self.rng.random_range(0.0..std::f64::consts::TAU);
-                    self.escape_x[i] = a.cos();
-                    self.escape_y[i] = a.sin();
-                    self.escape_timer[i] = p.trap.escape_duration;
-                }
-                if self.escape_timer[i] > 0.0 {
-                    ax += p.trap.escape_acceleration * self.escape_x[i];
-                    ay += p.trap.escape_acceleration * self.escape_y[i];
-                    self.escape_timer[i] -= dt;
-                }
-            } else {
-                self.escape_timer[i] = 0.0;
+            let (f, gn) = (out.f[i], out.grad_norm[i]);
+            if self.escape_timer[i] <= 0.0
+                && gn < p.trap.gradient_threshold
+                && f.abs() > p.trap.value_threshold
+            {
+                let a: f64 = self.rng.random_range(0.0..std::f64::consts::TAU);
+                self.escape_x[i] = a.cos();
+                self.escape_y[i] = a.sin();
+                self.escape_timer[i] = p.trap.escape_duration;
+            }
+            if self.escape_timer[i] > 0.0 {
+                out.ax[i] += p.trap.escape_acceleration * self.escape_x[i];
+                out.ay[i] += p.trap.escape_acceleration * self.escape_y[i];
+                self.escape_timer[i] -= dt;
             }
             out.trapped[i] = self.escape_timer[i] > 0.0;
-            match p.robot {
-                RobotKind::PointMass => {
-                    let (ux, uy) =
-                        control::holonomic((ax, ay), p.c, (fr.vx[i], fr.vy[i]), &p.limits, dt);
-                    out.ax[i] = ux;
-                    out.ay[i] = uy;
-                    out.v[i] = 0.0;
-                    out.omega[i] = 0.0;
-                    out.wheel_left[i] = 0.0;
-                    out.wheel_right[i] = 0.0;
+        }
+        // Pass 3 (parallel): the robot model's command from the wanted acceleration.
+        {
+            let ax = DisjointSlice::new(&mut out.ax);
+            let ay = DisjointSlice::new(&mut out.ay);
+            let vo = DisjointSlice::new(&mut out.v);
+            let wo = DisjointSlice::new(&mut out.omega);
+            let wl = DisjointSlice::new(&mut out.wheel_left);
+            let wr = DisjointSlice::new(&mut out.wheel_right);
+            for_each_chunk(n, |r| {
+                // SAFETY: chunks are disjoint index ranges.
+                let (ax, ay, vo, wo, wl, wr) = unsafe {
+                    (
+                        ax.range_mut(r.start, r.len()),
+                        ay.range_mut(r.start, r.len()),
+                        vo.range_mut(r.start, r.len()),
+                        wo.range_mut(r.start, r.len()),
+                        wl.range_mut(r.start, r.len()),
+                        wr.range_mut(r.start, r.len()),
+                    )
+                };
+                for (o, i) in r.enumerate() {
+                    if !fr.active[i] {
+                        (vo[o], wo[o], wl[o], wr[o]) = (0.0, 0.0, 0.0, 0.0);
+                        continue;
+                    }
+                    match p.robot {
+                        RobotKind::PointMass => {
+                            let (ux, uy) = control::holonomic(
+                                (ax[o], ay[o]),
+                                p.c,
+                                (fr.vx[i], fr.vy[i]),
+                                &p.limits,
+                                dt,
+                            );
+                            (ax[o], ay[o]) = (ux, uy);
+                            (vo[o], wo[o], wl[o], wr[o]) = (0.0, 0.0, 0.0, 0.0);
+                        }
+                        RobotKind::Unicycle => {
+                            let (s, c) = fr.theta[i].sin_cos();
+                            let v = fr.vx[i] * c + fr.vy[i] * s;
+                            let (vc, wc) = control::unicycle(
+                                &p.unicycle,
+                                &p.limits,
+                                (ax[o], ay[o]),
+                                fr.theta[i],
+                                v,
+                                fr.omega[i],
+                                dt,
+                            );
+                            let (ws, vr, wrr) = control::wheels(vc, wc, &p.limits);
+                            (vo[o], wo[o], wl[o], wr[o]) = (vr, wrr, ws.left, ws.right);
+                        }
+                    }
                 }
-                RobotKind::Unicycle => {
-                    let v = fr.vx[i] * c + fr.vy[i] * s;
-                    let (vc, wc) = control::unicycle(
-                        &p.unicycle,
-                        &p.limits,
-                        (ax, ay),
-                        fr.theta[i],
-                        v,
-                        fr.omega[i],
-                        dt,
-                    );
-                    let (ws, vr, wr) = control::wheels(vc, wc, &p.limits);
-                    out.ax[i] = ax;
-                    out.ay[i] = ay;
-                    out.v[i] = vr;
-                    out.omega[i] = wr;
-                    out.wheel_left[i] = ws.left;
-                    out.wheel_right[i] = ws.right;
-                }
-            }
+            });
         }
         self.time += dt;
         Ok(())

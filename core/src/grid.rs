@@ -15,9 +15,14 @@ pub struct UniformGrid {
     min_y: f64,
     nx: usize,
     ny: usize,
-    /// `cell_start[c]..cell_start[c+1]` indexes `items` for cell c.
+    /// `cell_start[c]..cell_start[c+1]` indexes `items` (and `sx`, `sy`) for cell c.
     cell_start: Vec<u32>,
     items: Vec<u32>,
+    /// Positions copied in cell order at rebuild: a query streams through contiguous memory
+    /// instead of gathering `xs[j]` from all over the robot arrays (the difference grows with
+    /// N, once the arrays no longer fit in cache).
+    sx: Vec<f64>,
+    sy: Vec<f64>,
     cell_of: Vec<u32>,
     cursor: Vec<u32>,
 }
@@ -43,21 +48,57 @@ impl UniformGrid {
 
     /// Re-indexes the active positions. Inactive or non-finite positions are left out.
     pub fn rebuild(&mut self, radius: f64, xs: &[f64], ys: &[f64], active: &[bool]) {
+        use rayon::prelude::*;
         let n = xs.len();
-        let (mut minx, mut miny, mut maxx, mut maxy) = (
-            f64::INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NEG_INFINITY,
-        );
-        for i in 0..n {
-            if active[i] && xs[i].is_finite() && ys[i].is_finite() {
-                minx = minx.min(xs[i]);
-                maxx = maxx.max(xs[i]);
-                miny = miny.min(ys[i]);
-                maxy = maxy.max(ys[i]);
+        // The bounding box and each robot's cell are per-robot work: in parallel above
+        // PAR_MIN robots (min/max are exact, so the box is the same in any order). The
+        // counting sort that follows is serial and in index order: deterministic.
+        const PAR_MIN: usize = 8192;
+        let bbox = |r: std::ops::Range<usize>| {
+            let mut b = [
+                f64::INFINITY,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::NEG_INFINITY,
+            ];
+            for i in r {
+                if active[i] && xs[i].is_finite() && ys[i].is_finite() {
+                    b = [
+                        b[0].min(xs[i]),
+                        b[1].min(ys[i]),
+                        b[2].max(xs[i]),
+                        b[3].max(ys[i]),
+                    ];
+                }
             }
-        }
+            b
+        };
+        let merge = |a: [f64; 4], b: [f64; 4]| {
+            [
+                a[0].min(b[0]),
+                a[1].min(b[1]),
+                a[2].max(b[2]),
+                a[3].max(b[3]),
+            ]
+        };
+        let [mut minx, mut miny, mut maxx, mut maxy] = if n >= PAR_MIN {
+            (0..n.div_ceil(PAR_MIN))
+                .into_par_iter()
+                .map(|c| bbox(c * PAR_MIN..((c + 1) * PAR_MIN).min(n)))
+                .reduce(
+                    || {
+                        [
+                            f64::INFINITY,
+                            f64::INFINITY,
+                            f64::NEG_INFINITY,
+                            f64::NEG_INFINITY,
+                        ]
+                    },
+                    merge,
+                )
+        } else {
+            bbox(0..n)
+        };
         let mut cell = radius.max(1e-9);
         if minx > maxx {
             (minx, miny, maxx, maxy) = (0.0, 0.0, 0.0, 0.0);
@@ -80,13 +121,32 @@ impl UniformGrid {
         self.cell_start.clear();
         self.cell_start.resize(cells + 1, 0);
         self.cell_of.resize(n, u32::MAX);
-        for i in 0..n {
-            if active[i] && xs[i].is_finite() && ys[i].is_finite() {
-                let c = self.cell_index(xs[i], ys[i]);
-                self.cell_of[i] = c as u32;
-                self.cell_start[c + 1] += 1;
+        let mut cell_of = std::mem::take(&mut self.cell_of);
+        {
+            let this = &*self;
+            let cell_of_chunk = |c: usize, out: &mut [u32]| {
+                for (o, slot) in out.iter_mut().enumerate() {
+                    let i = c * PAR_MIN + o;
+                    *slot = if active[i] && xs[i].is_finite() && ys[i].is_finite() {
+                        this.cell_index(xs[i], ys[i]) as u32
+                    } else {
+                        u32::MAX
+                    };
+                }
+            };
+            if n >= PAR_MIN {
+                cell_of
+                    .par_chunks_mut(PAR_MIN)
+                    .enumerate()
+                    .for_each(|(c, out)| cell_of_chunk(c, out));
             } else {
-                self.cell_of[i] = u32::MAX;
+                cell_of_chunk(0, &mut cell_of);
+            }
+        }
+        self.cell_of = cell_of;
+        for &c in &self.cell_of {
+            if c != u32::MAX {
+                self.cell_start[c as usize + 1] += 1;
             }
         }
         for c in 0..cells {
@@ -94,6 +154,8 @@ impl UniformGrid {
         }
         let total = self.cell_start[cells] as usize;
         self.items.resize(total, 0);
+        self.sx.resize(total, 0.0);
+        self.sy.resize(total, 0.0);
         // Fill in index order so each cell lists robots in ascending index: deterministic.
         self.cursor.clear();
         self.cursor.extend_from_slice(&self.cell_start);
@@ -101,19 +163,20 @@ impl UniformGrid {
             let c = self.cell_of[i];
             if c != u32::MAX {
                 let slot = &mut self.cursor[c as usize];
-                self.items[*slot as usize] = i as u32;
+                let k = *slot as usize;
+                self.items[k] = i as u32;
+                self.sx[k] = xs[i];
+                self.sy[k] = ys[i];
                 *slot += 1;
             }
         }
     }
 
     fn cell_coords(&self, x: f64, y: f64) -> (usize, usize) {
-        let cx = ((x - self.min_x) / self.cell)
-            .floor()
-            .clamp(0.0, (self.nx - 1) as f64) as usize;
-        let cy = ((y - self.min_y) / self.cell)
-            .floor()
-            .clamp(0.0, (self.ny - 1) as f64) as usize;
+        // `as usize` truncates toward zero and saturates (negatives and NaN to 0), which for
+        // the non-negative offsets of indexed points is `floor`, without a libm call.
+        let cx = (((x - self.min_x) / self.cell) as usize).min(self.nx - 1);
+        let cy = (((y - self.min_y) / self.cell) as usize).min(self.ny - 1);
         (cx, cy)
     }
 
@@ -123,13 +186,12 @@ impl UniformGrid {
     }
 
     /// Calls `visit(j, dx, dy, d²)` for every indexed robot j with `d² < radius²` around
-    /// (x, y), where (dx, dy) is robot j's position minus (x, y). `radius` must not exceed the
-    /// radius the grid was built for.
+    /// (x, y), where (dx, dy) is robot j's position (as of the last [`Self::rebuild`]) minus
+    /// (x, y). `radius` must not exceed the radius the grid was built for. Robots come cell
+    /// by cell (rows of cells bottom to top), in ascending index within a cell.
     #[inline]
     pub fn for_each_within(
         &self,
-        xs: &[f64],
-        ys: &[f64],
         x: f64,
         y: f64,
         radius: f64,
@@ -149,13 +211,13 @@ impl UniformGrid {
                 self.cell_start[row + x0] as usize,
                 self.cell_start[row + x1 + 1] as usize,
             );
-            for &j in &self.items[s..e] {
-                let j = j as usize;
-                let dx = xs[j] - x;
-                let dy = ys[j] - y;
+            let (items, sx, sy) = (&self.items[s..e], &self.sx[s..e], &self.sy[s..e]);
+            for k in 0..items.len() {
+                let dx = sx[k] - x;
+                let dy = sy[k] - y;
                 let d2 = dx * dx + dy * dy;
                 if d2 < r2 {
-                    visit(j, dx, dy, d2);
+                    visit(items[k] as usize, dx, dy, d2);
                 }
             }
         }
@@ -178,28 +240,188 @@ pub fn k_nearest(
 ) -> usize {
     let k = out_dx.len();
     let mut count = 0usize;
-    grid.for_each_within(xs, ys, xs[i], ys[i], radius, |j, dx, dy, d2| {
-        if j == i || k == 0 {
-            return;
-        }
-        if count == k && d2 >= out_d2[k - 1] {
-            return;
-        }
-        let mut p = if count < k { count } else { k - 1 };
-        while p > 0 && out_d2[p - 1] > d2 {
-            out_d2[p] = out_d2[p - 1];
-            out_dx[p] = out_dx[p - 1];
-            out_dy[p] = out_dy[p - 1];
-            p -= 1;
-        }
-        out_d2[p] = d2;
-        out_dx[p] = dx;
-        out_dy[p] = dy;
-        if count < k {
-            count += 1;
-        }
+    grid.for_each_within(xs[i], ys[i], radius, |j, dx, dy, d2| {
+        insert_nearest(j, i, dx, dy, d2, k, &mut count, out_dx, out_dy, out_d2)
     });
     count
+}
+
+/// The 3×3 block of cells around one cell, as (at most) three contiguous runs of the grid's
+/// cell-ordered arrays: every robot in the centre cell shares it, so it is computed once per
+/// cell rather than once per robot.
+#[derive(Debug, Clone, Copy)]
+pub struct Neighbourhood<'a> {
+    grid: &'a UniformGrid,
+    runs: [(u32, u32); 3],
+    count: usize,
+}
+
+impl Neighbourhood<'_> {
+    /// As [`UniformGrid::for_each_within`], for a point in this neighbourhood's centre cell:
+    /// the same robots in the same order.
+    #[inline]
+    pub fn for_each_within(
+        &self,
+        x: f64,
+        y: f64,
+        radius: f64,
+        mut visit: impl FnMut(usize, f64, f64, f64),
+    ) {
+        let r2 = radius * radius;
+        let g = self.grid;
+        for &(s, e) in &self.runs[..self.count] {
+            let (s, e) = (s as usize, e as usize);
+            let (items, sx, sy) = (&g.items[s..e], &g.sx[s..e], &g.sy[s..e]);
+            for k in 0..items.len() {
+                let dx = sx[k] - x;
+                let dy = sy[k] - y;
+                let d2 = dx * dx + dy * dy;
+                if d2 < r2 {
+                    visit(items[k] as usize, dx, dy, d2);
+                }
+            }
+        }
+    }
+}
+
+impl UniformGrid {
+    /// Calls `visit(i, x, y, neighbourhood)` once for every indexed robot `i` at (x, y), cell
+    /// by cell, rows of cells in parallel on the rayon pool. Visiting in cell order keeps the
+    /// neighbourhood's memory hot across the robots of a cell, which a loop in robot-index
+    /// order (random in space) cannot; `visit` must only touch robot `i`'s own outputs, so the
+    /// result is the same for any number of threads.
+    pub fn par_for_each_indexed<F>(&self, visit: F)
+    where
+        F: Fn(usize, f64, f64, &Neighbourhood<'_>) + Sync + Send,
+    {
+        use rayon::prelude::*;
+        if self.nx == 0 || self.items.is_empty() {
+            return;
+        }
+        let (nx, ny) = (self.nx, self.ny);
+        (0..ny).into_par_iter().for_each(|cy| {
+            let (y0, y1) = (cy.saturating_sub(1), (cy + 1).min(ny - 1));
+            for cx in 0..nx {
+                let c = cy * nx + cx;
+                let (s, e) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
+                if s == e {
+                    continue;
+                }
+                let (x0, x1) = (cx.saturating_sub(1), (cx + 1).min(nx - 1));
+                let mut nb = Neighbourhood {
+                    grid: self,
+                    runs: [(0, 0); 3],
+                    count: 0,
+                };
+                for gy in y0..=y1 {
+                    let row = gy * nx;
+                    nb.runs[nb.count] = (self.cell_start[row + x0], self.cell_start[row + x1 + 1]);
+                    nb.count += 1;
+                }
+                for k in s..e {
+                    visit(self.items[k] as usize, self.sx[k], self.sy[k], &nb);
+                }
+            }
+        });
+    }
+}
+
+/// [`k_nearest`] for robot `i` at (x, y) inside its cell's [`Neighbourhood`]: the same result.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn k_nearest_in(
+    nb: &Neighbourhood<'_>,
+    i: usize,
+    x: f64,
+    y: f64,
+    radius: f64,
+    out_dx: &mut [f64],
+    out_dy: &mut [f64],
+    out_d2: &mut [f64],
+) -> usize {
+    let k = out_dx.len();
+    let mut count = 0usize;
+    nb.for_each_within(x, y, radius, |j, dx, dy, d2| {
+        insert_nearest(j, i, dx, dy, d2, k, &mut count, out_dx, out_dy, out_d2)
+    });
+    count
+}
+
+/// One candidate into a sorted list of at most `k` nearest (ties keep arrival order).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn insert_nearest(
+    j: usize,
+    i: usize,
+    dx: f64,
+    dy: f64,
+    d2: f64,
+    k: usize,
+    count: &mut usize,
+    out_dx: &mut [f64],
+    out_dy: &mut [f64],
+    out_d2: &mut [f64],
+) {
+    if j == i || k == 0 {
+        return;
+    }
+    if *count == k && d2 >= out_d2[k - 1] {
+        return;
+    }
+    let mut p = if *count < k { *count } else { k - 1 };
+    while p > 0 && out_d2[p - 1] > d2 {
+        out_d2[p] = out_d2[p - 1];
+        out_dx[p] = out_dx[p - 1];
+        out_dy[p] = out_dy[p - 1];
+        p -= 1;
+    }
+    out_d2[p] = d2;
+    out_dx[p] = dx;
+    out_dy[p] = dy;
+    if *count < k {
+        *count += 1;
+    }
+}
+
+/// A mutable slice that parallel visitors write through at indices they own: each robot is
+/// visited exactly once by [`UniformGrid::par_for_each_indexed`], so the writes of different
+/// visitors never overlap.
+pub struct DisjointSlice<'a, T> {
+    ptr: *mut T,
+    len: usize,
+    _borrow: std::marker::PhantomData<&'a mut [T]>,
+}
+
+// SAFETY: it hands out `&mut` to disjoint ranges only (the callers' contract on `range_mut`),
+// so sharing it between threads is like splitting the slice.
+unsafe impl<T: Send> Send for DisjointSlice<'_, T> {}
+// SAFETY: as above.
+unsafe impl<T: Send> Sync for DisjointSlice<'_, T> {}
+
+impl<'a, T> DisjointSlice<'a, T> {
+    /// Borrows `s` for disjoint writes.
+    pub fn new(s: &'a mut [T]) -> Self {
+        Self {
+            ptr: s.as_mut_ptr(),
+            len: s.len(),
+            _borrow: std::marker::PhantomData,
+        }
+    }
+
+    /// The elements `start..start + len`.
+    ///
+    /// # Safety
+    /// No other live reference obtained from this `DisjointSlice` may overlap the range.
+    #[allow(clippy::mut_from_ref)]
+    #[inline]
+    pub unsafe fn range_mut(&self, start: usize, len: usize) -> &mut [T] {
+        assert!(
+            start <= self.len && len <= self.len - start,
+            "range out of bounds"
+        );
+        // SAFETY: in bounds (checked) and not aliased (the caller's contract).
+        unsafe { std::slice::from_raw_parts_mut(self.ptr.add(start), len) }
+    }
 }
 
 #[cfg(test)]
@@ -219,13 +441,55 @@ mod tests {
         g.rebuild(1.0, &xs, &ys, &active);
         for i in 0..n {
             let mut got = Vec::new();
-            g.for_each_within(&xs, &ys, xs[i], ys[i], 1.0, |j, _, _, _| got.push(j));
+            g.for_each_within(xs[i], ys[i], 1.0, |j, _, _, _| got.push(j));
             got.sort();
             let want: Vec<usize> = (0..n)
                 .filter(|&j| active[j] && (xs[j] - xs[i]).powi(2) + (ys[j] - ys[i]).powi(2) < 1.0)
                 .collect();
             assert_eq!(got, want, "robot {i}");
         }
+    }
+
+    #[test]
+    fn cell_ordered_parallel_queries_match_per_robot_queries() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let n = 3000;
+        let xs: Vec<f64> = (0..n).map(|_| rng.random_range(-20.0..20.0)).collect();
+        let ys: Vec<f64> = (0..n).map(|_| rng.random_range(-20.0..20.0)).collect();
+        let mut active = vec![true; n];
+        active[7] = false;
+        let mut g = UniformGrid::new(0.9);
+        g.rebuild(0.9, &xs, &ys, &active);
+        let k = 6;
+        let mut want = vec![(0usize, [0.0; 6], [0.0; 6]); n];
+        for i in 0..n {
+            if active[i] {
+                let (mut dx, mut dy, mut d2) = ([0.0; 6], [0.0; 6], [0.0; 6]);
+                let c = k_nearest(&g, &xs, &ys, i, 0.9, &mut dx, &mut dy, &mut d2);
+                want[i] = (c, dx, dy);
+            }
+        }
+        let mut got = vec![(0usize, [0.0; 6], [0.0; 6]); n];
+        let mut visits = vec![0u32; n];
+        {
+            let out = DisjointSlice::new(&mut got);
+            let seen = DisjointSlice::new(&mut visits);
+            g.par_for_each_indexed(|i, x, y, nb| {
+                assert_eq!((x, y), (xs[i], ys[i]));
+                let (mut dx, mut dy, mut d2) = ([0.0; 6], [0.0; 6], [0.0; 6]);
+                let c = k_nearest_in(nb, i, x, y, 0.9, &mut dx, &mut dy, &mut d2[..k]);
+                // SAFETY: each robot is visited once (counted below and checked).
+                unsafe {
+                    out.range_mut(i, 1)[0] = (c, dx, dy);
+                    seen.range_mut(i, 1)[0] += 1;
+                }
+            });
+        }
+        for i in 0..n {
+            assert_eq!(visits[i], u32::from(active[i]), "robot {i} visits");
+        }
+        // Bit for bit, ties included.
+        assert_eq!(got, want);
     }
 
     #[test]
@@ -248,7 +512,7 @@ mod tests {
         g.rebuild(0.5, &xs, &ys, &[true; 3]);
         assert!(g.nx * g.ny <= 16);
         let mut hits = 0;
-        g.for_each_within(&xs, &ys, 0.0, 0.0, 0.5, |_, _, _, _| hits += 1);
+        g.for_each_within(0.0, 0.0, 0.5, |_, _, _, _| hits += 1);
         assert_eq!(hits, 1);
     }
 }

@@ -387,6 +387,11 @@ impl ImplicitFunction {
         );
         #[cfg(target_arch = "x86_64")]
         {
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                // SAFETY: the processor supports AVX-512F, checked just above.
+                unsafe { eval_avx512(self, xs, ys, f, gx, gy) };
+                return;
+            }
             if std::arch::is_x86_feature_detected!("avx2") {
                 // SAFETY: the processor supports AVX2, checked just above.
                 unsafe { eval_avx2(self, xs, ys, f, gx, gy) };
@@ -524,11 +529,14 @@ impl ImplicitFunction {
 /// streams past, and the fixed-size arrays let the compiler turn the lane loop into SIMD.
 const LANES: usize = 8;
 
-/// Positions per parallel work item (a multiple of [`LANES`]).
+/// Positions evaluated together by the AVX-512 kernel.
+const AVX512_LANES: usize = 16;
+
+/// Positions per parallel work item (a multiple of [`LANES`] and [`AVX512_LANES`]).
 const BLOCK: usize = 256;
 
 #[inline(always)]
-fn eval_generic(
+fn eval_generic<const LANES: usize>(
     func: &ImplicitFunction,
     xs: &[f64],
     ys: &[f64],
@@ -582,7 +590,7 @@ fn eval_portable(
     gx: &mut [f64],
     gy: &mut [f64],
 ) {
-    eval_generic(func, xs, ys, f, gx, gy)
+    eval_generic::<LANES>(func, xs, ys, f, gx, gy)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -595,7 +603,24 @@ unsafe fn eval_avx2(
     gx: &mut [f64],
     gy: &mut [f64],
 ) {
-    eval_generic(func, xs, ys, f, gx, gy)
+    eval_generic::<LANES>(func, xs, ys, f, gx, gy)
+}
+
+/// The same kernel with AVX-512's 32 registers of 8 doubles: 16 positions stay in two
+/// registers per accumulator without spilling. The arithmetic is the same sequence of IEEE
+/// operations per lane (no fused multiply-add is ever introduced), so results are
+/// bit-identical to the other paths.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn eval_avx512(
+    func: &ImplicitFunction,
+    xs: &[f64],
+    ys: &[f64],
+    f: &mut [f64],
+    gx: &mut [f64],
+    gy: &mut [f64],
+) {
+    eval_generic::<AVX512_LANES>(func, xs, ys, f, gx, gy)
 }
 
 fn is_collinear(px: &[f64], py: &[f64]) -> bool {
@@ -692,6 +717,26 @@ mod tests {
         let [bf, bgx, bgy] = &mut b;
         eval_portable(&f, &xs, &ys, bf, bgx, bgy);
         assert_eq!(a, b);
+        // Each SIMD path on its own, where the processor has it (the dispatcher picks one).
+        #[cfg(target_arch = "x86_64")]
+        for (name, has) in [
+            ("avx2", std::arch::is_x86_feature_detected!("avx2")),
+            ("avx512f", std::arch::is_x86_feature_detected!("avx512f")),
+        ] {
+            if !has {
+                continue;
+            }
+            let mut c = [vec![0.0; 777], vec![0.0; 777], vec![0.0; 777]];
+            let [cf, cgx, cgy] = &mut c;
+            // SAFETY: the feature was detected just above.
+            unsafe {
+                match name {
+                    "avx2" => eval_avx2(&f, &xs, &ys, cf, cgx, cgy),
+                    _ => eval_avx512(&f, &xs, &ys, cf, cgx, cgy),
+                }
+            }
+            assert_eq!(c, b, "{name} kernel differs from the portable one");
+        }
     }
 
     #[test]

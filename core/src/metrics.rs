@@ -128,7 +128,7 @@ pub fn spacing_cv(
             continue;
         }
         let mut best = f64::INFINITY;
-        grid.for_each_within(xs, ys, xs[i], ys[i], max_range, |j, _, _, d2| {
+        grid.for_each_within(xs[i], ys[i], max_range, |j, _, _, d2| {
             if j != i && d2 < best {
                 best = d2;
             }
@@ -166,7 +166,7 @@ pub fn coverage(
         .iter()
         .filter(|&&(x, y)| {
             let mut hit = false;
-            grid.for_each_within(xs, ys, x, y, range, |_, _, _, _| hit = true);
+            grid.for_each_within(x, y, range, |_, _, _, _| hit = true);
             hit
         })
         .count();

@@ -9,19 +9,15 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 pub use crate::contour::Bounds;
 use crate::error::ComponentError;
 use crate::frame::SensorFrame;
-use crate::grid::{UniformGrid, k_nearest};
+use crate::grid::{DisjointSlice, UniformGrid, k_nearest_in};
 
 /// Most neighbours the point-mass sensor reports per robot (its scratch lives on the stack).
 pub const MAX_NEIGHBOURS: usize = 64;
-
-/// Robots per parallel work item of the sensor and contact loops.
-const CHUNK: usize = 512;
 
 /// Parameters of the point-mass plant.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -299,36 +295,24 @@ impl PointMassWorld {
             frame.neighbour_count.fill(0);
             return;
         }
-        // Each robot's query reads only the grid and writes only its own slots, so chunks of
-        // robots run in parallel with results identical to a serial loop.
-        let (grid, xs, ys, active) = (&self.grid, &self.x, &self.y, &self.active);
-        frame
-            .neighbour_count
-            .par_chunks_mut(CHUNK)
-            .zip(frame.neighbour_dx.par_chunks_mut(CHUNK * stride))
-            .zip(frame.neighbour_dy.par_chunks_mut(CHUNK * stride))
-            .enumerate()
-            .for_each(|(c, ((counts, ndx), ndy))| {
-                let mut d2 = [0.0; MAX_NEIGHBOURS];
-                for (o, count) in counts.iter_mut().enumerate() {
-                    let i = c * CHUNK + o;
-                    let slots = o * stride..o * stride + k;
-                    *count = if active[i] {
-                        k_nearest(
-                            grid,
-                            xs,
-                            ys,
-                            i,
-                            range,
-                            &mut ndx[slots.clone()],
-                            &mut ndy[slots],
-                            &mut d2[..k],
-                        ) as u32
-                    } else {
-                        0
-                    };
-                }
-            });
+        // Cell by cell (see `UniformGrid::par_for_each_indexed`): each robot's query reads only
+        // the grid and writes only its own slots, so the result is that of a serial loop.
+        frame.neighbour_count.fill(0);
+        let counts = DisjointSlice::new(&mut frame.neighbour_count);
+        let ndx = DisjointSlice::new(&mut frame.neighbour_dx);
+        let ndy = DisjointSlice::new(&mut frame.neighbour_dy);
+        self.grid.par_for_each_indexed(|i, x, y, nb| {
+            let mut d2 = [0.0; MAX_NEIGHBOURS];
+            // SAFETY: robot i is visited once; its count and its `stride` slots are its own.
+            let (count, dx, dy) = unsafe {
+                (
+                    &mut counts.range_mut(i, 1)[0],
+                    ndx.range_mut(i * stride, k),
+                    ndy.range_mut(i * stride, k),
+                )
+            };
+            *count = k_nearest_in(nb, i, x, y, range, dx, dy, &mut d2[..k]) as u32;
+        });
     }
 
     /// Advances by `dt` under accelerations `(ax, ay)` (held constant over the step).
@@ -342,43 +326,30 @@ impl PointMassWorld {
         if p.collisions {
             let reach = 2.0 * p.radius;
             self.grid.rebuild(reach, &self.x, &self.y, &self.active);
-            let (grid, xs, ys, vxs, vys, active) = (
-                &self.grid,
-                &self.x,
-                &self.y,
-                &self.vx,
-                &self.vy,
-                &self.active,
-            );
-            self.fx
-                .par_chunks_mut(CHUNK)
-                .zip(self.fy.par_chunks_mut(CHUNK))
-                .enumerate()
-                .for_each(|(c, (cfx, cfy))| {
-                    for o in 0..cfx.len() {
-                        let i = c * CHUNK + o;
-                        if !active[i] {
-                            continue;
-                        }
-                        let (x, y, vx, vy) = (xs[i], ys[i], vxs[i], vys[i]);
-                        let (mut fx, mut fy) = (0.0, 0.0);
-                        grid.for_each_within(xs, ys, x, y, reach, |j, dx, dy, d2| {
-                            if j == i || d2 <= 0.0 {
-                                return;
-                            }
-                            let d = d2.sqrt();
-                            let (nx, ny) = (-dx / d, -dy / d); // from j to i
-                            let closing = (vx - vxs[j]) * nx + (vy - vys[j]) * ny;
-                            let mag = (p.contact_stiffness * (reach - d)
-                                - p.contact_damping * closing)
-                                .max(0.0);
-                            fx += mag * nx;
-                            fy += mag * ny;
-                        });
-                        cfx[o] = fx;
-                        cfy[o] = fy;
+            let (vxs, vys) = (&self.vx, &self.vy);
+            let fxs = DisjointSlice::new(&mut self.fx);
+            let fys = DisjointSlice::new(&mut self.fy);
+            self.grid.par_for_each_indexed(|i, x, y, nb| {
+                let (vx, vy) = (vxs[i], vys[i]);
+                let (mut fx, mut fy) = (0.0, 0.0);
+                nb.for_each_within(x, y, reach, |j, dx, dy, d2| {
+                    if j == i || d2 <= 0.0 {
+                        return;
                     }
+                    let d = d2.sqrt();
+                    let (nx, ny) = (-dx / d, -dy / d); // from j to i
+                    let closing = (vx - vxs[j]) * nx + (vy - vys[j]) * ny;
+                    let mag =
+                        (p.contact_stiffness * (reach - d) - p.contact_damping * closing).max(0.0);
+                    fx += mag * nx;
+                    fy += mag * ny;
                 });
+                // SAFETY: robot i is visited once; fx[i], fy[i] are its own.
+                unsafe {
+                    fxs.range_mut(i, 1)[0] = fx;
+                    fys.range_mut(i, 1)[0] = fy;
+                }
+            });
         }
         for i in 0..n {
             if !self.active[i] {
