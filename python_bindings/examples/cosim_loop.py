@@ -2,10 +2,11 @@
 
 The controller component steps at 10 Hz, the ER1 world component at 60 Hz (six physics steps
 per controller period, each world step a separate `do_step` call), with a Python wind-gust model
-in between that pushes every robot. Every controller step is logged to an MCAP file (JSON
-messages, written with the `mcap` package: the native recorder is not merged yet); the file is
-then read back and the convergence (fraction of robots within delta of the curve) plotted to a
-PNG with matplotlib.
+in between that pushes every robot. Every controller step is logged to an MCAP file by
+`isoswarm.Recorder` (the same channels as `isoswarm run`: the controller's inputs and outputs in
+protobuf, the function switch, truth poses and the Foxglove scene); the file is then read back
+with the `mcap` package and the convergence (fraction of robots within delta of the curve)
+plotted to a PNG with matplotlib.
 
     python examples/cosim_loop.py [--out DIR] [--robots N] [--duration S]
 """
@@ -13,7 +14,6 @@ PNG with matplotlib.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 from pathlib import Path
 
@@ -32,8 +32,6 @@ def gust(t: float, n: int, rng: np.random.Generator) -> tuple[np.ndarray, np.nda
 
 
 def run(out: Path, robots: int, duration: float) -> dict:
-    from mcap.writer import Writer
-
     out.mkdir(parents=True, exist_ok=True)
     world = isoswarm.World.from_scenario("grasp", robots=robots, seed=3)
     shape = isoswarm.Shape.builtin("er1_ellipse")
@@ -43,19 +41,15 @@ def run(out: Path, robots: int, duration: float) -> dict:
     control_dt, physics_dt = 0.1, world.physics_dt
     substeps = round(control_dt / physics_dt)
     rng = np.random.default_rng(0)
-    delta = 0.2
     path = out / "cosim.mcap"
     t = 0.0
-    with open(path, "wb") as f:
-        w = Writer(f)
-        w.start(profile="", library="isoswarm cosim_loop.py")
-        schema = w.register_schema(name="isoswarm.CosimStep", encoding="jsonschema",
-                                   data=json.dumps({"type": "object"}).encode())
-        channel = w.register_channel(topic="/cosim/step", message_encoding="json", schema_id=schema)
+    # truth_hz=0: a truth message at every log_truth call, i.e. every controller step.
+    with isoswarm.Recorder(path, ctrl, name="cosim_loop", truth_hz=0.0, scene_hz=10.0) as rec:
         while t < duration - 1e-9:
             # Controller at 10 Hz: what the robots sensed goes in, wheel commands come out.
             ctrl.set_many({name: world.get(name) for name in SHARED})
             ctrl.do_step(t, control_dt)
+            rec.log_controller(t, ctrl)
             world.set("wheel_left", ctrl.get("wheel_left"))
             world.set("wheel_right", ctrl.get("wheel_right"))
             # World at 60 Hz, with the gust model between world steps.
@@ -65,34 +59,33 @@ def run(out: Path, robots: int, duration: float) -> dict:
                 world.set("force_y", fy)
                 world.do_step(t + k * physics_dt, physics_dt)
             t = round(t + control_dt, 9)
-            pts = np.column_stack([world.get("true_x"), world.get("true_y")])
-            f, g = shape.evaluate(pts)
-            dist = np.abs(f) / np.maximum(np.linalg.norm(g, axis=1), 1e-12)
-            msg = {"t": t, "fraction_within": float(np.mean(dist <= delta)),
-                   "mean_distance": float(dist.mean()), "x": pts[:, 0].tolist(), "y": pts[:, 1].tolist()}
-            w.add_message(channel_id=channel, log_time=int(t * 1e9), publish_time=int(t * 1e9),
-                          data=json.dumps(msg).encode())
-        w.finish()
-    return plot(path, out / "convergence.png")
+            poses = np.column_stack([world.get("true_x"), world.get("true_y"), world.get("true_theta")])
+            rec.log_truth(t, poses)
+    return plot(path, shape, out / "convergence.png")
 
 
-def plot(mcap_path: Path, png: Path) -> dict:
-    """Reads the recording back and plots the fraction within delta against time."""
+def plot(mcap_path: Path, shape: isoswarm.Shape, png: Path, delta: float = 0.2) -> dict:
+    """Reads the truth poses back with the `mcap` package (decoding their protobuf with the
+    schema stored in the file) and plots the fraction within delta against time."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from mcap.reader import make_reader
+    from mcap_protobuf.decoder import DecoderFactory
 
     ts, frac = [], []
     with open(mcap_path, "rb") as f:
-        for _schema, _channel, message in make_reader(f).iter_messages(topics=["/cosim/step"]):
-            m = json.loads(message.data)
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        for _schema, _channel, message, truth in reader.iter_decoded_messages(topics=["/truth/poses"]):
+            pts = np.column_stack([np.asarray(truth.x), np.asarray(truth.y)])
+            fv, g = shape.evaluate(pts)
+            dist = np.abs(fv) / np.maximum(np.linalg.norm(g, axis=1), 1e-12)
             ts.append(message.log_time / 1e9)
-            frac.append(m["fraction_within"])
+            frac.append(float(np.mean(dist <= delta)))
     fig, ax = plt.subplots(figsize=(6, 3.5))
     ax.plot(ts, frac)
     ax.set_xlabel("time (s)")
-    ax.set_ylabel("fraction within δ = 0.2 m")
+    ax.set_ylabel(f"fraction within δ = {delta} m")
     ax.set_ylim(0, 1.05)
     ax.set_title("ER1s on an ellipse under gusts (Python orchestrator)")
     fig.tight_layout()

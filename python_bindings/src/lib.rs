@@ -17,6 +17,7 @@ mod component;
 mod controller;
 mod convert;
 mod errors;
+mod recorder;
 mod shape;
 mod sim;
 mod world;
@@ -44,6 +45,7 @@ fn _isoswarm(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<controller::PySwarmController>()?;
     m.add_class::<sim::PySimulation>()?;
     m.add_class::<world::PyWorld>()?;
+    m.add_class::<recorder::PyRecorder>()?;
     m.add_function(wrap_pyfunction!(_panic_for_test, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

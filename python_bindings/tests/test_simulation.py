@@ -213,3 +213,55 @@ def test_recording_writes_a_trace_the_mcap_reader_decodes(tmp_path):
         sim.record(tmp_path / "no_such_dir" / "x.mcap")
     with pytest.raises(ValueError, match="scene_hz"):
         sim.record(tmp_path / "x.mcap", scene_hz=-1.0)
+
+
+def test_recorder_logs_a_hand_stepped_controller(tmp_path):
+    """isoswarm.Recorder writes the same channels as `isoswarm run` for a loop the user steps."""
+    from mcap.reader import make_reader
+    from mcap_protobuf.decoder import DecoderFactory
+
+    shape = isoswarm.Shape.builtin("er1_ellipse")
+    ctrl = isoswarm.SwarmController(4, [shape], max_neighbours=3, seed=1)
+    rng = np.random.default_rng(4)
+    pos = rng.uniform(-3, 3, (4, 2))
+    path = tmp_path / "hand.mcap"
+    with pytest.raises(ValueError, match="arena"):
+        isoswarm.Recorder(path, ctrl, arena=(1.0, 0.0, 0.0, 1.0))
+    with pytest.raises(ValueError, match="robot"):
+        isoswarm.Recorder(path, ctrl, robot="drone")
+    with isoswarm.Recorder(path, ctrl, name="hand", truth_hz=0.0, robot="sphere") as rec:
+        for k in range(5):
+            t = 0.1 * k
+            ctrl.set("x", pos[:, 0])
+            ctrl.set("y", pos[:, 1])
+            last_x = pos[:, 0].copy()
+            ctrl.do_step(t, 0.1)
+            rec.log_controller(t, ctrl)
+            if k == 2:
+                ctrl.set("shape", 0)
+                ctrl.set("transform.x", 1.0)  # a new broadcast: logged at the next step
+            pos += 0.1 * np.column_stack([ctrl.get("ax"), ctrl.get("ay")]) * 0.1
+            assert rec.log_truth(t + 0.1, np.column_stack([pos, np.zeros(4)]))
+        with pytest.raises(ValueError, match=r"poses must have shape \(N, 3\)"):
+            rec.log_truth(1.0, pos)
+        with pytest.raises(ValueError, match="velocities"):
+            rec.log_truth(1.0, np.zeros((4, 3)), velocities=np.zeros((3, 2)))
+    assert rec.finished
+    with pytest.raises(isoswarm.RecordError, match="finished"):
+        rec.finish()
+    with pytest.raises(isoswarm.RecordError, match="finished"):
+        rec.log_controller(1.0, ctrl)
+    counts, xs = {}, []
+    with open(path, "rb") as f:
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        for _s, channel, _m in reader.iter_messages(
+                topics=["/controller/inputs", "/controller/outputs", "/controller/function", "/truth/poses"]):
+            counts[channel.topic] = counts.get(channel.topic, 0) + 1
+        f.seek(0)
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        for _s, _c, _m, msg in reader.iter_decoded_messages(topics=["/controller/inputs"]):
+            xs.append(list(msg.x))
+    assert counts == {"/controller/inputs": 5, "/controller/outputs": 5,
+                      "/controller/function": 2, "/truth/poses": 5}
+    assert len(xs) == 5 and len(xs[-1]) == 4
+    assert xs[-1] == pytest.approx(list(last_x), abs=0)  # the inputs of the last step, bit for bit

@@ -8,7 +8,8 @@ A Rust implementation of *Controlling Swarms of Robots Using Interpolated Implic
 - :class:`SwarmController` -- the controller as a stepping component (variable table, ``get``/
   ``set`` by name or value reference, ``do_step``, ``reset``, ``snapshot``/``restore``);
 - :class:`World` -- the ER1 world (rapier2d) as a stepping component, same contract;
-- :class:`Simulation` -- a scenario's plant and controller coupled by the native run loop.
+- :class:`Simulation` -- a scenario's plant and controller coupled by the native run loop;
+- :class:`Recorder` -- the native MCAP recorder, for loops that step the components themselves.
 
 Every error is an :class:`Error` (:class:`FitError`, :class:`ShapeError`,
 :class:`ComponentError`, :class:`ScenarioError`, :class:`RecordError`, :class:`InternalError`)
@@ -23,6 +24,7 @@ from ._isoswarm import (
     ImplicitFunction,
     InternalError,
     RecordError,
+    Recorder,
     ScenarioError,
     Shape,
     ShapeError,
@@ -42,6 +44,7 @@ __all__ = [
     "ImplicitFunction",
     "InternalError",
     "RecordError",
+    "Recorder",
     "ScenarioError",
     "Shape",
     "ShapeError",

@@ -234,6 +234,25 @@ class SwarmController(_Component):
     @property
     def wheel_speeds(self) -> FloatArray: ...
 
+class Recorder:
+    """The native MCAP recorder for an orchestrator that steps a SwarmController itself."""
+
+    def __init__(self, path: StrPath, controller: SwarmController, *, name: str = "python",
+                 arena: tuple[float, float, float, float] = (-12.0, -12.0, 12.0, 12.0),
+                 truth_hz: float = 10.0, scene_hz: float = 10.0,
+                 robot: Literal["box", "sphere"] = "box") -> None: ...
+    def log_controller(self, t: float, controller: SwarmController) -> None:
+        """Log the step that started at t: switch, parameters, inputs and outputs."""
+    def log_truth(self, t: float, poses: ArrayLike, velocities: ArrayLike | None = None,
+                  active: ArrayLike | None = None) -> bool:
+        """Log ground-truth poses (N, 3) and the scene; False when the rate skipped it."""
+    @property
+    def finished(self) -> bool: ...
+    def finish(self) -> dict[str, Any]:
+        """Finish the file; returns path, bytes, messages per topic, chunks, time range."""
+    def __enter__(self) -> Recorder: ...
+    def __exit__(self, *exc: object) -> bool: ...
+
 class World(_Component):
     """The ER1 world (rapier2d) as a stepping component."""
 

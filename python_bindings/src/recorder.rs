@@ -1,0 +1,261 @@
+//! `Recorder`: the native MCAP recorder for orchestrators that step the components themselves.
+//!
+//! A Python loop that couples `SwarmController` with its own plant logs exactly what
+//! `isoswarm run` logs (the controller's parameters, inputs and outputs in protobuf generated
+//! from the variable table, each function switch, truth poses and the Foxglove scene), so its
+//! traces open in Foxglove and replay with `isoswarm replay` like any other.
+
+use std::path::PathBuf;
+use std::sync::Mutex;
+
+use isoswarm_core::contour::Bounds;
+use isoswarm_core::implicit::Similarity;
+use isoswarm_core::record::{
+    RecordOptions, Recorder, RecordingMeta, RobotGlyph, ShapeRecord, shape_source_text,
+};
+use isoswarm_core::sim::Truth;
+use numpy::PyArrayMethods;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::controller::PySwarmController;
+use crate::convert::{matrix_arg, shape_str, typed_array};
+use crate::errors::{PyResultExt, RecordError, guard};
+
+/// Writes an MCAP trace of a `SwarmController` stepped by a Python orchestrator.
+#[pyclass(module = "isoswarm", name = "Recorder")]
+pub struct PyRecorder {
+    /// `None` once finished. A `Mutex` because the writer's compressor is `Send` but not
+    /// `Sync`, and a `pyclass` must be both.
+    rec: Mutex<Option<Recorder>>,
+    /// The (shape index, transform, robots) last broadcast, to log a switch when it changes.
+    last_function: Option<(i64, Similarity, usize)>,
+}
+
+impl PyRecorder {
+    fn with<T>(&mut self, f: impl FnOnce(&mut Recorder) -> PyResult<T>) -> PyResult<T> {
+        let slot = self.rec.get_mut().unwrap_or_else(|e| e.into_inner());
+        match slot.as_mut() {
+            Some(r) => f(r),
+            None => Err(RecordError::new_err("the recorder is finished")),
+        }
+    }
+}
+
+fn finite_rate(name: &str, v: f64) -> PyResult<f64> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(PyValueError::new_err(format!(
+            "{name} must be a finite rate >= 0 (Hz), got {v}"
+        )))
+    }
+}
+
+#[pymethods]
+impl PyRecorder {
+    /// `Recorder(path, controller, *, name="python", arena=(-12, -12, 12, 12), truth_hz=10.0,
+    /// scene_hz=10.0, robot="box")`: creates the MCAP file at `path` and writes the metadata,
+    /// the controller's shape library and the channels, with schemas from `controller`'s
+    /// variable table. `arena` (min_x, min_y, max_x, max_y, in m) bounds the field grid and
+    /// the contour drawn at each switch; `robot` is how robots are drawn: `"box"` (an ER1
+    /// footprint) or `"sphere"` (a point mass). Raises `RecordError` if the file cannot be
+    /// written.
+    #[new]
+    #[pyo3(signature = (path, controller, *, name = "python", arena = (-12.0, -12.0, 12.0, 12.0), truth_hz = 10.0, scene_hz = 10.0, robot = "box"))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        path: PathBuf,
+        controller: PyRef<'_, PySwarmController>,
+        name: &str,
+        arena: (f64, f64, f64, f64),
+        truth_hz: f64,
+        scene_hz: f64,
+        robot: &str,
+    ) -> PyResult<Self> {
+        let (min_x, min_y, max_x, max_y) = arena;
+        if ![min_x, min_y, max_x, max_y].iter().all(|v| v.is_finite())
+            || min_x >= max_x
+            || min_y >= max_y
+        {
+            return Err(PyValueError::new_err(format!(
+                "arena must be finite (min_x, min_y, max_x, max_y) with min < max, got {arena:?}"
+            )));
+        }
+        let robot_glyph = match robot {
+            "box" => RobotGlyph::Box {
+                length: 0.61,
+                width: 0.41,
+                height: 0.38,
+            },
+            "sphere" => RobotGlyph::Sphere { diameter: 0.3 },
+            other => {
+                return Err(PyValueError::new_err(format!(
+                    "robot must be \"box\" or \"sphere\", got {other:?}"
+                )));
+            }
+        };
+        let options = RecordOptions {
+            truth_hz: finite_rate("truth_hz", truth_hz)?,
+            scene_hz: finite_rate("scene_hz", scene_hz)?,
+            ..RecordOptions::default()
+        };
+        let c = &controller.inner;
+        let meta = RecordingMeta {
+            scenario_name: name.to_string(),
+            scenario_text: String::new(),
+            shapes: c
+                .library()
+                .iter()
+                .map(|e| ShapeRecord {
+                    name: e.name.clone(),
+                    function: e.function.clone(),
+                    source: shape_source_text(&e.name),
+                })
+                .collect(),
+            robot_glyph,
+            arena: Bounds {
+                min_x,
+                min_y,
+                max_x,
+                max_y,
+            },
+        };
+        let rec = guard(|| Recorder::create(&path, &meta, options, c).py())?;
+        Ok(Self {
+            rec: Mutex::new(Some(rec)),
+            last_function: None,
+        })
+    }
+
+    /// Logs one controller step that started at `t` (s): call it right after
+    /// `controller.do_step(t, dt)`. Writes the function broadcast when the shape, transform
+    /// or robot count changed (and the first time), the parameters when they changed, and the
+    /// controller's inputs and outputs. `t` must not decrease.
+    fn log_controller(&mut self, t: f64, controller: PyRef<'_, PySwarmController>) -> PyResult<()> {
+        let c = &controller.inner;
+        let now = (c.shape_index(), c.transform(), c.robots());
+        let switched = self.last_function != Some(now);
+        self.with(|rec| {
+            guard(|| {
+                if switched {
+                    rec.log_function(t, c).py()?;
+                }
+                rec.log_parameters(t, c).py()?;
+                rec.log_controller(t, c).py()
+            })
+        })?;
+        self.last_function = Some(now);
+        Ok(())
+    }
+
+    /// Logs ground truth at `t` (s): `poses` an (N, 3) float64 array (x, y, heading), and
+    /// optionally `velocities` (N, 2) and `active` (N,) bool. Written on `/truth/poses` and
+    /// as the robots of the Foxglove scene, each at its rate; returns whether the truth
+    /// message was written (False when the rate skipped it).
+    #[pyo3(signature = (t, poses, velocities = None, active = None))]
+    fn log_truth(
+        &mut self,
+        t: f64,
+        poses: &Bound<'_, PyAny>,
+        velocities: Option<&Bound<'_, PyAny>>,
+        active: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<bool> {
+        let p = matrix_arg(poses, "poses", &[3])?;
+        let p = p.as_array();
+        let n = p.nrows();
+        let (x, y, th): (Vec<f64>, Vec<f64>, Vec<f64>) = (
+            p.column(0).to_vec(),
+            p.column(1).to_vec(),
+            p.column(2).to_vec(),
+        );
+        let (vx, vy) = match velocities {
+            Some(v) if !v.is_none() => {
+                let v = matrix_arg(v, "velocities", &[2])?;
+                let v = v.as_array();
+                if v.nrows() != n {
+                    return Err(PyValueError::new_err(format!(
+                        "velocities must have shape ({n}, 2) like poses, got {}",
+                        shape_str(v.shape())
+                    )));
+                }
+                (v.column(0).to_vec(), v.column(1).to_vec())
+            }
+            _ => (vec![0.0; n], vec![0.0; n]),
+        };
+        let act: Vec<bool> = match active {
+            Some(a) if !a.is_none() => {
+                let a = typed_array(a, "active", &format!("({n},)"), "bool")?
+                    .cast_into::<numpy::PyArray1<bool>>()
+                    .map_err(|_| PyValueError::new_err(format!("active must have shape ({n},)")))?;
+                let v = a.readonly().as_array().to_vec();
+                if v.len() != n {
+                    return Err(PyValueError::new_err(format!(
+                        "active must have shape ({n},) like poses, got ({},)",
+                        v.len()
+                    )));
+                }
+                v
+            }
+            _ => vec![true; n],
+        };
+        let truth = Truth {
+            x: &x,
+            y: &y,
+            theta: &th,
+            vx: &vx,
+            vy: &vy,
+            active: &act,
+        };
+        self.with(|rec| {
+            guard(|| {
+                let wrote = rec.log_truth(t, &truth).py()?;
+                rec.log_scene(t, &truth).py()?;
+                Ok(wrote)
+            })
+        })
+    }
+
+    /// Whether `finish` has been called.
+    #[getter]
+    fn finished(&self) -> bool {
+        self.rec.lock().unwrap_or_else(|e| e.into_inner()).is_none()
+    }
+
+    /// Finishes the file (summary and index) and returns what it wrote: a dict with `path`,
+    /// `bytes`, `messages` (per topic), `chunks` and `time_range_ns`. Raises `RecordError` if
+    /// already finished.
+    fn finish<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let slot = self.rec.get_mut().unwrap_or_else(|e| e.into_inner());
+        let Some(rec) = slot.take() else {
+            return Err(RecordError::new_err("the recorder is already finished"));
+        };
+        let s = guard(|| rec.finish().py())?;
+        let d = PyDict::new(py);
+        d.set_item("path", s.path.display().to_string())?;
+        d.set_item("bytes", s.bytes)?;
+        d.set_item("messages", s.messages.clone())?;
+        d.set_item("chunks", s.chunks)?;
+        d.set_item("time_range_ns", s.time_range_ns)?;
+        Ok(d)
+    }
+
+    fn __enter__(slf: PyRef<'_, Self>) -> PyRef<'_, Self> {
+        slf
+    }
+
+    /// Finishes the file on leaving a `with` block (unless already finished).
+    fn __exit__(
+        &mut self,
+        py: Python<'_>,
+        _exc_type: Option<&Bound<'_, PyAny>>,
+        _exc: Option<&Bound<'_, PyAny>>,
+        _tb: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<bool> {
+        if !self.finished() {
+            self.finish(py)?;
+        }
+        Ok(false)
+    }
+}
