@@ -115,7 +115,23 @@ struct Summary<'a> {
     sim_seconds: f64,
     wall_seconds: f64,
     real_time_factor: f64,
+    /// Where the wall time went (s).
+    time: WallTime,
     phases: &'a [PhaseSummary],
+}
+
+/// Where the wall time of a run went (s).
+#[derive(Debug, Clone, Copy, Default, Serialize)]
+struct WallTime {
+    /// Building the world, the controller and the shapes; creating the trace.
+    setup_s: f64,
+    /// The run loop's parts (see `isoswarm_core::sim::StepTimings`).
+    #[serde(flatten)]
+    steps: isoswarm_core::sim::StepTimings,
+    /// Writing the trace (encoding, compression) and the progress bar: the rest of the loop.
+    logging_s: f64,
+    /// Drawing the PNG of each phase.
+    pictures_s: f64,
 }
 
 fn main() {
@@ -216,7 +232,7 @@ fn run(args: RunArgs) -> Result<()> {
         .unwrap_or_else(|| PathBuf::from("out").join(&s.name));
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
     let wall = Instant::now();
-    let phases = match s.robots.model {
+    let (phases, time) = match s.robots.model {
         RobotModel::PointMass => {
             let (runner, _shapes) = point_mass_runner(&s)?;
             let glyph = render::RobotGlyph::Disc(s.point_mass.radius);
@@ -226,6 +242,7 @@ fn run(args: RunArgs) -> Result<()> {
                 glyph,
                 record::RobotGlyph::for_scenario(&s),
                 &out,
+                wall,
             )?
         }
         RobotModel::Er1 => {
@@ -242,11 +259,24 @@ fn run(args: RunArgs) -> Result<()> {
                 height: 0.6,
             };
             let (runner, _shapes) = isoswarm_world::er1_runner_with(&s, robot)?;
-            run_scenario(runner, &s, glyph, box3, &out)?
+            run_scenario(runner, &s, glyph, box3, &out, wall)?
         }
     };
     let wall_s = wall.elapsed().as_secs_f64();
     print_table(&s, &phases, wall_s);
+    let st = &time.steps;
+    say!(
+        "time: set-up {:.2} s, physics {:.2} s, sensing {:.2} s, controller {:.2} s, metrics {:.2} s, \
+         switches {:.2} s, logging {:.2} s, pictures {:.2} s",
+        time.setup_s,
+        st.physics_s,
+        st.sense_s,
+        st.control_s,
+        st.metrics_s,
+        st.switch_s,
+        time.logging_s,
+        time.pictures_s
+    );
     let summary = Summary {
         scenario: &s.name,
         robots: s.robot_count(),
@@ -255,6 +285,7 @@ fn run(args: RunArgs) -> Result<()> {
         sim_seconds: s.duration_s(),
         wall_seconds: wall_s,
         real_time_factor: s.duration_s() / wall_s.max(1e-9),
+        time,
         phases: &phases,
     };
     let path = out.join("summary.json");
@@ -271,7 +302,8 @@ fn run_scenario<P: Plant>(
     glyph: render::RobotGlyph,
     recorded_glyph: record::RobotGlyph,
     out: &std::path::Path,
-) -> Result<Vec<PhaseSummary>> {
+    wall: Instant,
+) -> Result<(Vec<PhaseSummary>, WallTime)> {
     let mut pictures: Vec<(usize, Vec<[f64; 3]>)> = Vec::new();
     let ends: Vec<f64> = runner
         .phases
@@ -291,6 +323,7 @@ fn run_scenario<P: Plant>(
             .progress_chars("=> "),
     );
     let started = Instant::now();
+    let setup_s = (started - wall).as_secs_f64();
     let run = record::run_recorded(&mut runner, &mut rec, s.duration_s(), |r, _| {
         if r.steps() % 10 == 0 {
             let t = r.time();
@@ -310,6 +343,7 @@ fn run_scenario<P: Plant>(
         }
     });
     bar.finish_and_clear();
+    let loop_s = started.elapsed().as_secs_f64();
     // Finish the file whatever happened, so a failed or interrupted run still leaves a valid
     // trace of what it did.
     let written = rec.finish()?;
@@ -326,6 +360,7 @@ fn run_scenario<P: Plant>(
             outcome.t_end
         );
     }
+    let drawing = Instant::now();
     for (p, poses) in pictures {
         let ph = &runner.phases[p];
         let f = runner.controller.library()[ph.index as usize]
@@ -346,7 +381,14 @@ fn run_scenario<P: Plant>(
             &out.join(format!("{:02}_{}.png", p + 1, ph.name)),
         )?;
     }
-    Ok(summaries)
+    let steps = *runner.timings();
+    let time = WallTime {
+        setup_s,
+        steps,
+        logging_s: (loop_s - steps.total_s()).max(0.0),
+        pictures_s: drawing.elapsed().as_secs_f64(),
+    };
+    Ok((summaries, time))
 }
 
 fn phase_label(s: &Scenario, p: &PhaseSummary) -> Vec<String> {

@@ -1081,9 +1081,91 @@ pub struct Recorder {
     scratch: Scratch,
     options: RecordOptions,
     glyph: RobotGlyph,
+    scene_text: SceneText,
     arena: Bounds,
     next_truth: Option<u64>,
     next_scene: Option<u64>,
+}
+
+/// The parts of a robot's scene primitives that are the same for every robot and every
+/// message, formatted once: per robot only the pose (and a point mass's arrow length) is left
+/// to format, which is what keeps the scene cheap for thousands of robots.
+#[derive(Debug, Clone)]
+struct SceneText {
+    /// `"spheres"` or `"cubes"`.
+    key: &'static str,
+    /// `,"z":<z>}` closing the glyph's position.
+    z: Vec<u8>,
+    /// `,"z":<z>}` closing the arrow's position (above the glyph).
+    z_arrow: Vec<u8>,
+    /// `,"size":…,"color":…}` closing a glyph.
+    glyph_tail: Vec<u8>,
+    /// `,"shaft_diameter":…,"color":…}` closing an arrow (after its shaft length).
+    arrow_tail: Vec<u8>,
+}
+
+impl SceneText {
+    fn new(glyph: RobotGlyph) -> Self {
+        let (key, size, z) = match glyph {
+            RobotGlyph::Sphere { diameter } => ("spheres", [diameter; 3], 0.5 * diameter),
+            RobotGlyph::Box {
+                length,
+                width,
+                height,
+            } => ("cubes", [length, width, height], 0.5 * height),
+        };
+        let close_z = |z: f64| {
+            let mut b = b",\"z\":".to_vec();
+            jnum(&mut b, z);
+            b.push(b'}');
+            b
+        };
+        let mut glyph_tail = b",\"size\":".to_vec();
+        jvec3(&mut glyph_tail, size[0], size[1], size[2]);
+        glyph_tail.extend_from_slice(b",\"color\":");
+        jcolor(&mut glyph_tail, ROBOT_COLOR);
+        glyph_tail.push(b'}');
+        let d = 0.25 * size[1];
+        let mut arrow_tail = b",\"shaft_diameter\":".to_vec();
+        jnum(&mut arrow_tail, 0.4 * d);
+        arrow_tail.extend_from_slice(b",\"head_length\":");
+        jnum(&mut arrow_tail, d);
+        arrow_tail.extend_from_slice(b",\"head_diameter\":");
+        jnum(&mut arrow_tail, d);
+        arrow_tail.extend_from_slice(b",\"color\":");
+        jcolor(&mut arrow_tail, ARROW_COLOR);
+        arrow_tail.push(b'}');
+        Self {
+            key,
+            z: close_z(z),
+            z_arrow: close_z(2.0 * z),
+            glyph_tail,
+            arrow_tail,
+        }
+    }
+}
+
+/// A scene coordinate in single precision (shortest form, at most 9 significant digits):
+/// ample for drawing (1e-5 m at 100 m), half the text, and quicker to format; the exact
+/// poses are on `/truth/poses`.
+fn jnum32(buf: &mut Vec<u8>, v: f64) {
+    let v = if v.is_finite() { v as f32 } else { 0.0 };
+    let _ = write!(buf, "{v:?}");
+}
+
+/// `{"pose":{"position":{"x":…,"y":…` + `z_close` + the orientation of heading `yaw`.
+fn jpose32(buf: &mut Vec<u8>, x: f64, y: f64, z_close: &[u8], yaw: f64) {
+    buf.extend_from_slice(b"{\"pose\":{\"position\":{\"x\":");
+    jnum32(buf, x);
+    buf.extend_from_slice(b",\"y\":");
+    jnum32(buf, y);
+    buf.extend_from_slice(z_close);
+    let (s, c) = (0.5 * yaw).sin_cos();
+    buf.extend_from_slice(b",\"orientation\":{\"x\":0.0,\"y\":0.0,\"z\":");
+    jnum32(buf, s);
+    buf.extend_from_slice(b",\"w\":");
+    jnum32(buf, c);
+    buf.extend_from_slice(b"}}");
 }
 
 impl std::fmt::Debug for Recorder {
@@ -1300,6 +1382,7 @@ impl Recorder {
             scratch: Scratch::default(),
             options,
             glyph: meta.robot_glyph,
+            scene_text: SceneText::new(meta.robot_glyph),
             arena: meta.arena,
             next_truth: None,
             next_scene: None,
@@ -1530,14 +1613,8 @@ impl Recorder {
         jentity_open(b, ns, "robots");
         let active = |i: usize| truth.active.get(i).copied().unwrap_or(false);
         let n = truth.x.len();
-        let (glyph_key, size, z) = match self.glyph {
-            RobotGlyph::Sphere { diameter } => ("spheres", [diameter; 3], 0.5 * diameter),
-            RobotGlyph::Box {
-                length,
-                width,
-                height,
-            } => ("cubes", [length, width, height], 0.5 * height),
-        };
+        let st = &self.scene_text;
+        let glyph_key = st.key;
         let _ = write!(b, ",\"{glyph_key}\":[");
         let mut first = true;
         for i in (0..n).filter(|&i| active(i)) {
@@ -1545,13 +1622,8 @@ impl Recorder {
                 b.push(b',');
             }
             first = false;
-            b.extend_from_slice(b"{\"pose\":");
-            jpose(b, truth.x[i], truth.y[i], z, truth.theta[i]);
-            b.extend_from_slice(b",\"size\":");
-            jvec3(b, size[0], size[1], size[2]);
-            b.extend_from_slice(b",\"color\":");
-            jcolor(b, ROBOT_COLOR);
-            b.push(b'}');
+            jpose32(b, truth.x[i], truth.y[i], &st.z, truth.theta[i]);
+            b.extend_from_slice(&st.glyph_tail);
         }
         b.extend_from_slice(b"],\"arrows\":[");
         let mut first = true;
@@ -1570,20 +1642,10 @@ impl Recorder {
                 b.push(b',');
             }
             first = false;
-            b.extend_from_slice(b"{\"pose\":");
-            jpose(b, truth.x[i], truth.y[i], 2.0 * z, yaw);
+            jpose32(b, truth.x[i], truth.y[i], &st.z_arrow, yaw);
             b.extend_from_slice(b",\"shaft_length\":");
-            jnum(b, shaft);
-            let d = 0.25 * size[1];
-            b.extend_from_slice(b",\"shaft_diameter\":");
-            jnum(b, 0.4 * d);
-            b.extend_from_slice(b",\"head_length\":");
-            jnum(b, d);
-            b.extend_from_slice(b",\"head_diameter\":");
-            jnum(b, d);
-            b.extend_from_slice(b",\"color\":");
-            jcolor(b, ARROW_COLOR);
-            b.push(b'}');
+            jnum32(b, shaft);
+            b.extend_from_slice(&st.arrow_tail);
         }
         b.push(b']');
         jentity_close(b, &[glyph_key, "arrows"]);

@@ -4,6 +4,8 @@
 //! Any plant that implements [`Plant`] runs here: the core's point-mass world, and the rapier
 //! world of ER1s in `isoswarm-world`.
 
+use std::time::Instant;
+
 use serde::{Deserialize, Serialize};
 
 use crate::contour::{Bounds, ZeroContour};
@@ -185,6 +187,31 @@ pub struct Runner<P> {
     piece: Vec<usize>,
     grid: UniformGrid,
     within: Vec<bool>,
+    timings: StepTimings,
+}
+
+/// Wall time a [`Runner`] spent in each part of its macro steps since it was built (s): where
+/// the time of a run goes. Reading the clock costs well under a microsecond, five times a
+/// macro step.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct StepTimings {
+    /// Function switches: selecting the function, extracting its zero contour for the metrics.
+    pub switch_s: f64,
+    /// The plant's sensing (neighbours, pose estimates) into the controller's inputs.
+    pub sense_s: f64,
+    /// The controller's step (field, control laws) for every robot.
+    pub control_s: f64,
+    /// The plant's physics substeps.
+    pub physics_s: f64,
+    /// Metrics against the ground truth (field at the true positions, distances to the curve).
+    pub metrics_s: f64,
+}
+
+impl StepTimings {
+    /// The sum of all parts (s).
+    pub fn total_s(&self) -> f64 {
+        self.switch_s + self.sense_s + self.control_s + self.physics_s + self.metrics_s
+    }
 }
 
 impl<P: Plant> Runner<P> {
@@ -231,7 +258,13 @@ impl<P: Plant> Runner<P> {
             piece: vec![0; n],
             grid: UniformGrid::new(1.0),
             within: vec![false; n],
+            timings: StepTimings::default(),
         })
+    }
+
+    /// Where the wall time of the steps so far went.
+    pub fn timings(&self) -> &StepTimings {
+        &self.timings
     }
 
     /// Simulated time (s): macro steps × control period (no accumulated rounding).
@@ -375,6 +408,7 @@ impl<P: Plant> Runner<P> {
         let t = self.time();
         let half = 0.5 * self.settings.control_dt;
         let mut started = None;
+        let t0 = Instant::now();
         let next = self.phase.map_or(0, |p| p + 1);
         if let Some(ph) = self.phases.get(next)
             && ph.start <= t + half
@@ -399,15 +433,26 @@ impl<P: Plant> Runner<P> {
                     .unwrap_or_default();
             }
         }
+        let t1 = Instant::now();
         self.plant
             .sense(self.settings.range, &mut self.controller.inputs);
+        let t2 = Instant::now();
         self.controller.step(self.settings.control_dt)?;
+        let t3 = Instant::now();
         let dt = self.settings.control_dt / self.settings.substeps as f64;
         for _ in 0..self.settings.substeps {
             self.plant.step(&self.controller.outputs, dt)?;
         }
         self.steps += 1;
+        let t4 = Instant::now();
         let metrics = self.measure();
+        let t5 = Instant::now();
+        let tm = &mut self.timings;
+        tm.switch_s += (t1 - t0).as_secs_f64();
+        tm.sense_s += (t2 - t1).as_secs_f64();
+        tm.control_s += (t3 - t2).as_secs_f64();
+        tm.physics_s += (t4 - t3).as_secs_f64();
+        tm.metrics_s += (t5 - t4).as_secs_f64();
         self.tracker.observe(metrics.t, metrics.fraction_within);
         Ok(MacroStep {
             metrics,
