@@ -304,7 +304,9 @@ fn run_scenario<P: Plant>(
     out: &std::path::Path,
     wall: Instant,
 ) -> Result<(Vec<PhaseSummary>, WallTime)> {
-    let mut pictures: Vec<(usize, Vec<[f64; 3]>)> = Vec::new();
+    // Each phase's last poses and its zero contour (the run loop's own, so drawing does not
+    // extract it again).
+    let mut pictures: Vec<(usize, Vec<[f64; 3]>, Option<ZeroContour>)> = Vec::new();
     let ends: Vec<f64> = runner
         .phases
         .iter()
@@ -339,7 +341,11 @@ fn run_scenario<P: Plant>(
                 .filter(|&i| t.active[i])
                 .map(|i| [t.x[i], t.y[i], t.theta[i]])
                 .collect();
-            pictures.push((p, poses));
+            let contour = r
+                .contour()
+                .filter(|_| r.settings.metric_bounds == Some(s.arena))
+                .cloned();
+            pictures.push((p, poses, contour));
         }
     });
     bar.finish_and_clear();
@@ -361,12 +367,13 @@ fn run_scenario<P: Plant>(
         );
     }
     let drawing = Instant::now();
-    for (p, poses) in pictures {
+    for (p, poses, contour) in pictures {
         let ph = &runner.phases[p];
         let f = runner.controller.library()[ph.index as usize]
             .function
             .transformed(&ph.transform);
-        let contour = ZeroContour::extract(&f, s.arena, contour_resolution(&s.arena));
+        let contour = contour
+            .unwrap_or_else(|| ZeroContour::extract(&f, s.arena, contour_resolution(&s.arena)));
         let scene = render::Scene {
             function: &f,
             contour: &contour,

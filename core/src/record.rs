@@ -1474,6 +1474,23 @@ impl Recorder {
     /// world-frame function parameters on `/controller/function`, the grid of f over the arena
     /// on `/function/grid`, and the zero contour as line strips (entity `contour`) on `/scene`.
     pub fn log_function(&mut self, t: f64, c: &SwarmController) -> Result<(), RecordError> {
+        self.log_function_with(t, c, None)
+    }
+
+    /// The arena the recorder draws the field and the contour over.
+    pub fn arena(&self) -> Bounds {
+        self.arena
+    }
+
+    /// [`Self::log_function`] reusing `contour` when given: the zero contour of
+    /// `c.function()` over [`Self::arena`] that the caller already extracted (the run loop
+    /// does, for its metrics), so a switch of a large arena costs one extraction, not two.
+    pub fn log_function_with(
+        &mut self,
+        t: f64,
+        c: &SwarmController,
+        contour: Option<&ZeroContour>,
+    ) -> Result<(), RecordError> {
         let ns = time_ns(t, topics::FUNCTION)?;
         let index = c.shape_index();
         let name = usize::try_from(index)
@@ -1521,13 +1538,20 @@ impl Recorder {
         self.emit(self.ids.grid, ns, topics::GRID)?;
 
         // The zero contour as line strips (a closed piece repeats its first point).
-        let contour = ZeroContour::extract(
-            c.function(),
-            a,
-            self.options
-                .contour_resolution
-                .max(crate::sim::contour_resolution(&a)),
-        );
+        let extracted;
+        let contour = match contour {
+            Some(k) => k,
+            None => {
+                extracted = ZeroContour::extract(
+                    c.function(),
+                    a,
+                    self.options
+                        .contour_resolution
+                        .max(crate::sim::contour_resolution(&a)),
+                );
+                &extracted
+            }
+        };
         self.buf.clear();
         jentity_open(&mut self.buf, ns, "contour");
         self.buf.extend_from_slice(b",\"lines\":[");
@@ -1782,7 +1806,14 @@ pub fn log_step<P: Plant>(
     t: f64,
 ) -> Result<(), RecordError> {
     if m.phase_started.is_some() {
-        rec.log_function(t, &r.controller)?;
+        // The run loop's own contour, when it is exactly the one the recorder would extract:
+        // same function, same arena, same grid step.
+        let a = rec.arena();
+        let shared = r.contour().filter(|_| {
+            r.settings.metric_bounds == Some(a)
+                && rec.options.contour_resolution <= crate::sim::contour_resolution(&a)
+        });
+        rec.log_function_with(t, &r.controller, shared)?;
     }
     rec.log_parameters(t, &r.controller)?;
     rec.log_controller(t, &r.controller)?;
