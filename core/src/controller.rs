@@ -574,6 +574,42 @@ impl SwarmController {
         self.bindings = bindings;
     }
 
+    /// The controller's own buffer behind real array variable `vr` (an input such as `x` or
+    /// `neighbour_dx`, or an output such as `ax`), for zero-copy access. The buffers keep
+    /// their address for the controller's life unless [`Self::resize`] changes the robot
+    /// count (reset and restore copy in place). Scalars and non-real variables are an error.
+    pub fn real_buffer(&self, vr: u32) -> Result<&[f64], ComponentError> {
+        let (idx, b) = self.binding(vr)?;
+        Ok(match b {
+            Binding::InReal(i) => &in_real(&self.inputs, i)[..],
+            Binding::NeighbourDx => &self.inputs.neighbour_dx,
+            Binding::NeighbourDy => &self.inputs.neighbour_dy,
+            Binding::OutReal(i) => &out_real(&self.outputs, i)[..],
+            _ => return Err(self.no_buffer(idx)),
+        })
+    }
+
+    /// [`Self::real_buffer`] for writing: real array inputs only. Values written here skip
+    /// `set_real`'s checks; [`Self::step`] still rejects a non-finite pose of an active robot.
+    pub fn real_buffer_mut(&mut self, vr: u32) -> Result<&mut [f64], ComponentError> {
+        let (idx, b) = self.binding(vr)?;
+        Ok(match b {
+            Binding::InReal(i) => &mut in_real_mut(&mut self.inputs, i)[..],
+            Binding::NeighbourDx => &mut self.inputs.neighbour_dx,
+            Binding::NeighbourDy => &mut self.inputs.neighbour_dy,
+            Binding::OutReal(_) => return Err(self.not_settable(idx)),
+            _ => return Err(self.no_buffer(idx)),
+        })
+    }
+
+    fn no_buffer(&self, idx: usize) -> ComponentError {
+        let v = &self.table.variables()[idx];
+        ComponentError::InvalidValue {
+            name: v.name.clone(),
+            message: "has no real array buffer (only real array inputs and outputs do)".into(),
+        }
+    }
+
     fn binding(&self, vr: u32) -> Result<(usize, Binding), ComponentError> {
         let i = self.table.index_of(vr)?;
         Ok((i, self.bindings[i]))
@@ -999,8 +1035,9 @@ impl Component for SwarmController {
         self.transform = Similarity::IDENTITY;
         self.custom = None;
         self.refresh_function();
-        self.inputs = SensorFrame::new(n, k);
-        self.outputs = ControlOutput::new(n);
+        // In place: the buffers (and any views of them) survive a reset.
+        self.inputs.assign_from(&SensorFrame::new(n, k));
+        self.outputs.assign_from(&ControlOutput::new(n));
         self.escape_timer.fill(0.0);
         self.escape_x.fill(0.0);
         self.escape_y.fill(0.0);
@@ -1061,8 +1098,9 @@ impl Component for SwarmController {
         self.shape = s.shape;
         self.transform = s.transform;
         self.custom = s.custom;
-        self.inputs = s.inputs;
-        self.outputs = s.outputs;
+        // In place: the buffers (and any views of them) survive a restore.
+        self.inputs.assign_from(&s.inputs);
+        self.outputs.assign_from(&s.outputs);
         self.escape_timer = s.escape_timer;
         self.escape_x = s.escape_x;
         self.escape_y = s.escape_y;

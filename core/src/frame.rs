@@ -37,6 +37,26 @@ pub struct SensorFrame {
 }
 
 impl SensorFrame {
+    /// Copies `other` into `self`, keeping `self`'s buffers (no reallocation when the sizes
+    /// agree), so views of them — the Python package's NumPy views — stay valid.
+    pub fn assign_from(&mut self, other: &Self) {
+        self.max_neighbours = other.max_neighbours;
+        self.active.clone_from(&other.active);
+        for (a, b) in [
+            (&mut self.x, &other.x),
+            (&mut self.y, &other.y),
+            (&mut self.theta, &other.theta),
+            (&mut self.vx, &other.vx),
+            (&mut self.vy, &other.vy),
+            (&mut self.omega, &other.omega),
+            (&mut self.neighbour_dx, &other.neighbour_dx),
+            (&mut self.neighbour_dy, &other.neighbour_dy),
+        ] {
+            a.clone_from(b);
+        }
+        self.neighbour_count.clone_from(&other.neighbour_count);
+    }
+
     /// A frame for `n` robot slots, all active, at the origin, with room for `k` neighbours each.
     pub fn new(n: usize, k: usize) -> Self {
         Self {
@@ -125,6 +145,23 @@ pub struct ControlOutput {
 }
 
 impl ControlOutput {
+    /// Copies `other` into `self`, keeping `self`'s buffers (see [`SensorFrame::assign_from`]).
+    pub fn assign_from(&mut self, other: &Self) {
+        for (a, b) in [
+            (&mut self.ax, &other.ax),
+            (&mut self.ay, &other.ay),
+            (&mut self.v, &other.v),
+            (&mut self.omega, &other.omega),
+            (&mut self.wheel_left, &other.wheel_left),
+            (&mut self.wheel_right, &other.wheel_right),
+            (&mut self.f, &other.f),
+            (&mut self.grad_norm, &other.grad_norm),
+        ] {
+            a.clone_from(b);
+        }
+        self.trapped.clone_from(&other.trapped);
+    }
+
     /// Zeroed outputs for `n` slots.
     pub fn new(n: usize) -> Self {
         Self {

@@ -176,6 +176,37 @@ impl PySwarmController {
         component::get(py, &self.inner, key, start, count)
     }
 
+    /// A NumPy view of a real array variable: the controller's own buffer, no copy. A view of
+    /// an input (`x`, `vx`, `neighbour_dx`, …) is writable: writing into it sets the input
+    /// (skipping `set`'s checks; `do_step` still rejects a non-finite pose of an active robot).
+    /// A view of an output (`ax`, `wheel_left`, `f`, …) is read-only and shows the values of
+    /// the latest `do_step`. Views stay valid for the controller's life (`reset` and `restore`
+    /// copy in place) and keep it alive. Do not write into a view from another thread while
+    /// `do_step` runs: it releases the GIL. Raises `ComponentError` for a scalar or a
+    /// non-real variable.
+    fn view<'py>(slf: Bound<'py, Self>, key: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let this = slf.borrow();
+        let v = component::lookup(&this.inner, key)?;
+        if !v.is_array() {
+            return Err(crate::errors::ComponentError::new_err(format!(
+                "'{}' is a scalar: read it with get()",
+                v.name
+            )));
+        }
+        let buf = this.inner.real_buffer(v.value_reference).py()?;
+        let view = numpy::ndarray::ArrayViewD::from_shape(numpy::ndarray::IxDyn(&v.dims), buf)
+            .map_err(|e| crate::errors::internal(format!("view of '{}': {e}", v.name)))?;
+        // SAFETY: the array's base is this controller object, which owns the buffer; the
+        // buffer is never reallocated while the object lives (the Python class has no resize,
+        // and reset/restore copy in place).
+        let arr =
+            unsafe { numpy::PyArrayDyn::<f64>::borrow_from_array(&view, slf.clone().into_any()) };
+        if v.causality != Causality::Input {
+            arr.getattr("flags")?.setattr("writeable", false)?;
+        }
+        Ok(arr.into_any())
+    }
+
     /// Reads an array variable into `out` (a C-contiguous array of its dtype), allocating
     /// nothing.
     #[pyo3(signature = (key, out, start = 0))]

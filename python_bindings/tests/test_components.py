@@ -197,3 +197,45 @@ def test_controller_and_world_couple_by_name():
         w.set("wheel_right", c.get("wheel_right"))
         w.do_step(k * 0.1, 0.1)
     assert np.abs(w.get("true_vx")).sum() > 0
+
+
+def test_views_share_the_controllers_buffers(ctrl):
+    """view(): zero-copy NumPy arrays over the controller's own buffers."""
+    x = ctrl.view("x")
+    assert x.shape == (6,) and x.dtype == np.float64 and x.flags.writeable
+    x[:] = np.linspace(-2.0, 2.0, 6)  # writing the view sets the input
+    assert np.array_equal(ctrl.get("x"), np.linspace(-2.0, 2.0, 6))
+    ctrl.set("y", np.full(6, 0.5))
+    y = ctrl.view("y")
+    assert np.array_equal(y, np.full(6, 0.5))  # and set() shows in the view
+    nb = ctrl.view("neighbour_dx")
+    assert nb.shape == (6, 4) and nb.flags.writeable
+    ax = ctrl.view("ax")
+    assert not ax.flags.writeable
+    with pytest.raises(ValueError):
+        ax[0] = 1.0
+    ctrl.do_step(0.0, 0.1)
+    assert np.array_equal(ax, ctrl.get("ax")) and np.any(ax != 0.0)  # the latest step's values
+    addr = ax.__array_interface__["data"][0]
+    state = ctrl.snapshot()
+    ctrl.do_step(0.1, 0.1)
+    ctrl.restore(state)  # restore copies in place: the view shows the restored outputs
+    assert ax.__array_interface__["data"][0] == addr
+    ctrl.reset()
+    assert np.all(ax == 0.0) and np.all(x == 0.0)
+    with pytest.raises(isoswarm.ComponentError, match="scalar"):
+        ctrl.view("k")
+    with pytest.raises(isoswarm.ComponentError, match="no real array buffer"):
+        ctrl.view("active")
+    with pytest.raises(isoswarm.ComponentError, match="unknown variable"):
+        ctrl.view("nope")
+
+
+def test_a_view_keeps_its_controller_alive():
+    c = isoswarm.SwarmController(3, ["er1_ellipse"])
+    v = c.view("x")
+    del c
+    import gc
+    gc.collect()
+    v[:] = 1.0  # the base object still owns the memory
+    assert v.base is not None and np.all(v == 1.0)

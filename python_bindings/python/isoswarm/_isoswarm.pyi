@@ -215,6 +215,9 @@ class _Component:
 class SwarmController(_Component):
     """The paper's decentralised controller as a stepping component."""
 
+    def view(self, key: Key) -> FloatArray:
+        """A zero-copy NumPy view of a real array variable (inputs writable, outputs read-only)."""
+
     def __init__(self, robots: int, shapes: Sequence[str | Shape | ImplicitFunction | tuple[str, ImplicitFunction]] | None = None,
                  *, max_neighbours: int = 8, robot: Literal["point-mass", "unicycle", "er1"] = "point-mass",
                  params: dict[str, Any] | None = None, seed: int = 0) -> None: ...
