@@ -265,3 +265,11 @@ def test_recorder_logs_a_hand_stepped_controller(tmp_path):
                       "/controller/function": 2, "/truth/poses": 5}
     assert len(xs) == 5 and len(xs[-1]) == 4
     assert xs[-1] == pytest.approx(list(last_x), abs=0)  # the inputs of the last step, bit for bit
+
+
+def test_overhead_benchmark_runs():
+    """The overhead benchmark stays runnable (its figures are read by people, not asserted)."""
+    r = subprocess.run([sys.executable, str(HERE.parent / "bench" / "overhead.py"), "--robots", "12",
+                        "--steps", "3"], capture_output=True, text=True, env=ENV, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert "overhead" in r.stdout and "%" in r.stdout
