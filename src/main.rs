@@ -189,27 +189,7 @@ fn load_scenario(args: &RunArgs) -> Result<Scenario> {
         if n == 0 {
             bail!("--robots must be at least 1");
         }
-        let before = s.robot_count();
-        s.robots.count = toml::Spanned::new(0..0, n);
-        // More robots than the scenario was drawn for: keep its density by growing the start
-        // region and the arena about their centres (the shapes keep their size).
-        if n > before
-            && let isoswarm_core::pointmass::InitialDistribution::Uniform { region, .. } =
-                &mut s.robots.initial
-        {
-            let k = (n as f64 / before as f64).sqrt();
-            let grow = |b: &mut isoswarm_core::contour::Bounds| {
-                let (cx, cy) = (0.5 * (b.min_x + b.max_x), 0.5 * (b.min_y + b.max_y));
-                let (hw, hh) = (0.5 * k * b.width(), 0.5 * k * b.height());
-                *b = isoswarm_core::contour::Bounds {
-                    min_x: cx - hw,
-                    min_y: cy - hh,
-                    max_x: cx + hw,
-                    max_y: cy + hh,
-                };
-            };
-            grow(region);
-            grow(&mut s.arena);
+        if let Some(k) = s.set_robot_count(n) {
             say!(
                 "{n} robots: start region and arena scaled by {k:.2} to keep the scenario's density"
             );

@@ -476,6 +476,34 @@ impl Scenario {
         *self.robots.count.get_ref()
     }
 
+    /// Sets the number of robots. More robots than the scenario was drawn for keep its
+    /// density: a uniform start region and the arena grow about their centres by
+    /// `k = sqrt(n / before)` (the shapes keep their size). Returns `k` when they grew.
+    pub fn set_robot_count(&mut self, n: usize) -> Option<f64> {
+        let before = self.robot_count();
+        self.robots.count = toml::Spanned::new(0..0, n);
+        if n <= before || before == 0 {
+            return None;
+        }
+        let InitialDistribution::Uniform { region, .. } = &mut self.robots.initial else {
+            return None;
+        };
+        let k = (n as f64 / before as f64).sqrt();
+        let grow = |b: &mut Bounds| {
+            let (cx, cy) = (0.5 * (b.min_x + b.max_x), 0.5 * (b.min_y + b.max_y));
+            let (hw, hh) = (0.5 * k * b.width(), 0.5 * k * b.height());
+            *b = Bounds {
+                min_x: cx - hw,
+                min_y: cy - hh,
+                max_x: cx + hw,
+                max_y: cy + hh,
+            };
+        };
+        grow(region);
+        grow(&mut self.arena);
+        Some(k)
+    }
+
     /// Duration (s).
     pub fn duration_s(&self) -> f64 {
         *self.duration.get_ref()

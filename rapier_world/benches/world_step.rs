@@ -1,8 +1,11 @@
-//! One physics step plus sensing for N ER1 robots on a 1 m grid, all driving.
+//! One physics step plus sensing for N ER1 robots on a 1 m grid, all driving; and the full
+//! coupled run (sensing, controller at 10 Hz, six physics steps at 60 Hz, metrics) of the
+//! `grasp` scenario with N robots at its density.
 //!
 //! `cargo bench -p isoswarm-world --bench world_step` (add `--features parallel` for rapier's
 //! multi-threaded pipeline). Besides criterion's figures it prints ms per step and the
-//! real-time factor at 60 Hz for each N, measured over 120 steps after warm-up.
+//! real-time factor at 60 Hz for each N, measured over 120 steps after warm-up, and for the
+//! coupled run the real-time factor and where the time goes.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -98,9 +101,45 @@ fn report(n: usize) {
     );
 }
 
+/// The coupled run of the shipped `grasp` scenario with `n` robots (start region and arena
+/// grown to keep its density): seconds of wall time per simulated second, and the split.
+fn report_coupled(n: usize) {
+    let mut s = isoswarm_core::scenario::Scenario::builtin("grasp").unwrap();
+    s.set_robot_count(n);
+    let t0 = Instant::now();
+    let (mut runner, _) = isoswarm_world::er1_runner(&s).unwrap();
+    let setup_s = t0.elapsed().as_secs_f64();
+    // Warm up past the first switch (its contour extraction is a one-off per phase).
+    for _ in 0..10 {
+        runner.step().unwrap();
+    }
+    let before = *runner.timings();
+    let steps = if n >= 10_000 { 20 } else { 50 };
+    let t0 = Instant::now();
+    for _ in 0..steps {
+        runner.step().unwrap();
+    }
+    let wall = t0.elapsed().as_secs_f64();
+    let sim = steps as f64 * runner.settings.control_dt;
+    let after = *runner.timings();
+    let per = |a: f64, b: f64| 1e3 * (a - b) / sim;
+    println!(
+        "grasp with N = {n:>6}: real-time factor {:7.1} (physics 60 Hz, controller 10 Hz); per simulated \
+         second: physics {:.1} ms, sensing {:.1} ms, controller {:.1} ms, metrics {:.1} ms; set-up {setup_s:.2} s",
+        sim / wall,
+        per(after.physics_s, before.physics_s),
+        per(after.sense_s, before.sense_s),
+        per(after.control_s, before.control_s),
+        per(after.metrics_s, before.metrics_s),
+    );
+}
+
 fn bench(c: &mut Criterion) {
     for n in [100, 1_000, 10_000] {
         report(n);
+    }
+    for n in [100, 1_000, 10_000] {
+        report_coupled(n);
     }
     let mut group = c.benchmark_group("world");
     group.sample_size(20);
