@@ -81,6 +81,26 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Replay a recorded trace against a fresh controller and compare its outputs.
+    ///
+    /// Exit status 0 when every output matches (bit for bit at --tolerance 0), 2 on a
+    /// mismatch, 1 when the trace cannot be replayed.
+    Replay {
+        /// The trace (`trace.mcap` of `isoswarm run`, or of `isoswarm import`).
+        trace: PathBuf,
+        /// Largest accepted |recorded - replayed| per value; 0 compares bit for bit.
+        #[arg(long, default_value_t = 0.0)]
+        tolerance: f64,
+        /// Write the full report as JSON to this file.
+        #[arg(long)]
+        report: Option<PathBuf>,
+        /// How many mismatches the report lists.
+        #[arg(long, default_value_t = 20)]
+        max_listed: usize,
+        /// Control period (s) [default: from the scenario stored in the trace].
+        #[arg(long)]
+        dt: Option<f64>,
+    },
     /// List the shipped shapes, or describe one (name or TOML file).
     Shape {
         /// Shape name or path; omitted: list the shipped shapes.
@@ -139,6 +159,13 @@ fn real_main() -> Result<()> {
     match cli.command.unwrap_or(Command::Run(RunArgs::default())) {
         Command::Run(args) => run(args),
         Command::Shape { shape } => shape_info(shape),
+        Command::Replay {
+            trace,
+            tolerance,
+            report,
+            max_listed,
+            dt,
+        } => replay_trace(&trace, tolerance, report.as_deref(), max_listed, dt),
         Command::Render {
             trace,
             out,
@@ -505,6 +532,42 @@ fn render_gif(
     }
     drop(encoder);
     say!("wrote {} ({frames} frames)", out.display());
+    Ok(())
+}
+
+/// `isoswarm replay`: prints the summary, writes the report, exits 2 on a mismatch.
+fn replay_trace(
+    trace: &std::path::Path,
+    tolerance: f64,
+    report_path: Option<&std::path::Path>,
+    max_listed: usize,
+    dt: Option<f64>,
+) -> Result<()> {
+    use isoswarm_core::replay::{ReplayOptions, replay};
+    let options = ReplayOptions {
+        tolerance,
+        max_listed,
+        dt,
+    };
+    let report = replay(trace, &options)?;
+    for line in report.summary().lines() {
+        say!("{line}");
+    }
+    if let Some(tr) = report.truncated {
+        eprintln!(
+            "isoswarm: warning: {}: truncated at byte {}: replayed up to its last complete chunk",
+            trace.display(),
+            tr.offset
+        );
+    }
+    if let Some(p) = report_path {
+        std::fs::write(p, serde_json::to_string_pretty(&report)? + "\n")
+            .with_context(|| format!("cannot write {}", p.display()))?;
+        say!("wrote {}", p.display());
+    }
+    if !report.passed() {
+        std::process::exit(2);
+    }
     Ok(())
 }
 

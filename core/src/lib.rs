@@ -37,6 +37,7 @@ pub mod metrics;
 pub mod params;
 pub mod pointmass;
 pub mod record;
+pub mod replay;
 pub mod scenario;
 pub mod shapes;
 pub mod sim;
