@@ -101,6 +101,23 @@ enum Command {
         #[arg(long)]
         dt: Option<f64>,
     },
+    /// Run the controller open-loop on poses recorded by another tool (an MCAP channel of
+    /// foxglove.PosesInFrame or foxglove.FrameTransforms, JSON or protobuf) and write its
+    /// commands to a new trace.
+    Import {
+        /// The MCAP file with the poses.
+        input: PathBuf,
+        /// Output trace (.mcap).
+        #[arg(long)]
+        out: PathBuf,
+        /// The channel [default: the only one with a known pose schema].
+        #[arg(long)]
+        topic: Option<String>,
+        /// Scenario (shipped name or TOML file) giving the controller's parameters, shapes,
+        /// schedule, control period and sensing range.
+        #[arg(long, default_value = "grasp_point_mass")]
+        scenario: String,
+    },
     /// List the shipped shapes, or describe one (name or TOML file).
     Shape {
         /// Shape name or path; omitted: list the shipped shapes.
@@ -159,6 +176,27 @@ fn real_main() -> Result<()> {
     match cli.command.unwrap_or(Command::Run(RunArgs::default())) {
         Command::Run(args) => run(args),
         Command::Shape { shape } => shape_info(shape),
+        Command::Import {
+            input,
+            out,
+            topic,
+            scenario,
+        } => {
+            let s = Scenario::load(&scenario)?;
+            let r = isoswarm_core::import::import_poses(&input, topic.as_deref(), &s, &out)?;
+            say!(
+                "imported {} steps of {} robots from {} ({}, {}) with scenario {}: wrote {} ({} messages)",
+                r.steps,
+                r.robots,
+                r.topic,
+                r.schema,
+                r.encoding,
+                s.name,
+                out.display(),
+                r.recording.total_messages()
+            );
+            Ok(())
+        }
         Command::Replay {
             trace,
             tolerance,

@@ -474,11 +474,10 @@ pub fn replay(
                 report.parameter_messages += 1;
                 pending_params = Some(params);
             }
-            TraceEvent::Function(f) => {
-                if f.shape_index < 0 {
-                    custom = Some(f.function);
-                    custom_changed = true;
-                }
+            // A library shape's broadcast is followed through the recorded inputs instead.
+            TraceEvent::Function(f) if f.shape_index < 0 => {
+                custom = Some(f.function);
+                custom_changed = true;
             }
             TraceEvent::Controller(mut rec) => {
                 let refused =

@@ -7,7 +7,8 @@
 //! - `Shape`, `ImplicitFunction`, `Similarity`: load, fit, evaluate and transform functions;
 //! - `SwarmController` (and the ER1 world, once merged): the component contract, variable
 //!   table, get/set, `do_step`, `reset`, `snapshot`/`restore`;
-//! - `Simulation`: a scenario coupled by the native run loop.
+//! - `Simulation`: a scenario coupled by the native run loop;
+//! - `replay`: a recorded trace replayed against a fresh controller (`ReplayReport`).
 //!
 //! Errors map to a hierarchy rooted at `isoswarm.Error` with the Rust message; no panic reaches
 //! Python; the GIL is released while stepping and evaluating.
@@ -17,6 +18,7 @@ mod component;
 mod controller;
 mod convert;
 mod errors;
+mod replay;
 mod shape;
 mod sim;
 mod world;
@@ -44,6 +46,7 @@ fn _isoswarm(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<controller::PySwarmController>()?;
     m.add_class::<sim::PySimulation>()?;
     m.add_class::<world::PyWorld>()?;
+    replay::register(m)?;
     m.add_function(wrap_pyfunction!(_panic_for_test, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -8,10 +8,12 @@ A Rust implementation of *Controlling Swarms of Robots Using Interpolated Implic
 - :class:`SwarmController` -- the controller as a stepping component (variable table, ``get``/
   ``set`` by name or value reference, ``do_step``, ``reset``, ``snapshot``/``restore``);
 - :class:`World` -- the ER1 world (rapier2d) as a stepping component, same contract;
-- :class:`Simulation` -- a scenario's plant and controller coupled by the native run loop.
+- :class:`Simulation` -- a scenario's plant and controller coupled by the native run loop;
+- :func:`replay` -- a recorded trace replayed against a fresh controller (:class:`ReplayReport`).
 
 Every error is an :class:`Error` (:class:`FitError`, :class:`ShapeError`,
-:class:`ComponentError`, :class:`ScenarioError`, :class:`RecordError`, :class:`InternalError`)
+:class:`ComponentError`, :class:`ScenarioError`, :class:`RecordError`, :class:`TraceError`,
+:class:`InternalError`)
 carrying the Rust error's message. Stepping and batched evaluation release the GIL.
 """
 
@@ -23,15 +25,18 @@ from ._isoswarm import (
     ImplicitFunction,
     InternalError,
     RecordError,
+    ReplayReport,
     ScenarioError,
     Shape,
     ShapeError,
     Similarity,
     Simulation,
     SwarmController,
+    TraceError,
     Variable,
     World,
     __version__,
+    replay,
 )
 
 __all__ = [
@@ -42,13 +47,16 @@ __all__ = [
     "ImplicitFunction",
     "InternalError",
     "RecordError",
+    "ReplayReport",
     "ScenarioError",
     "Shape",
     "ShapeError",
     "Similarity",
     "Simulation",
     "SwarmController",
+    "TraceError",
     "Variable",
     "World",
     "__version__",
+    "replay",
 ]

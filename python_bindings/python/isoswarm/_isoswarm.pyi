@@ -35,6 +35,9 @@ class RecordError(Error):
 class InternalError(Error):
     """A Rust panic caught at the Python boundary (a bug)."""
 
+class TraceError(Error):
+    """A trace could not be read or replayed; the message names the file and the channel or byte offset."""
+
 def _panic_for_test(message: str) -> None:
     """Panics in Rust on purpose; raises InternalError (for the tests)."""
 
@@ -328,3 +331,46 @@ class Simulation:
     def add_robot(self, x: float, y: float, theta: float = 0.0) -> int: ...
     def remove_robot(self, slot: int) -> None: ...
     def controller_snapshot(self) -> bytes: ...
+
+class Mismatch(TypedDict):
+    step: int
+    t: float
+    robot: int
+    variable: str
+    recorded: float
+    replayed: float
+
+class Truncation(TypedDict):
+    offset: int
+    after_t: float | None
+
+class ReplayReport:
+    """The result of :func:`replay` (a mismatch is a result, not an exception)."""
+    @property
+    def passed(self) -> bool: ...
+    @property
+    def steps_compared(self) -> int: ...
+    @property
+    def values_compared(self) -> int: ...
+    @property
+    def mismatches(self) -> int: ...
+    @property
+    def tolerance(self) -> float: ...
+    @property
+    def dt(self) -> float: ...
+    @property
+    def robots(self) -> int: ...
+    @property
+    def scenario(self) -> str: ...
+    @property
+    def trace(self) -> str: ...
+    @property
+    def first_divergence(self) -> Mismatch | None: ...
+    @property
+    def truncated(self) -> Truncation | None: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    def summary(self) -> str: ...
+    def __bool__(self) -> bool: ...
+
+def replay(path: StrPath, *, tolerance: float = 0.0, max_listed: int = 20, dt: float | None = None) -> ReplayReport:
+    """Replays a trace against a fresh controller: bit for bit at tolerance 0, else within it."""
