@@ -1,4 +1,4 @@
-//! The `isoswarm` command line: run scenarios, inspect shapes.
+//! The `isoswarm` command line: run scenarios, inspect shapes, replay and import traces.
 //!
 //! `cargo run --release` runs the embedded default scenario and prints a table per phase.
 

@@ -21,6 +21,12 @@
 //!
 //! A truncated trace replays up to its last complete chunk; the report says where it ended.
 //!
+//! Memory stays bounded whatever the trace's length: the reader holds one chunk, the replay one
+//! step. Measured (2 shared cores): `isoswarm run grasp_point_mass --robots 10000 --duration 2`
+//! then `/usr/bin/time -f %M isoswarm replay out/grasp_point_mass/trace.mcap`: a 44 MB trace
+//! (20 steps) replays in 1.2 s with a peak RSS of 37 MB; the 6 s run's 112 MB trace (60 steps)
+//! in 3.2 s with the same 37 MB.
+//!
 //! ```no_run
 //! # fn main() -> Result<(), isoswarm_core::replay::ReplayError> {
 //! use isoswarm_core::replay::{ReplayOptions, replay};
