@@ -84,7 +84,8 @@ enum Command {
     /// Replay a recorded trace against a fresh controller and compare its outputs.
     ///
     /// Exit status 0 when every output matches (bit for bit at --tolerance 0), 2 on a
-    /// mismatch, 1 when the trace cannot be replayed.
+    /// mismatch (or when no step could be compared), 1 when the trace cannot be replayed. A
+    /// truncated trace replays up to its last complete chunk, with a warning.
     Replay {
         /// The trace (`trace.mcap` of `isoswarm run`, or of `isoswarm import`).
         trace: PathBuf,

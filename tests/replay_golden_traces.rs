@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use isoswarm_core::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
 use isoswarm_core::replay::{ReplayOptions, replay};
 use isoswarm_core::scenario::{RobotModel, Scenario};
-use isoswarm_core::sim::point_mass_runner;
+use isoswarm_core::sim::{PhaseSummary, point_mass_runner};
 use isoswarm_core::trace::TraceReader;
 
 const GOLDEN: [&str; 3] = ["er1_split_short", "grasp_short", "grasp_point_mass_short"];
@@ -21,14 +21,14 @@ fn traces_dir() -> PathBuf {
 }
 
 /// Records scenario `s` to `path` exactly as `isoswarm run` does (same metadata, rates, glyph
-/// and loop), and returns the number of controller steps.
-fn record_like_the_cli(s: &Scenario, path: &Path) -> u64 {
+/// and loop), and returns the summary of every phase.
+fn record_like_the_cli(s: &Scenario, path: &Path) -> Vec<PhaseSummary> {
     fn go<P: isoswarm_core::sim::Plant>(
         mut runner: isoswarm_core::sim::Runner<P>,
         s: &Scenario,
         glyph: RobotGlyph,
         path: &Path,
-    ) -> u64 {
+    ) -> Vec<PhaseSummary> {
         let meta = RecordingMeta::from_scenario(s, &runner.controller, glyph);
         let mut rec = Recorder::create(
             path,
@@ -37,10 +37,10 @@ fn record_like_the_cli(s: &Scenario, path: &Path) -> u64 {
             &runner.controller,
         )
         .expect("create");
-        let (outcome, _) =
+        let (_, summaries) =
             record::run_recorded(&mut runner, &mut rec, s.duration_s(), |_, _| {}).expect("run");
         rec.finish().expect("finish");
-        outcome.steps
+        summaries
     }
     match s.robots.model {
         RobotModel::PointMass => {
@@ -130,7 +130,17 @@ fn re_running_each_golden_scenario_reproduces_its_trace() {
             "{name}.toml differs from the scenario in {name}.mcap: re-record with tests/traces/bless.sh"
         );
         let fresh = dir.join(format!("{name}.mcap"));
-        record_like_the_cli(&s, &fresh);
+        let phases = record_like_the_cli(&s, &fresh);
+        // The blessed summary is the one of this run (bless.sh writes it from `isoswarm run`).
+        let blessed: serde_json::Value = serde_json::from_slice(
+            &std::fs::read(traces_dir().join(format!("{name}.summary.json"))).expect("summary"),
+        )
+        .expect("json");
+        assert_eq!(
+            blessed["phases"],
+            serde_json::to_value(&phases).expect("json"),
+            "{name}.summary.json"
+        );
         let (a, b) = (messages(&golden), messages(&fresh));
         let count = |m: &[(String, u64, u64, Vec<u8>)]| {
             let mut c = BTreeMap::new();
