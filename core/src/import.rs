@@ -721,4 +721,48 @@ mod tests {
         assert_eq!(p.y, vec![-2.0, -2.0]);
         assert!((p.theta[0] - 0.5).abs() < 1e-12);
     }
+
+    /// FrameTransforms by the published field numbers: robots in order of first appearance,
+    /// later messages update the frames they name, an unknown frame is refused.
+    #[test]
+    fn protobuf_frame_transforms_name_the_robots_by_child_frame() {
+        fn tf(child: &str, x: f64, yaw: f64) -> Vec<u8> {
+            let mut t = vec![1 << 3 | 1];
+            t.extend_from_slice(&x.to_le_bytes());
+            let mut q = vec![3 << 3 | 1];
+            q.extend_from_slice(&(0.5 * yaw).sin().to_le_bytes());
+            q.push(4 << 3 | 1);
+            q.extend_from_slice(&(0.5 * yaw).cos().to_le_bytes());
+            let mut m = vec![2 << 3 | 2, 5];
+            m.extend_from_slice(b"world");
+            m.extend_from_slice(&[3 << 3 | 2, child.len() as u8]);
+            m.extend_from_slice(child.as_bytes());
+            m.extend_from_slice(&[4 << 3 | 2, t.len() as u8]);
+            m.extend_from_slice(&t);
+            m.extend_from_slice(&[5 << 3 | 2, q.len() as u8]);
+            m.extend_from_slice(&q);
+            let mut out = vec![1 << 3 | 2, m.len() as u8];
+            out.extend_from_slice(&m);
+            out
+        }
+        let mut p = Poses {
+            kind: Kind::Transforms,
+            json: false,
+            names: HashMap::new(),
+            x: vec![],
+            y: vec![],
+            theta: vec![],
+        };
+        let first = [tf("robot_b", 1.0, 0.1), tf("robot_a", 2.0, -0.2)].concat();
+        p.update(&first).expect("decodes");
+        assert_eq!(p.x, vec![1.0, 2.0]);
+        assert!((p.theta[1] + 0.2).abs() < 1e-12);
+        p.update(&tf("robot_a", 5.0, 0.0))
+            .expect("an update of one frame");
+        assert_eq!(p.x, vec![1.0, 5.0]);
+        let e = p
+            .update(&tf("robot_c", 0.0, 0.0))
+            .expect_err("unknown frame");
+        assert!(e.contains("robot_c"), "{e}");
+    }
 }
