@@ -1,4 +1,4 @@
-//! The `isoswarm` command line: run scenarios, inspect shapes.
+//! The `isoswarm` command line: run scenarios, inspect shapes, replay and import traces.
 //!
 //! `cargo run --release` runs the embedded default scenario and prints a table per phase.
 
@@ -81,6 +81,44 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Replay a recorded trace against a fresh controller and compare its outputs.
+    ///
+    /// Exit status 0 when every output matches (bit for bit at --tolerance 0), 2 on a
+    /// mismatch (or when no step could be compared), 1 when the trace cannot be replayed. A
+    /// truncated trace replays up to its last complete chunk, with a warning.
+    Replay {
+        /// The trace (`trace.mcap` of `isoswarm run`, or of `isoswarm import`).
+        trace: PathBuf,
+        /// Largest accepted |recorded - replayed| per value; 0 compares bit for bit.
+        #[arg(long, default_value_t = 0.0)]
+        tolerance: f64,
+        /// Write the full report as JSON to this file.
+        #[arg(long)]
+        report: Option<PathBuf>,
+        /// How many mismatches the report lists.
+        #[arg(long, default_value_t = 20)]
+        max_listed: usize,
+        /// Control period (s) [default: from the scenario stored in the trace].
+        #[arg(long)]
+        dt: Option<f64>,
+    },
+    /// Run the controller open-loop on poses recorded by another tool (an MCAP channel of
+    /// foxglove.PosesInFrame or foxglove.FrameTransforms, JSON or protobuf) and write its
+    /// commands to a new trace.
+    Import {
+        /// The MCAP file with the poses.
+        input: PathBuf,
+        /// Output trace (.mcap).
+        #[arg(long)]
+        out: PathBuf,
+        /// The channel [default: the only one with a known pose schema].
+        #[arg(long)]
+        topic: Option<String>,
+        /// Scenario (shipped name or TOML file) giving the controller's parameters, shapes,
+        /// schedule, control period and sensing range.
+        #[arg(long, default_value = "grasp_point_mass")]
+        scenario: String,
+    },
     /// List the shipped shapes, or describe one (name or TOML file).
     Shape {
         /// Shape name or path; omitted: list the shipped shapes.
@@ -155,6 +193,34 @@ fn real_main() -> Result<()> {
     match cli.command.unwrap_or(Command::Run(RunArgs::default())) {
         Command::Run(args) => run(args),
         Command::Shape { shape } => shape_info(shape),
+        Command::Import {
+            input,
+            out,
+            topic,
+            scenario,
+        } => {
+            let s = Scenario::load(&scenario)?;
+            let r = isoswarm_core::import::import_poses(&input, topic.as_deref(), &s, &out)?;
+            say!(
+                "imported {} steps of {} robots from {} ({}, {}) with scenario {}: wrote {} ({} messages)",
+                r.steps,
+                r.robots,
+                r.topic,
+                r.schema,
+                r.encoding,
+                s.name,
+                out.display(),
+                r.recording.total_messages()
+            );
+            Ok(())
+        }
+        Command::Replay {
+            trace,
+            tolerance,
+            report,
+            max_listed,
+            dt,
+        } => replay_trace(&trace, tolerance, report.as_deref(), max_listed, dt),
         Command::Render {
             trace,
             out,
@@ -534,6 +600,42 @@ fn render_gif(
     }
     drop(encoder);
     say!("wrote {} ({frames} frames)", out.display());
+    Ok(())
+}
+
+/// `isoswarm replay`: prints the summary, writes the report, exits 2 on a mismatch.
+fn replay_trace(
+    trace: &std::path::Path,
+    tolerance: f64,
+    report_path: Option<&std::path::Path>,
+    max_listed: usize,
+    dt: Option<f64>,
+) -> Result<()> {
+    use isoswarm_core::replay::{ReplayOptions, replay};
+    let options = ReplayOptions {
+        tolerance,
+        max_listed,
+        dt,
+    };
+    let report = replay(trace, &options)?;
+    for line in report.summary().lines() {
+        say!("{line}");
+    }
+    if let Some(tr) = report.truncated {
+        eprintln!(
+            "isoswarm: warning: {}: truncated at byte {}: replayed up to its last complete chunk",
+            trace.display(),
+            tr.offset
+        );
+    }
+    if let Some(p) = report_path {
+        std::fs::write(p, serde_json::to_string_pretty(&report)? + "\n")
+            .with_context(|| format!("cannot write {}", p.display()))?;
+        say!("wrote {}", p.display());
+    }
+    if !report.passed() {
+        std::process::exit(2);
+    }
     Ok(())
 }
 

@@ -10,9 +10,11 @@ A Rust implementation of *Controlling Swarms of Robots Using Interpolated Implic
 - :class:`World` -- the ER1 world (rapier2d) as a stepping component, same contract;
 - :class:`Simulation` -- a scenario's plant and controller coupled by the native run loop;
 - :class:`Recorder` -- the native MCAP recorder, for loops that step the components themselves.
+- :func:`replay` -- a recorded trace replayed against a fresh controller (:class:`ReplayReport`).
 
 Every error is an :class:`Error` (:class:`FitError`, :class:`ShapeError`,
-:class:`ComponentError`, :class:`ScenarioError`, :class:`RecordError`, :class:`InternalError`)
+:class:`ComponentError`, :class:`ScenarioError`, :class:`RecordError`, :class:`TraceError`,
+:class:`InternalError`)
 carrying the Rust error's message. Stepping and batched evaluation release the GIL.
 """
 
@@ -25,15 +27,18 @@ from ._isoswarm import (
     InternalError,
     RecordError,
     Recorder,
+    ReplayReport,
     ScenarioError,
     Shape,
     ShapeError,
     Similarity,
     Simulation,
     SwarmController,
+    TraceError,
     Variable,
     World,
     __version__,
+    replay,
 )
 
 __all__ = [
@@ -45,13 +50,16 @@ __all__ = [
     "InternalError",
     "RecordError",
     "Recorder",
+    "ReplayReport",
     "ScenarioError",
     "Shape",
     "ShapeError",
     "Similarity",
     "Simulation",
     "SwarmController",
+    "TraceError",
     "Variable",
     "World",
     "__version__",
+    "replay",
 ]
