@@ -23,7 +23,7 @@ for n in "${names[@]}"; do
     python3 - "$tmp/$n/summary.json" "$here/$n.summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
-for k in ("wall_seconds", "real_time_factor"):  # wall clock: differs run to run
+for k in ("wall_seconds", "real_time_factor", "time"):  # wall clock: differs run to run
     s.pop(k, None)
 open(sys.argv[2], "w").write(json.dumps(s, indent=2, sort_keys=True) + "\n")
 PY
