@@ -11,7 +11,7 @@
 //!
 //! | name | keys |
 //! | --- | --- |
-//! | `isoswarm` | `crate_version`, `format_version` ([`TRACE_FORMAT_VERSION`]), `robots`, `max_neighbours` |
+//! | `isoswarm` | `crate_version`, `format_version` ([`TRACE_FORMAT_VERSION`]), `robots`, `max_neighbours`, `control_dt` (s, the controller's step, when known; older traces lack it) |
 //! | `scenario` | `name`, `toml` (the scenario file's text) |
 //! | `shape` (one per library entry) | `index`, `name`, `function` (the [`ImplicitFunction`] as JSON), `source_toml` (if known) |
 //!
@@ -272,6 +272,9 @@ pub struct RecordingMeta {
     pub robot_glyph: RobotGlyph,
     /// The arena: the extent of the grid of f and of the contour extraction.
     pub arena: Bounds,
+    /// The controller's step (s), stored so that a replay needs nothing else; `None` when the
+    /// recording caller does not know it.
+    pub control_dt: Option<f64>,
 }
 
 impl RecordingMeta {
@@ -293,6 +296,7 @@ impl RecordingMeta {
             shapes,
             robot_glyph: glyph,
             arena: s.arena,
+            control_dt: Some(crate::sim::settings_of(s).control_dt),
         }
     }
 }
@@ -1243,6 +1247,10 @@ impl Recorder {
             env!("CARGO_PKG_VERSION").to_string(),
         );
         md.insert("format_version".into(), TRACE_FORMAT_VERSION.to_string());
+        if let Some(dt) = meta.control_dt {
+            // `{:?}` is the shortest text that parses back to the same bits.
+            md.insert("control_dt".into(), format!("{dt:?}"));
+        }
         writer
             .write_metadata(&Metadata {
                 name: metadata_names::ISOSWARM.into(),

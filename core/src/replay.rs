@@ -392,7 +392,10 @@ pub fn replay(
     let dt = match options.dt {
         Some(dt) if dt.is_finite() && dt > 0.0 => dt,
         Some(dt) => return Err(ReplayError::Options(format!("dt {dt} must be > 0"))),
-        None => dt_of(&shown, &meta.scenario_text)?,
+        None => match meta.control_dt {
+            Some(dt) => dt,
+            None => dt_of(&shown, &meta.scenario_text)?,
+        },
     };
     if meta.shapes.is_empty() {
         return Err(content(

@@ -171,6 +171,8 @@ pub struct TraceMeta {
     pub robots: usize,
     /// Neighbour slots per robot.
     pub max_neighbours: usize,
+    /// The controller's step (s), if the trace records it.
+    pub control_dt: Option<f64>,
 }
 
 /// One channel of the file.
@@ -835,6 +837,7 @@ impl TraceReader {
                 shapes: Vec::new(),
                 robots: 0,
                 max_neighbours: 0,
+                control_dt: None,
             },
             schemas: HashMap::new(),
             channels: HashMap::new(),
@@ -1124,6 +1127,18 @@ impl TraceReader {
             };
             self.meta.robots = count("robots");
             self.meta.max_neighbours = count("max_neighbours");
+            self.meta.control_dt = match m.metadata.get("control_dt") {
+                None => None,
+                Some(v) => match v.parse::<f64>() {
+                    Ok(dt) if dt.is_finite() && dt > 0.0 => Some(dt),
+                    _ => {
+                        return Err(bad(
+                            metadata_names::ISOSWARM,
+                            format!("control_dt '{v}' is not a positive number of seconds"),
+                        ));
+                    }
+                },
+            };
         }
         if let Some(m) = all.iter().find(|m| m.name == metadata_names::SCENARIO) {
             self.meta.scenario_name = m.metadata.get("name").cloned().unwrap_or_default();

@@ -18,7 +18,8 @@ fn run(c: &mut dyn Component, from: usize, to: usize) -> Vec<u64> {
     let n = c.variable("x").unwrap().len();
     let mut out = Vec::new();
     for k in from..to {
-        c.set_integer(shape, 0, &[if k < 6 { 0 } else { 2 }]).unwrap();
+        c.set_integer(shape, 0, &[if k < 6 { 0 } else { 2 }])
+            .unwrap();
         c.do_step(k as f64 * 0.1, 0.1).unwrap();
         let mut v = vec![0.0; n + 1];
         c.get_real(x, 0, &mut v[..n]).unwrap();

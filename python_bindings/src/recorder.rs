@@ -60,10 +60,11 @@ impl PyRecorder {
     /// the controller's shape library and the channels, with schemas from `controller`'s
     /// variable table. `arena` (min_x, min_y, max_x, max_y, in m) bounds the field grid and
     /// the contour drawn at each switch; `robot` is how robots are drawn: `"box"` (an ER1
-    /// footprint) or `"sphere"` (a point mass). Raises `RecordError` if the file cannot be
-    /// written.
+    /// footprint) or `"sphere"` (a point mass); `control_dt` (s), the `dt` you pass to
+    /// `do_step`, is stored so that `isoswarm replay` / `isoswarm.replay` need no `dt`.
+    /// Raises `RecordError` if the file cannot be written.
     #[new]
-    #[pyo3(signature = (path, controller, *, name = "python", arena = (-12.0, -12.0, 12.0, 12.0), truth_hz = 10.0, scene_hz = 10.0, robot = "box"))]
+    #[pyo3(signature = (path, controller, *, name = "python", arena = (-12.0, -12.0, 12.0, 12.0), truth_hz = 10.0, scene_hz = 10.0, robot = "box", control_dt = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         path: PathBuf,
@@ -73,7 +74,15 @@ impl PyRecorder {
         truth_hz: f64,
         scene_hz: f64,
         robot: &str,
+        control_dt: Option<f64>,
     ) -> PyResult<Self> {
+        if let Some(dt) = control_dt
+            && !(dt.is_finite() && dt > 0.0)
+        {
+            return Err(PyValueError::new_err(format!(
+                "control_dt must be a positive number of seconds, got {dt}"
+            )));
+        }
         let (min_x, min_y, max_x, max_y) = arena;
         if ![min_x, min_y, max_x, max_y].iter().all(|v| v.is_finite())
             || min_x >= max_x
@@ -121,6 +130,7 @@ impl PyRecorder {
                 max_x,
                 max_y,
             },
+            control_dt,
         };
         let rec = guard(|| Recorder::create(&path, &meta, options, c).py())?;
         Ok(Self {

@@ -229,7 +229,9 @@ def test_recorder_logs_a_hand_stepped_controller(tmp_path):
         isoswarm.Recorder(path, ctrl, arena=(1.0, 0.0, 0.0, 1.0))
     with pytest.raises(ValueError, match="robot"):
         isoswarm.Recorder(path, ctrl, robot="drone")
-    with isoswarm.Recorder(path, ctrl, name="hand", truth_hz=0.0, robot="sphere") as rec:
+    with pytest.raises(ValueError, match="control_dt"):
+        isoswarm.Recorder(path, ctrl, control_dt=0.0)
+    with isoswarm.Recorder(path, ctrl, name="hand", truth_hz=0.0, robot="sphere", control_dt=0.1) as rec:
         for k in range(5):
             t = 0.1 * k
             ctrl.set("x", pos[:, 0])
@@ -265,6 +267,9 @@ def test_recorder_logs_a_hand_stepped_controller(tmp_path):
                       "/controller/function": 2, "/truth/poses": 5}
     assert len(xs) == 5 and len(xs[-1]) == 4
     assert xs[-1] == pytest.approx(list(last_x), abs=0)  # the inputs of the last step, bit for bit
+    # The hand-stepped trace replays bit for bit against a fresh controller (dt from the trace).
+    report = isoswarm.replay(path)
+    assert report and report.to_dict()["mismatches"] == 0, report.summary()
 
 
 def test_overhead_benchmark_runs():
@@ -273,3 +278,12 @@ def test_overhead_benchmark_runs():
                         "--steps", "3"], capture_output=True, text=True, env=ENV, timeout=300)
     assert r.returncode == 0, r.stderr
     assert "overhead" in r.stdout and "%" in r.stdout
+
+
+def test_simulation_recording_replays_bit_for_bit(tmp_path):
+    sim = isoswarm.Simulation(["G", "R"], robots=6, seed=4, duration=1.0, switch_every=0.5)
+    sim.record(tmp_path / "s.mcap")
+    sim.run()
+    sim.finish_recording()
+    report = isoswarm.replay(tmp_path / "s.mcap")
+    assert report, report.summary()

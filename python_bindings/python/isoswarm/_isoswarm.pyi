@@ -246,7 +246,7 @@ class Recorder:
     def __init__(self, path: StrPath, controller: SwarmController, *, name: str = "python",
                  arena: tuple[float, float, float, float] = (-12.0, -12.0, 12.0, 12.0),
                  truth_hz: float = 10.0, scene_hz: float = 10.0,
-                 robot: Literal["box", "sphere"] = "box") -> None: ...
+                 robot: Literal["box", "sphere"] = "box", control_dt: float | None = None) -> None: ...
     def log_controller(self, t: float, controller: SwarmController) -> None:
         """Log the step that started at t: switch, parameters, inputs and outputs."""
     def log_truth(self, t: float, poses: ArrayLike, velocities: ArrayLike | None = None,
