@@ -152,6 +152,18 @@ pub struct PhaseSummary {
     pub energy: f64,
 }
 
+/// Where a [`Runner`] is in its schedule: what [`Runner::resume_at`] needs besides the plant's
+/// and the controller's own state.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RunProgress {
+    /// Index of the current phase.
+    pub phase: Option<usize>,
+    /// Macro steps taken.
+    pub steps: u64,
+    /// Convergence tracker of the current phase.
+    pub tracker: ConvergenceTracker,
+}
+
 /// What one macro step did.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MacroStep {
@@ -384,19 +396,7 @@ impl<P: Plant> Runner<P> {
                 self.phase = Some(next);
                 self.tracker = ConvergenceTracker::default();
                 started = Some(next);
-                self.contour = self.settings.metric_bounds.map(|b| {
-                    ZeroContour::extract(self.controller.function(), b, contour_resolution(&b))
-                });
-                self.coverage_samples = self
-                    .contour
-                    .as_ref()
-                    .map(|c| {
-                        c.sample_along(COVERAGE_SPACING)
-                            .into_iter()
-                            .map(|(x, y, _)| (x, y))
-                            .collect()
-                    })
-                    .unwrap_or_default();
+                self.extract_contour();
             }
         }
         self.plant
@@ -413,6 +413,59 @@ impl<P: Plant> Runner<P> {
             metrics,
             phase_started: started,
         })
+    }
+
+    /// The zero contour of the controller's current function, and the coverage samples along
+    /// it, for the metrics of the phase that starts now.
+    fn extract_contour(&mut self) {
+        self.contour = self
+            .settings
+            .metric_bounds
+            .map(|b| ZeroContour::extract(self.controller.function(), b, contour_resolution(&b)));
+        self.coverage_samples = self
+            .contour
+            .as_ref()
+            .map(|c| {
+                c.sample_along(COVERAGE_SPACING)
+                    .into_iter()
+                    .map(|(x, y, _)| (x, y))
+                    .collect()
+            })
+            .unwrap_or_default();
+    }
+
+    /// Where the run is (for a snapshot of the whole run; plant and controller snapshot
+    /// themselves).
+    pub fn progress(&self) -> RunProgress {
+        RunProgress {
+            phase: self.phase,
+            steps: self.steps,
+            tracker: self.tracker,
+        }
+    }
+
+    /// Puts the run back at `p`, once the plant and the controller have been restored to the
+    /// same instant: the current phase's zero contour is extracted again from the controller's
+    /// function (deterministic, so the metrics continue exactly), and the metrics recomputed.
+    pub fn resume_at(&mut self, p: RunProgress) -> Result<StepMetrics, ComponentError> {
+        if let Some(i) = p.phase
+            && i >= self.phases.len()
+        {
+            return Err(ComponentError::BadSnapshot(format!(
+                "phase {i} of a schedule of {} phases",
+                self.phases.len()
+            )));
+        }
+        self.phase = p.phase;
+        self.steps = p.steps;
+        self.tracker = p.tracker;
+        if self.phase.is_some() {
+            self.extract_contour();
+        } else {
+            self.contour = None;
+            self.coverage_samples.clear();
+        }
+        Ok(self.measure())
     }
 
     /// Metrics of the current ground truth against the current function.

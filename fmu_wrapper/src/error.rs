@@ -12,6 +12,9 @@ pub enum FmuError {
     /// A shape of the library could not be loaded.
     #[error(transparent)]
     Shape(#[from] ShapeError),
+    /// The swarm's scenario could not be read.
+    #[error(transparent)]
+    Scenario(#[from] isoswarm_core::scenario::ScenarioError),
     /// A function was called in a state of the FMI state machine that does not allow it.
     #[error("{function} is not allowed in state {state} (allowed in: {allowed})")]
     WrongState {

@@ -249,7 +249,7 @@ impl Instance {
     ) -> Result<Self, FmuError> {
         let config = FmuConfig::read(resources)?;
         let library = crate::model::load_library(&config, Some(resources))?;
-        let component = crate::model::instantiate(&config, library)?;
+        let component = crate::model::instantiate_in(&config, library, Some(resources))?;
         let expected = crate::description::guid(&config, version, component.table());
         if token != expected {
             return Err(FmuError::Config(format!(

@@ -29,6 +29,7 @@ pub mod fmi3;
 pub mod instance;
 pub mod model;
 pub mod package;
+pub mod swarm_model;
 
 pub use config::{FmiVersion, FmuConfig, ModelKind};
 pub use error::FmuError;

@@ -9,6 +9,7 @@ use isoswarm_core::{ControllerParams, LibraryEntry};
 use crate::config::{FmuConfig, ModelKind};
 use crate::controller_model::SensedController;
 use crate::error::FmuError;
+use crate::swarm_model::{SwarmModel, base_scenario};
 
 /// Name of the fitted shape library inside `resources/` (written at packaging so that an
 /// instance does not refit every shape).
@@ -72,10 +73,20 @@ pub fn default_params() -> ControllerParams {
     ControllerParams::unicycle()
 }
 
-/// The component behind an FMU.
+/// The component behind an FMU, without resources (the shipped scenario for the swarm).
 pub fn instantiate(
     config: &FmuConfig,
     library: Vec<LibraryEntry>,
+) -> Result<Box<dyn Component>, FmuError> {
+    instantiate_in(config, library, None)
+}
+
+/// The component behind an FMU whose resources are at `resources` (the swarm reads its
+/// scenario there).
+pub fn instantiate_in(
+    config: &FmuConfig,
+    library: Vec<LibraryEntry>,
+    resources: Option<&Path>,
 ) -> Result<Box<dyn Component>, FmuError> {
     match config.model {
         ModelKind::Controller => Ok(Box::new(SensedController::new(
@@ -84,8 +95,10 @@ pub fn instantiate(
             default_params(),
             library,
         )?)),
-        ModelKind::Swarm => Err(FmuError::Config(
-            "the swarm model needs the ER1 world (isoswarm-world), not yet in this build".into(),
-        )),
+        ModelKind::Swarm => Ok(Box::new(SwarmModel::new(
+            config,
+            &base_scenario(resources)?,
+            library,
+        )?)),
     }
 }

@@ -167,6 +167,14 @@ pub fn build_fmu_with(
         let text = std::fs::read(&p).map_err(io(&p))?;
         add(&format!("resources/shapes/{name}.toml"), &text)?;
     }
+    if model == ModelKind::Swarm {
+        // The scenario the instance reads back (the shipped one, as text).
+        let s = crate::swarm_model::base_scenario(None)?;
+        add(
+            &format!("resources/{}", crate::swarm_model::SCENARIO_FILE),
+            s.source_text.as_bytes(),
+        )?;
+    }
     let er1 = workspace_root().join("models").join("er1.toml");
     if model == ModelKind::Swarm || er1.exists() {
         let text = std::fs::read(&er1).map_err(io(&er1))?;

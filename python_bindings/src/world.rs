@@ -9,6 +9,7 @@ mod py {
     use isoswarm_world::{Arena, RobotPose, WorldConfig};
     use pyo3::exceptions::PyValueError;
     use pyo3::prelude::*;
+    use pyo3::types::PyBytes;
 
     use super::WorldComponent;
     use crate::component::{self, PyVariable};
@@ -199,16 +200,21 @@ mod py {
         fn reset(&mut self) {
             self.inner.reset();
         }
-        /// Not available for the world yet: raises `ComponentError` (the rapier state is not
-        /// serialisable). Roll back by `reset()` and replay instead.
-        fn snapshot(&self) -> PyResult<Vec<u8>> {
-            Err(ComponentError::new_err(
-                "the ER1 world cannot snapshot its state yet: its rapier state is not serialisable",
-            ))
+        /// The whole world state as bytes: the rapier bodies, contacts and broad phase, every
+        /// robot's odometry, both noise generators, the held inputs, the sensed outputs and the
+        /// time. `restore` of these bytes (in this world, or in another `World` built with the
+        /// same arguments, also in another process of the same build) continues bit for bit
+        /// as this world would: an orchestrator rolls back with it.
+        fn snapshot<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyBytes>> {
+            let bytes = catch(|| self.inner.snapshot()).map_err(internal)?;
+            Ok(PyBytes::new(py, &bytes))
         }
-        /// Not available for the world yet: raises `ComponentError`.
+        /// Restores a state from `snapshot`. Raises `ComponentError`, and leaves the world as
+        /// it was, for bytes that are not a world snapshot or are one of a world with another
+        /// robot count, neighbour count or configuration.
         fn restore(&mut self, state: &[u8]) -> PyResult<()> {
-            self.inner.restore(state).py()
+            let c = &mut self.inner;
+            catch(|| c.restore(state)).map_err(internal)?.py()
         }
         fn __repr__(&self) -> String {
             format!(

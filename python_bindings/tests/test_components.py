@@ -159,10 +159,8 @@ def test_world_component():
         w.do_step(1.0, 0.01)
     with pytest.raises(isoswarm.ComponentError, match="'true_x' \\(output\\) cannot be set"):
         w.set("true_x", np.zeros(3))
-    with pytest.raises(isoswarm.ComponentError, match="cannot snapshot"):
-        w.snapshot()
-    with pytest.raises(isoswarm.ComponentError, match="cannot restore"):
-        w.restore(b"")
+    with pytest.raises(isoswarm.ComponentError, match="not a world component snapshot"):
+        w.restore(b"garbage")
     with pytest.raises(ValueError, match=r"poses must have shape \(N, 3\)"):
         isoswarm.World(np.zeros((3, 2)))
     with pytest.raises(ValueError, match="arena must be"):
@@ -197,3 +195,52 @@ def test_controller_and_world_couple_by_name():
         w.set("wheel_right", c.get("wheel_right"))
         w.do_step(k * 0.1, 0.1)
     assert np.abs(w.get("true_vx")).sum() > 0
+
+
+def _world(n=4, seed=3):
+    poses = np.array([[0.5 * i - 0.8, 0.1 * i, 0.3 * i] for i in range(n)])
+    return isoswarm.World(poses, arena=5.0, physics_hz=60.0, sensing_range=1.5,
+                          max_neighbours=3, seed=seed)
+
+
+def _steps(w, k0, count):
+    """Drives the robots (pushing them every 4th step); returns every output's bytes per step."""
+    rows = []
+    for k in range(k0, k0 + count):
+        n = w.robots
+        w.set("wheel_left", np.linspace(0.1, 0.3, n) + 0.05 * np.sin(k))
+        w.set("wheel_right", np.full(n, 0.25))
+        w.set("force_x", np.full(n, 3.0 if k % 4 == 0 else 0.0))
+        w.do_step(k / 10, 0.1)
+        rows.append(b"".join(np.ascontiguousarray(w.get(v.name)).tobytes() for v in w.outputs))
+    return rows
+
+
+def test_world_snapshot_restore_continues_bit_for_bit():
+    w = _world()
+    _steps(w, 0, 8)
+    state = w.snapshot()
+    assert isinstance(state, bytes) and len(state) > 100
+    reference = _steps(w, 8, 12)
+    assert w.time == pytest.approx(2.0)
+    w.restore(state)
+    assert w.time == pytest.approx(0.8)
+    assert _steps(w, 8, 12) == reference
+    fresh = _world()
+    fresh.restore(state)
+    assert _steps(fresh, 8, 12) == reference
+    # The outputs did change over the continuation (the comparison is not of constants).
+    assert reference[0] != reference[-1]
+
+
+def test_world_restore_refuses_other_worlds_and_changes_nothing():
+    w = _world()
+    _steps(w, 0, 3)
+    before = w.snapshot()
+    with pytest.raises(isoswarm.ComponentError, match="3 robots.*this world 4"):
+        w.restore(_world(n=3).snapshot())
+    with pytest.raises(isoswarm.ComponentError, match="seed 9, this world 3"):
+        w.restore(_world(seed=9).snapshot())
+    with pytest.raises(isoswarm.ComponentError, match="not a world component snapshot"):
+        w.restore(before[: len(before) // 3])
+    assert w.snapshot() == before

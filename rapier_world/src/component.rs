@@ -13,6 +13,7 @@ use isoswarm_core::component::{
 };
 use isoswarm_core::frame::{SensorFrame, WheelSpeeds};
 use isoswarm_core::scenario::Scenario;
+use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Binding {
@@ -64,6 +65,33 @@ const TRUTH: &[(&str, &str, &str)] = &[
     ("true_vy", "m/s", "ground-truth velocity y"),
     ("true_omega", "rad/s", "ground-truth yaw rate"),
 ];
+
+/// Version of the [`WorldComponent`] snapshot layout.
+const STATE_FORMAT: u32 = 1;
+
+/// What [`Component::snapshot`] writes (borrowing), read back as [`State`].
+#[derive(Serialize)]
+struct StateRef<'a> {
+    format: u32,
+    world: Vec<u8>,
+    frame: &'a SensorFrame,
+    commands: &'a [WheelSpeeds],
+    force_x: &'a [f64],
+    force_y: &'a [f64],
+    time: f64,
+}
+
+/// [`StateRef`], owned: the same fields in the same order.
+#[derive(Deserialize)]
+struct State {
+    format: u32,
+    world: Vec<u8>,
+    frame: SensorFrame,
+    commands: Vec<WheelSpeeds>,
+    force_x: Vec<f64>,
+    force_y: Vec<f64>,
+    time: f64,
+}
 
 /// The ER1 world as a component with a fixed number of robot slots.
 pub struct WorldComponent {
@@ -479,15 +507,63 @@ impl Component for WorldComponent {
         self.world.sense(&mut self.frame);
     }
 
-    /// The rapier state is not serialisable (the world crate does not enable rapier's serde
-    /// feature), so a world snapshot is empty and [`Component::restore`] refuses it.
+    /// The world's whole state ([`PhysicsWorld::snapshot`]) with the held inputs, the sensed
+    /// outputs (sensing draws noise, so they cannot be re-sensed) and the time.
     fn snapshot(&self) -> Vec<u8> {
-        Vec::new()
+        let s = StateRef {
+            format: STATE_FORMAT,
+            world: self.world.snapshot(),
+            frame: &self.frame,
+            commands: &self.commands,
+            force_x: &self.force_x,
+            force_y: &self.force_y,
+            time: self.time,
+        };
+        postcard::to_stdvec(&s).expect("the world component state is always serialisable")
     }
 
-    fn restore(&mut self, _bytes: &[u8]) -> Result<(), ComponentError> {
-        Err(ComponentError::BadSnapshot(
-            "the ER1 world cannot restore a state yet: its rapier state is not serialisable".into(),
-        ))
+    /// Takes a snapshot of a world component of the same configuration and robot count; on
+    /// error nothing changes.
+    fn restore(&mut self, bytes: &[u8]) -> Result<(), ComponentError> {
+        let bad = ComponentError::BadSnapshot;
+        let s: State = postcard::from_bytes(bytes).map_err(|e| {
+            bad(format!(
+                "{} bytes are not a world component snapshot: {e}",
+                bytes.len()
+            ))
+        })?;
+        if s.format != STATE_FORMAT {
+            return Err(bad(format!(
+                "world component state format {} (this build reads {STATE_FORMAT})",
+                s.format
+            )));
+        }
+        let n = self.robots();
+        let k = self.frame.max_neighbours;
+        if s.frame.len() != n
+            || s.frame.max_neighbours != k
+            || s.commands.len() != n
+            || s.force_x.len() != n
+            || s.force_y.len() != n
+        {
+            return Err(bad(format!(
+                "the snapshot has {} robots sensing {} neighbours, this world {n} sensing {k}",
+                s.frame.len(),
+                s.frame.max_neighbours
+            )));
+        }
+        if !s.time.is_finite() {
+            return Err(bad(format!("its time {} is not finite", s.time)));
+        }
+        // Same configuration and slots, checked before anything changes; nothing below fails.
+        self.world
+            .restore(&s.world)
+            .map_err(|e| bad(e.to_string()))?;
+        self.frame = s.frame;
+        self.commands = s.commands;
+        self.force_x = s.force_x;
+        self.force_y = s.force_y;
+        self.time = s.time;
+        Ok(())
     }
 }

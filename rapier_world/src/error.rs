@@ -55,6 +55,9 @@ pub enum WorldError {
         /// The parser's message, which names the field and line.
         message: String,
     },
+    /// Bytes given to [`crate::PhysicsWorld::restore`] are not a snapshot this world can take.
+    #[error("cannot restore the world: {0}")]
+    BadSnapshot(String),
     /// The id does not name a robot currently in the world.
     #[error("no {0} in the world")]
     UnknownRobot(RobotId),

@@ -43,7 +43,7 @@ impl BodyVelocity {
 }
 
 /// What the wheel model needs to know about a robot (SI units).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WheelGeometry {
     /// Mass (kg).
     pub mass: f64,

@@ -96,15 +96,21 @@ impl Kinematics {
 ///
 /// Robot slots are indexed by [`RobotId`]; every per-robot buffer here and in the
 /// [`SensorFrame`] uses the same index. Iteration is always in slot order.
+#[derive(Serialize, Deserialize)]
 pub struct PhysicsWorld {
     /// The rapier state (bodies, colliders, broad phase, …), public so a renderer or a test can
     /// look at it. Each robot's body and collider carry its slot index in `user_data`. Changing
     /// robot bodies behind the world's back is allowed (the world re-reads them every step) but
     /// bypasses its validation.
     pub rapier: RapierWorld,
+    /// As TOML text in a snapshot: its obstacle list is an internally tagged enum, which a
+    /// non-self-describing format like postcard cannot read back.
+    #[serde(with = "config_as_toml")]
     config: WorldConfig,
+    #[serde(skip)]
     geom: WheelGeometry,
     /// Farthest footprint corner from the centre of mass (m).
+    #[serde(skip)]
     footprint_radius: f64,
     /// Body of each slot; `None` for a free slot.
     bodies: Vec<Option<RigidBodyHandle>>,
@@ -120,12 +126,16 @@ pub struct PhysicsWorld {
     /// Per-robot, per-wheel odometry scale error (dimensionless).
     odo_scale: Vec<[f64; 2]>,
     /// Heading of each body at the start of the current step (scratch).
+    #[serde(skip)]
     pre_theta: Vec<f64>,
     /// Velocity of each body after this step's floor impulses, before rapier's solve (scratch).
+    #[serde(skip)]
     pre_vel: Vec<BodyVelocity>,
     /// Centre of mass of each body at the start of the step (scratch, m).
+    #[serde(skip)]
     pre_com: Vec<[f64; 2]>,
     /// Floor impulses applied before rapier's solve this step (scratch).
+    #[serde(skip)]
     pre_impulses: Vec<PatchImpulses>,
     /// Farthest any footprint point was moved by last step's after-contact floor correction
     /// (m): the broad phase's boxes may lag the bodies by that much until the next step.
@@ -135,9 +145,11 @@ pub struct PhysicsWorld {
     sense_rng: ChaCha8Rng,
     odo_rng: ChaCha8Rng,
     /// Sensing scratch: (true squared distance, slot) of the candidates of one robot.
+    #[serde(skip)]
     candidates: Vec<(f64, u32)>,
     /// Sensing scratch: (measured squared distance, dx, dy in the robot frame, rank by true
     /// distance) of the readings of one robot.
+    #[serde(skip)]
     readings: Vec<(f64, f64, f64, u32)>,
     /// Robots were added or removed since rapier last updated its broad phase.
     broad_phase_stale: bool,
@@ -148,20 +160,7 @@ impl PhysicsWorld {
     /// Builds an empty world (walls and obstacles, no robots) from a validated configuration.
     pub fn new(config: WorldConfig) -> Result<Self, WorldError> {
         config.validate()?;
-        let robot = &config.robot;
-        let geom = WheelGeometry {
-            mass: robot.mass(),
-            inertia: robot.inertia(),
-            half_track: 0.5 * robot.track_width,
-            com_x: robot.center_of_mass_x,
-            traction_limit: robot.traction_limit(),
-            friction_limit: robot.wheel_friction_limit(),
-        };
-        let footprint_radius = {
-            let dx = (robot.footprint_center_x - robot.center_of_mass_x).abs()
-                + 0.5 * robot.footprint_length;
-            dx.hypot(0.5 * robot.footprint_width)
-        };
+        let (geom, footprint_radius) = derived(&config);
         let mut rapier = RapierWorld::new();
         // Top-down world: the floor is the plane of the simulation, so gravity only enters
         // through the wheel loads, never as a force in the plane.
@@ -786,6 +785,131 @@ impl PhysicsWorld {
             }
             frame.neighbour_count[i] = m as u32;
         }
+    }
+}
+
+/// First bytes of a [`PhysicsWorld::snapshot`]: format name and version.
+const SNAPSHOT_MAGIC: &[u8; 8] = b"ISWORLD1";
+
+/// [`WorldConfig`] through its TOML text (Rust prints floats so that they read back exactly).
+mod config_as_toml {
+    use super::WorldConfig;
+    use serde::{Deserialize, Deserializer, Serializer, de::Error as _, ser::Error as _};
+
+    pub fn serialize<S: Serializer>(c: &WorldConfig, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&toml::to_string(c).map_err(S::Error::custom)?)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<WorldConfig, D::Error> {
+        let text = String::deserialize(d)?;
+        toml::from_str(&text).map_err(D::Error::custom)
+    }
+}
+
+/// What the wheel model and the sensing derive from the configuration: not part of a snapshot.
+fn derived(config: &WorldConfig) -> (WheelGeometry, f64) {
+    let robot = &config.robot;
+    let geom = WheelGeometry {
+        mass: robot.mass(),
+        inertia: robot.inertia(),
+        half_track: 0.5 * robot.track_width,
+        com_x: robot.center_of_mass_x,
+        traction_limit: robot.traction_limit(),
+        friction_limit: robot.wheel_friction_limit(),
+    };
+    // Farthest footprint corner from the centre of mass.
+    let dx =
+        (robot.footprint_center_x - robot.center_of_mass_x).abs() + 0.5 * robot.footprint_length;
+    (geom, dx.hypot(0.5 * robot.footprint_width))
+}
+
+impl PhysicsWorld {
+    /// The whole state of the world as bytes: the rapier sets, broad and narrow phase (with
+    /// their contact caches, which warm-start the solver), the configuration, every per-robot
+    /// buffer (commands, pending pushes, ground truth, odometry and its scale errors, quarantine
+    /// flags), both noise generators mid-stream, and the time.
+    ///
+    /// [`Self::restore`] or [`Self::from_snapshot`] of these bytes continues bit for bit as this
+    /// world would. The format is postcard behind an 8-byte tag; it is meant for this build (a
+    /// rollback, an FMU state), not as an archive format across versions.
+    pub fn snapshot(&self) -> Vec<u8> {
+        let out = SNAPSHOT_MAGIC.to_vec();
+        // Serialising plain data into a Vec cannot fail.
+        postcard::to_extend(self, out).expect("the world state is always serialisable")
+    }
+
+    /// A world rebuilt from [`Self::snapshot`] bytes (any configuration, any slot count).
+    pub fn from_snapshot(bytes: &[u8]) -> Result<Self, WorldError> {
+        let bad = |m: String| WorldError::BadSnapshot(m);
+        let body = bytes
+            .strip_prefix(SNAPSHOT_MAGIC.as_slice())
+            .ok_or_else(|| {
+                bad(format!(
+                    "{} bytes that do not start with the world snapshot tag {:?}",
+                    bytes.len(),
+                    std::str::from_utf8(SNAPSHOT_MAGIC).unwrap_or_default()
+                ))
+            })?;
+        let mut w: PhysicsWorld = postcard::from_bytes(body)
+            .map_err(|e| bad(format!("the {} bytes do not decode: {e}", bytes.len())))?;
+        w.config
+            .validate()
+            .map_err(|e| bad(format!("its configuration is invalid: {e}")))?;
+        let n = w.bodies.len();
+        let per_slot = [
+            ("quarantine flags", w.is_quarantined.len()),
+            ("commands", w.commands.len()),
+            ("pushes", w.pushes.len()),
+            ("ground truth", w.truth.x.len()),
+            ("odometry", w.estimate.x.len()),
+            ("wheel speeds", w.wheel_ground_speeds.len()),
+            ("odometry scale errors", w.odo_scale.len()),
+        ];
+        if let Some((what, len)) = per_slot.iter().find(|(_, len)| *len != n) {
+            return Err(bad(format!(
+                "it has {len} {what} for {n} robot slots (corrupt)"
+            )));
+        }
+        for (i, h) in w.bodies.iter().enumerate() {
+            if let Some(h) = h
+                && w.rapier.bodies.get(*h).is_none()
+            {
+                return Err(bad(format!(
+                    "slot {i} names a body that is not in it (corrupt)"
+                )));
+            }
+        }
+        (w.geom, w.footprint_radius) = derived(&w.config);
+        w.pre_theta = vec![0.0; n];
+        w.pre_vel = vec![BodyVelocity::default(); n];
+        w.pre_com = vec![[0.0; 2]; n];
+        w.pre_impulses = vec![[[0.0; 2]; 2]; n];
+        Ok(w)
+    }
+
+    /// Rolls this world back (or forward) to [`Self::snapshot`] bytes of a world with the same
+    /// configuration and the same number of robot slots; on error the world is unchanged.
+    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), WorldError> {
+        let w = Self::from_snapshot(bytes)?;
+        if w.bodies.len() != self.bodies.len() {
+            return Err(WorldError::BadSnapshot(format!(
+                "the snapshot has {} robot slots, this world {}",
+                w.bodies.len(),
+                self.bodies.len()
+            )));
+        }
+        if w.config != self.config {
+            return Err(WorldError::BadSnapshot(format!(
+                "the snapshot is of a world with another configuration{}",
+                if w.config.seed != self.config.seed {
+                    format!(" (seed {}, this world {})", w.config.seed, self.config.seed)
+                } else {
+                    String::new()
+                }
+            )));
+        }
+        *self = w;
+        Ok(())
     }
 }
 

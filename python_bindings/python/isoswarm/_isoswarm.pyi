@@ -245,6 +245,12 @@ class World(_Component):
                       robots: int | None = None) -> World: ...
     @property
     def physics_dt(self) -> float: ...
+    def snapshot(self) -> bytes:
+        """The whole world state (rapier bodies and contacts, odometry, noise generators, held
+        inputs, sensed outputs, time); ``restore`` of it continues bit for bit."""
+    def restore(self, state: bytes) -> None:
+        """Restores a ``snapshot`` of a world built with the same arguments; raises
+        ``ComponentError`` (and changes nothing) for other bytes or another robot count."""
 
 class StepMetrics(TypedDict):
     t: float
