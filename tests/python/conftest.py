@@ -78,3 +78,12 @@ def inputs_at(t, n):
 @pytest.fixture
 def ramp_inputs():
     return inputs_at
+
+
+def swarm_reference(robots, dt, steps, schedule, seed=None):
+    """The native run of the swarm FMU's scenario (er1_runner, no FMI layer) with `schedule`
+    (entries {"at", "shape", "transform"}); returns one output row per step of `dt`."""
+    text = "\n".join(json.dumps(e) for e in schedule) + "\n"
+    args = [robots, dt, steps] + ([seed] if seed is not None else [])
+    out = cargo_run_example("swarm_reference", *args, stdin=text)
+    return [json.loads(line) for line in out.splitlines()]

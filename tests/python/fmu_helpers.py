@@ -91,3 +91,28 @@ class Controller:
     def free(self):
         self.fmu.terminate()
         self.fmu.freeInstance()
+
+
+SWARM_POSES = ["x", "y", "theta", "vx", "vy"]
+SWARM_METRICS = ["fraction_converged", "mean_distance", "max_distance", "energy"]
+
+
+class Swarm(Controller):
+    """One instance of the swarm FMU: shape and transform in, poses and metrics out."""
+
+    def set_shape(self, shape, transform=(0.0, 0.0, 0.0, 1.0)):
+        if self.fmi == 2:
+            self.fmu.setInteger(self.vrs("shape"), [int(shape)])
+        else:
+            self.fmu.setInt64(self.vrs("shape"), [int(shape)])
+        for name, v in zip(TRANSFORM, transform):
+            self.set_real(name, [v])
+
+    def get_scalar(self, name):
+        vr = [self.vars[name].valueReference]
+        return (self.fmu.getReal(vr) if self.fmi == 2 else self.fmu.getFloat64(vr))[0]
+
+    def outputs(self):
+        out = {k: self.get_real(k) for k in SWARM_POSES}
+        out.update({k: self.get_scalar(k) for k in SWARM_METRICS})
+        return out

@@ -6,6 +6,7 @@ import subprocess
 import sys
 import textwrap
 
+import pytest
 from fmpy import extract, read_model_description
 
 SCRIPT = textwrap.dedent(r'''
@@ -67,12 +68,13 @@ SCRIPT = textwrap.dedent(r'''
 ''')
 
 
-def test_misuse_gives_errors_and_the_process_survives(fmu_path):
-    path = fmu_path("controller", 2, 3)
+@pytest.mark.parametrize("model,real_input", [("controller", "x[1]"), ("swarm", "transform.x")])
+def test_misuse_gives_errors_and_the_process_survives(fmu_path, model, real_input):
+    path = fmu_path(model, 2, 3)
     md = read_model_description(path)
     d = extract(path)
     so = f"{d}/binaries/linux64/{md.coSimulation.modelIdentifier}.so"
-    vr_x1 = next(v.valueReference for v in md.modelVariables if v.name == "x[1]")
+    vr_x1 = next(v.valueReference for v in md.modelVariables if v.name == real_input)
     p = subprocess.run([sys.executable, "-c", SCRIPT, so, md.guid, f"{d}/resources", str(vr_x1)],
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stderr
