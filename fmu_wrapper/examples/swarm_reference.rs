@@ -61,7 +61,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let m = m.ok_or("DT is shorter than a controller period")?;
         let k = runner.plant.world.true_poses();
         let active: Vec<bool> = (0..robots)
-            .map(|i| runner.plant.world.is_active(isoswarm_world::RobotId(i as u32)))
+            .map(|i| {
+                runner
+                    .plant
+                    .world
+                    .is_active(isoswarm_world::RobotId(i as u32))
+            })
             .collect();
         let o = json!({
             "x": k.x, "y": k.y, "theta": k.theta, "vx": k.vx, "vy": k.vy, "active": active,

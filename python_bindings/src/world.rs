@@ -14,7 +14,7 @@ mod py {
     use super::WorldComponent;
     use crate::component::{self, PyVariable};
     use crate::convert::matrix_arg;
-    use crate::errors::{ComponentError, PyResultExt, catch, internal};
+    use crate::errors::{PyResultExt, catch, internal};
     use crate::sim::apply_overrides;
 
     /// The ER1 world (rapier2d) as a stepping component with a fixed number of robot slots.
