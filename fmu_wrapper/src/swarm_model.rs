@@ -753,17 +753,22 @@ impl Component for SwarmModel {
         s.controller.seed = st.seed;
         // A fresh master of the snapshot's parameters takes the state; swapped in on success.
         let mut r = runner(&s, self.library.clone()).map_err(|e| bad(e.to_string()))?;
-        r.controller.restore(&st.controller)?;
         let world = PhysicsWorld::from_snapshot(&st.world).map_err(|e| bad(e.to_string()))?;
-        if world.slot_count() != r.plant.world.slot_count()
-            || world.config() != r.plant.world.config()
-        {
+        if world.slot_count() != r.plant.world.slot_count() {
             return Err(bad(format!(
-                "the snapshot's world has {} robots, this swarm {} (or another configuration)",
+                "the snapshot has {} robots, this swarm {}",
                 world.slot_count(),
                 r.plant.world.slot_count()
             )));
         }
+        if world.config() != r.plant.world.config() {
+            return Err(bad(
+                "the snapshot's world has another configuration (arena, sensing, odometry \
+                 or physics rate) than this swarm's"
+                    .into(),
+            ));
+        }
+        r.controller.restore(&st.controller)?;
         // A new plant around the restored world re-reads which robots are active.
         r.plant = Er1Plant::new(world);
         r.phases = st.phases;
