@@ -50,7 +50,7 @@ fn the_swarm_snapshot_restores_exactly_and_refuses_other_swarms() {
     let e = b.restore(b"garbage").unwrap_err().to_string();
     assert!(e.contains("not a swarm snapshot"), "{e}");
     let e = b.restore(&swarm(5).snapshot()).unwrap_err().to_string();
-    assert!(e.contains("5 robots, this swarm 6"), "{e}");
+    assert!(e.contains("has 5 robots, this swarm 6"), "{e}");
     assert_eq!(b.snapshot(), before, "a refused restore changed the swarm");
     // The seed-99 swarm differs from the default one (the comparison above is not vacuous).
     assert_ne!(other_seed, snap);
