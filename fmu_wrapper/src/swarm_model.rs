@@ -20,7 +20,6 @@ use isoswarm_core::component::{
 };
 use isoswarm_core::implicit::Similarity;
 use isoswarm_core::metrics::StepMetrics;
-use isoswarm_core::pointmass::InitialDistribution;
 use isoswarm_core::scenario::{RobotModel, Scenario};
 use isoswarm_core::sim::{Phase, RunProgress, Runner, settings_of};
 use isoswarm_core::{ComponentError, LibraryEntry, SwarmController};
@@ -52,26 +51,8 @@ pub fn scenario_for(base: &Scenario, config: &FmuConfig) -> Result<Scenario, Fmu
             s.name
         )));
     }
-    let n = config.robots;
-    let before = s.robot_count();
-    s.robots.count = toml::Spanned::new(0..0, n);
-    if n > before
-        && let InitialDistribution::Uniform { region, .. } = &mut s.robots.initial
-    {
-        let k = (n as f64 / before as f64).sqrt();
-        let grow = |b: &mut isoswarm_core::contour::Bounds| {
-            let (cx, cy) = (0.5 * (b.min_x + b.max_x), 0.5 * (b.min_y + b.max_y));
-            let (hw, hh) = (0.5 * k * b.width(), 0.5 * k * b.height());
-            *b = isoswarm_core::contour::Bounds {
-                min_x: cx - hw,
-                min_y: cy - hh,
-                max_x: cx + hw,
-                max_y: cy + hh,
-            };
-        };
-        grow(region);
-        grow(&mut s.arena);
-    }
+    // More robots than the scenario was drawn for keep its density (as `isoswarm run --robots`).
+    s.set_robot_count(config.robots);
     s.sensing.max_neighbours = config.max_neighbours;
     s.schedule.clear();
     Ok(s)
