@@ -195,32 +195,33 @@ impl UniformGrid {
         x: f64,
         y: f64,
         radius: f64,
-        mut visit: impl FnMut(usize, f64, f64, f64),
+        visit: impl FnMut(usize, f64, f64, f64),
     ) {
         if self.nx == 0 || !(x.is_finite() && y.is_finite()) {
             return;
         }
         debug_assert!(radius <= self.cell * (1.0 + 1e-12));
-        let r2 = radius * radius;
         let (cx, cy) = self.cell_coords(x, y);
+        self.neighbourhood(cx, cy)
+            .for_each_within(x, y, radius, visit);
+    }
+
+    /// The 3×3 block of cells around cell (`cx`, `cy`), one run of the cell-ordered arrays
+    /// per row of cells.
+    fn neighbourhood(&self, cx: usize, cy: usize) -> Neighbourhood<'_> {
         let (x0, x1) = (cx.saturating_sub(1), (cx + 1).min(self.nx - 1));
         let (y0, y1) = (cy.saturating_sub(1), (cy + 1).min(self.ny - 1));
+        let mut nb = Neighbourhood {
+            grid: self,
+            runs: [(0, 0); 3],
+            count: 0,
+        };
         for gy in y0..=y1 {
             let row = gy * self.nx;
-            let (s, e) = (
-                self.cell_start[row + x0] as usize,
-                self.cell_start[row + x1 + 1] as usize,
-            );
-            let (items, sx, sy) = (&self.items[s..e], &self.sx[s..e], &self.sy[s..e]);
-            for k in 0..items.len() {
-                let dx = sx[k] - x;
-                let dy = sy[k] - y;
-                let d2 = dx * dx + dy * dy;
-                if d2 < r2 {
-                    visit(items[k] as usize, dx, dy, d2);
-                }
-            }
+            nb.runs[nb.count] = (self.cell_start[row + x0], self.cell_start[row + x1 + 1]);
+            nb.count += 1;
         }
+        nb
     }
 }
 
@@ -300,24 +301,13 @@ impl UniformGrid {
         }
         let (nx, ny) = (self.nx, self.ny);
         (0..ny).into_par_iter().for_each(|cy| {
-            let (y0, y1) = (cy.saturating_sub(1), (cy + 1).min(ny - 1));
             for cx in 0..nx {
                 let c = cy * nx + cx;
                 let (s, e) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
                 if s == e {
                     continue;
                 }
-                let (x0, x1) = (cx.saturating_sub(1), (cx + 1).min(nx - 1));
-                let mut nb = Neighbourhood {
-                    grid: self,
-                    runs: [(0, 0); 3],
-                    count: 0,
-                };
-                for gy in y0..=y1 {
-                    let row = gy * nx;
-                    nb.runs[nb.count] = (self.cell_start[row + x0], self.cell_start[row + x1 + 1]);
-                    nb.count += 1;
-                }
+                let nb = self.neighbourhood(cx, cy);
                 for k in s..e {
                     visit(self.items[k] as usize, self.sx[k], self.sy[k], &nb);
                 }

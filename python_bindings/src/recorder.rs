@@ -11,7 +11,8 @@ use std::sync::Mutex;
 use isoswarm_core::contour::Bounds;
 use isoswarm_core::implicit::Similarity;
 use isoswarm_core::record::{
-    RecordOptions, Recorder, RecordingMeta, RobotGlyph, ShapeRecord, shape_source_text,
+    RecordOptions, Recorder, RecordingMeta, RecordingSummary, RobotGlyph, ShapeRecord,
+    shape_source_text,
 };
 use isoswarm_core::sim::Truth;
 use numpy::PyArrayMethods;
@@ -43,7 +44,8 @@ impl PyRecorder {
     }
 }
 
-fn finite_rate(name: &str, v: f64) -> PyResult<f64> {
+/// A logging rate argument (Hz): finite and >= 0 (0 logs every call).
+pub fn finite_rate(name: &str, v: f64) -> PyResult<f64> {
     if v.is_finite() && v >= 0.0 {
         Ok(v)
     } else {
@@ -51,6 +53,18 @@ fn finite_rate(name: &str, v: f64) -> PyResult<f64> {
             "{name} must be a finite rate >= 0 (Hz), got {v}"
         )))
     }
+}
+
+/// What a finished recording wrote, as the dict `finish` and `Simulation.finish_recording`
+/// return: `path`, `bytes`, `messages` (per topic), `chunks`, `time_range_ns`.
+pub fn summary_dict<'py>(py: Python<'py>, s: &RecordingSummary) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("path", s.path.display().to_string())?;
+    d.set_item("bytes", s.bytes)?;
+    d.set_item("messages", s.messages.clone())?;
+    d.set_item("chunks", s.chunks)?;
+    d.set_item("time_range_ns", s.time_range_ns)?;
+    Ok(d)
 }
 
 #[pymethods]
@@ -242,13 +256,7 @@ impl PyRecorder {
             return Err(RecordError::new_err("the recorder is already finished"));
         };
         let s = guard(|| rec.finish().py())?;
-        let d = PyDict::new(py);
-        d.set_item("path", s.path.display().to_string())?;
-        d.set_item("bytes", s.bytes)?;
-        d.set_item("messages", s.messages.clone())?;
-        d.set_item("chunks", s.chunks)?;
-        d.set_item("time_range_ns", s.time_range_ns)?;
-        Ok(d)
+        summary_dict(py, &s)
     }
 
     fn __enter__(slf: PyRef<'_, Self>) -> PyRef<'_, Self> {

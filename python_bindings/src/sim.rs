@@ -20,6 +20,7 @@ use crate::convert::{from_py, to_py};
 use isoswarm_world::{Er1Plant, RobotPose, er1_runner};
 
 use crate::errors::{PyResultExt, catch, internal};
+use crate::recorder::{finite_rate, summary_dict};
 use crate::shape::{PyImplicitFunction, PyShape, similarity_arg};
 
 /// The coupled run of one plant kind.
@@ -587,18 +588,11 @@ impl PySimulation {
             )));
         }
         let mut options = RecordOptions::from_scenario(&self.scenario);
-        for (name, v, field) in [
-            ("truth_hz", truth_hz, &mut options.truth_hz),
-            ("scene_hz", scene_hz, &mut options.scene_hz),
-        ] {
-            if let Some(v) = v {
-                if !(v.is_finite() && v >= 0.0) {
-                    return Err(PyValueError::new_err(format!(
-                        "{name} must be a finite rate >= 0 (Hz), got {v}"
-                    )));
-                }
-                *field = v;
-            }
+        if let Some(v) = truth_hz {
+            options.truth_hz = finite_rate("truth_hz", v)?;
+        }
+        if let Some(v) = scene_hz {
+            options.scene_hz = finite_rate("scene_hz", v)?;
         }
         let s = &self.scenario;
         let rec = with_runner!(&self.coupled, r => {
@@ -637,13 +631,7 @@ impl PySimulation {
             .detach(|| catch(|| rec.finish()))
             .map_err(internal)?
             .py()?;
-        let d = PyDict::new(py);
-        d.set_item("path", summary.path.display().to_string())?;
-        d.set_item("bytes", summary.bytes)?;
-        d.set_item("messages", summary.messages.clone())?;
-        d.set_item("chunks", summary.chunks)?;
-        d.set_item("time_range_ns", summary.time_range_ns)?;
-        Ok(d)
+        summary_dict(py, &summary)
     }
 
     /// The controller's state as bytes (the controller component's `snapshot`).
