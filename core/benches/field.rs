@@ -32,13 +32,44 @@ fn bench(c: &mut Criterion) {
     let (mut r1, mut r2, mut r3) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     f.eval_batch(&xs, &ys, &mut o1, &mut o2, &mut o3);
     f.eval_batch_reference(&xs, &ys, &mut r1, &mut r2, &mut r3);
-    let worst = o1
-        .iter()
-        .zip(&r1)
-        .map(|(a, b)| ((a - b) / b.abs().max(1e-300)).abs())
-        .fold(0.0, f64::max);
-    println!("field: batched vs reference, worst relative difference of f: {worst:.2e}");
-    assert!(worst < 1e-12);
+    // Near the zero contour f is the small difference of large terms, so any two correct f64
+    // evaluations that round differently (here: fused multiply-adds and a logarithm of a
+    // different design) differ by a few ulp of the terms, not of f. The accuracy figure is
+    // therefore the difference relative to the magnitude of the sum, Σ|terms| (the scale that
+    // bounds any floating-point summation's error), for the value and both gradient
+    // components; the pointwise relative difference is printed alongside.
+    let (cx, cy, w) = (f.centres_x(), f.centres_y(), f.weights());
+    let [a0, a1, a2] = f.affine_part();
+    let (mut worst_scaled, mut worst_pointwise) = (0.0f64, 0.0f64);
+    for i in 0..n {
+        let (x, y) = (xs[i], ys[i]);
+        let (mut sf, mut sgx, mut sgy) = (
+            a0.abs() + (a1 * x).abs() + (a2 * y).abs(),
+            a1.abs(),
+            a2.abs(),
+        );
+        for j in 0..w.len() {
+            let (dx, dy) = (x - cx[j], y - cy[j]);
+            let r2 = dx * dx + dy * dy;
+            if r2 > 0.0 {
+                let l = r2.ln();
+                sf += (w[j] * 0.5 * r2 * l).abs();
+                let g = (w[j] * (l + 1.0)).abs();
+                sgx += g * dx.abs();
+                sgy += g * dy.abs();
+            }
+        }
+        worst_scaled = worst_scaled
+            .max((o1[i] - r1[i]).abs() / sf)
+            .max((o2[i] - r2[i]).abs() / sgx)
+            .max((o3[i] - r3[i]).abs() / sgy);
+        worst_pointwise = worst_pointwise.max(((o1[i] - r1[i]) / r1[i].abs().max(1e-300)).abs());
+    }
+    println!(
+        "field: batched vs reference, worst difference relative to Σ|terms|: {worst_scaled:.2e} \
+         (pointwise relative difference of f: {worst_pointwise:.2e})"
+    );
+    assert!(worst_scaled < 1e-12);
 
     let mut g = c.benchmark_group("field_m93_n10000");
     g.throughput(Throughput::Elements((m * n) as u64));

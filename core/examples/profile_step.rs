@@ -43,7 +43,9 @@ fn main() {
         }],
     )
     .unwrap();
-    let (mut ts, mut tc, mut tp) = (0.0, 0.0, 0.0);
+    // Mean and minimum per phase: the minimum is the figure to compare between builds when
+    // something else shares the machine (interference only ever adds time).
+    let mut t = [[0.0, f64::INFINITY]; 3];
     let reps = 50;
     for r in 0..reps + 3 {
         let t0 = Instant::now();
@@ -54,16 +56,26 @@ fn main() {
         world.step(&ctrl.outputs.ax, &ctrl.outputs.ay, 0.1);
         let t3 = Instant::now();
         if r >= 3 {
-            ts += (t1 - t0).as_secs_f64();
-            tc += (t2 - t1).as_secs_f64();
-            tp += (t3 - t2).as_secs_f64();
+            for (k, d) in [t1 - t0, t2 - t1, t3 - t2].into_iter().enumerate() {
+                t[k][0] += d.as_secs_f64() / reps as f64;
+                t[k][1] = t[k][1].min(d.as_secs_f64());
+            }
         }
     }
-    let k = 1e3 / reps as f64;
+    let ms = |k: usize| (t[k][0] * 1e3, t[k][1] * 1e3);
+    let (s, c, p) = (ms(0), ms(1), ms(2));
     println!(
-        "N = {n}: sense {:.3} ms, controller {:.3} ms, plant {:.3} ms per step",
-        ts * k,
-        tc * k,
-        tp * k
+        "N = {n}: sense {:.3} ms, controller {:.3} ms, plant {:.3} ms per step (mean; total {:.3})",
+        s.0,
+        c.0,
+        p.0,
+        s.0 + c.0 + p.0
+    );
+    println!(
+        "         min: sense {:.3}, controller {:.3}, plant {:.3} (total of minima {:.3})",
+        s.1,
+        c.1,
+        p.1,
+        s.1 + c.1 + p.1
     );
 }

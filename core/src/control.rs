@@ -71,10 +71,10 @@ pub fn repulsion(
         if d2 <= 0.0 || d2 >= p.range * p.range {
             continue;
         }
-        let d = d2.sqrt();
-        let mag = (p.gain * (1.0 / d - inv_r)).min(p.max);
-        fx -= mag * wx / d;
-        fy -= mag * wy / d;
+        let inv_d = 1.0 / d2.sqrt();
+        let mag = (p.gain * (inv_d - inv_r)).min(p.max);
+        fx -= mag * inv_d * wx;
+        fy -= mag * inv_d * wy;
     }
     (fx, fy)
 }

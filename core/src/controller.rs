@@ -424,45 +424,48 @@ impl SwarmController {
         }
         let p = self.params;
         let out = &mut self.outputs;
-        self.function.eval_batch_par(
-            &self.inputs.x,
-            &self.inputs.y,
-            &mut out.f,
-            &mut self.gx,
-            &mut self.gy,
-        );
         let fr = &self.inputs;
         let k = fr.max_neighbours;
+        let function = &self.function;
         // Three passes, so the per-robot work runs on every core while the trap escape's
         // random draws stay in robot order (one shared seeded stream): the result is bit for
         // bit that of one serial loop, for any number of threads.
-        // Pass 1 (parallel): descent and repulsion into ax, ay; inactive slots zeroed.
+        // Pass 1 (parallel): the field on the chunk (while its positions are in cache), then
+        // descent and repulsion into ax, ay; inactive slots zeroed.
         {
             let ax = DisjointSlice::new(&mut out.ax);
             let ay = DisjointSlice::new(&mut out.ay);
             let gnorm = DisjointSlice::new(&mut out.grad_norm);
             let fv = DisjointSlice::new(&mut out.f);
-            let (gxs, gys) = (&self.gx, &self.gy);
+            let gxs = DisjointSlice::new(&mut self.gx);
+            let gys = DisjointSlice::new(&mut self.gy);
             for_each_chunk(n, |r| {
                 // SAFETY: chunks are disjoint index ranges.
-                let (ax, ay, gnorm, fv) = unsafe {
+                let (ax, ay, gnorm, fv, gxs, gys) = unsafe {
                     (
                         ax.range_mut(r.start, r.len()),
                         ay.range_mut(r.start, r.len()),
                         gnorm.range_mut(r.start, r.len()),
                         fv.range_mut(r.start, r.len()),
+                        gxs.range_mut(r.start, r.len()),
+                        gys.range_mut(r.start, r.len()),
                     )
                 };
+                function.eval_batch(&fr.x[r.clone()], &fr.y[r.clone()], fv, gxs, gys);
                 for (o, i) in r.enumerate() {
                     if !fr.active[i] {
                         (ax[o], ay[o], gnorm[o], fv[o]) = (0.0, 0.0, 0.0, 0.0);
                         continue;
                     }
                     let f = fv[o];
-                    let (gx, gy) = (gxs[i], gys[i]);
-                    gnorm[o] = gx.hypot(gy);
+                    let (gx, gy) = (gxs[o], gys[o]);
+                    // No overflow to guard against (|∇f| of a fitted shape is of order 1),
+                    // so the plain root rather than libm's slower `hypot`.
+                    gnorm[o] = gx.mul_add(gx, gy * gy).sqrt();
                     let (mut dax, mut day) = control::descent(p.k, f, gx, gy);
-                    let (s, c) = fr.theta[i].sin_cos();
+                    // Point masses sense in the world frame (θ = 0): skip the libm call.
+                    let th = fr.theta[i];
+                    let (s, c) = if th == 0.0 { (0.0, 1.0) } else { th.sin_cos() };
                     let cnt = (fr.neighbour_count[i] as usize).min(k);
                     let nb = (0..cnt).map(|j| {
                         let (dx, dy) = (fr.neighbour_dx[i * k + j], fr.neighbour_dy[i * k + j]);

@@ -1,12 +1,18 @@
 //! A branch-free natural logarithm that the compiler can vectorise.
 //!
 //! The thin-plate kernel needs `ln(r²)` once per (robot, constraint) pair, and `f64::ln` is an
-//! opaque libm call that keeps the loop scalar. This version splits `x = 2^k · m` with bit
-//! operations only (no integer-to-float conversion, which AVX2 lacks for 64-bit lanes), folds
-//! `m` into `[√½, √2)`, and evaluates `ln(1+f)` with the rational reduction `s = f/(2+f)` and the
-//! degree-14 minimax polynomial of FreeBSD's `e_log.c` (the coefficients `Lg1`…`Lg7`, public
-//! domain, Sun Microsystems 1993). The error is below one ulp for every positive normal input,
-//! which the tests check against `f64::ln`.
+//! opaque libm call that keeps the loop scalar. This version splits `x = 2^k · m` with `m` in
+//! `[√½, √2)` using integer operations only: adding the bit offset between `1` and `√½` to the
+//! bits of `x` carries into the exponent field exactly when the mantissa is at least `√½`, which
+//! is the fold without a compare or a blend (the reduction of musl's `log.c`). The exponent
+//! becomes a double without an int-to-float instruction (AVX2 has none for 64-bit lanes).
+//! `ln m = ln(1+f)` is then `2s + s·R(s²)` with `s = f/(2+f)` and the degree-14 minimax
+//! polynomial of FreeBSD's `e_log.c` (the coefficients `Lg1`…`Lg7`, public domain, Sun
+//! Microsystems 1993), evaluated with fused multiply-adds. `e_log.c` spends five more
+//! operations on the last half ulp (its `hfsq` rearrangement); the kernel does not need it, and
+//! the error stays within two ulp of `f64::ln` for every positive normal input, which the tests
+//! check. Fused multiply-adds are correctly rounded wherever they run (hardware or libm), so
+//! every build of the kernel computes the same bits.
 //!
 //! Inputs must be positive, finite and normal; callers clamp `r²` to [`MIN_R2`] first.
 
@@ -39,27 +45,32 @@ const LG7: f64 = 1.479_819_860_511_658_591e-01;
 /// that integer to a double with bit operations alone.
 const TWO52: f64 = 4_503_599_627_370_496.0;
 
+/// The bits of `√½` (rounded down to a double): mantissas from here up fold to `[√½, √2)`.
+const SQRT_HALF_BITS: u64 = 0x3fe6_a09e_667f_3bcd;
+
+/// Adding this to the bits of `x` moves `[√½, 1)·2^e` into the exponent field of `1·2^e`.
+const FOLD: u64 = 0x3ff0_0000_0000_0000 - SQRT_HALF_BITS;
+
 /// Natural logarithm of a positive normal `x`, branch-free.
 #[inline(always)]
 pub fn ln_normal(x: f64) -> f64 {
-    let bits = x.to_bits();
-    // Biased exponent as a double, without an int->float instruction.
-    let e_biased = f64::from_bits(TWO52.to_bits() | (bits >> 52)) - TWO52;
-    // Mantissa scaled into [1, 2).
-    let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
-    // Fold into [√½, √2) so that |f| ≤ 0.414 and the polynomial stays accurate.
-    let big = m > std::f64::consts::SQRT_2;
-    let m = if big { m * 0.5 } else { m };
-    let k = e_biased - 1023.0 + if big { 1.0 } else { 0.0 };
-    let f = m - 1.0;
+    let u = x.to_bits().wrapping_add(FOLD);
+    // Biased exponent of x/√½ as a double (at most 2047, so it fits the mantissa of 2^52).
+    let k = (f64::from_bits(TWO52.to_bits() | (u >> 52)) - TWO52) - 1023.0;
+    // The mantissa, re-based so that m = x / 2^k lies in [√½, √2).
+    let m = f64::from_bits((u & 0x000f_ffff_ffff_ffff) + SQRT_HALF_BITS);
+    let f = m - 1.0; // exact: m is within a factor 2 of 1 (Sterbenz)
     let s = f / (2.0 + f);
     let z = s * s;
-    let w = z * z;
-    let t1 = w * (LG2 + w * (LG4 + w * LG6));
-    let t2 = z * (LG1 + w * (LG3 + w * (LG5 + w * LG7)));
-    let r = t2 + t1;
-    let hfsq = 0.5 * f * f;
-    k * LN2_HI - ((hfsq - (s * (hfsq + r) + k * LN2_LO)) - f)
+    let p = z.mul_add(LG7, LG6);
+    let p = z.mul_add(p, LG5);
+    let p = z.mul_add(p, LG4);
+    let p = z.mul_add(p, LG3);
+    let p = z.mul_add(p, LG2);
+    let p = z.mul_add(p, LG1);
+    let r = z * p;
+    let ln_m = s.mul_add(r, s + s);
+    k.mul_add(LN2_HI, k.mul_add(LN2_LO, ln_m))
 }
 
 #[cfg(test)]

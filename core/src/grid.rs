@@ -329,9 +329,29 @@ pub fn k_nearest_in(
     out_dy: &mut [f64],
     out_d2: &mut [f64],
 ) -> usize {
+    k_nearest_in_with(nb, i, x, y, radius, out_dx, out_dy, out_d2, |_, _, _, _| {})
+}
+
+/// [`k_nearest_in`] that also hands every robot within `radius` (itself included) to
+/// `also(j, dx, dy, d²)`, so one walk of the neighbourhood can serve a second query of a
+/// smaller radius (the point-mass plant's contacts ride on the sensing walk this way).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn k_nearest_in_with(
+    nb: &Neighbourhood<'_>,
+    i: usize,
+    x: f64,
+    y: f64,
+    radius: f64,
+    out_dx: &mut [f64],
+    out_dy: &mut [f64],
+    out_d2: &mut [f64],
+    mut also: impl FnMut(usize, f64, f64, f64),
+) -> usize {
     let k = out_dx.len();
     let mut count = 0usize;
     nb.for_each_within(x, y, radius, |j, dx, dy, d2| {
+        also(j, dx, dy, d2);
         insert_nearest(j, i, dx, dy, d2, k, &mut count, out_dx, out_dy, out_d2)
     });
     count

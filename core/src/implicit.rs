@@ -366,9 +366,11 @@ impl ImplicitFunction {
     /// Evaluates value and gradient at many positions, structure-of-arrays in and out.
     ///
     /// The inner loop runs over positions for one centre at a time, so it vectorises; on x86-64
-    /// an AVX2 build of the same loop is chosen at run time when the processor has it. Both
-    /// builds perform the same IEEE operations in the same order (Rust never contracts
-    /// `a*b+c` into an FMA by itself), so results are bit-identical on every x86-64 machine.
+    /// an AVX-512 or AVX2+FMA build of the same loop is chosen at run time when the processor
+    /// has it. Every build performs the same IEEE operations in the same order, and the fused
+    /// multiply-adds are explicit (`mul_add`, correctly rounded whether the hardware or libm
+    /// computes them; Rust never contracts `a*b+c` by itself), so results are bit-identical on
+    /// every machine.
     ///
     /// # Panics
     /// If the slices differ in length (a programming error, not a data error).
@@ -392,8 +394,10 @@ impl ImplicitFunction {
                 unsafe { eval_avx512(self, xs, ys, f, gx, gy) };
                 return;
             }
-            if std::arch::is_x86_feature_detected!("avx2") {
-                // SAFETY: the processor supports AVX2, checked just above.
+            if std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+            {
+                // SAFETY: the processor supports AVX2 and FMA, checked just above.
                 unsafe { eval_avx2(self, xs, ys, f, gx, gy) };
                 return;
             }
@@ -566,13 +570,13 @@ fn eval_generic<const LANES: usize>(
             for l in 0..LANES {
                 let dx = px[l] - cx;
                 let dy = py[l] - cy;
-                let r2 = dx * dx + dy * dy;
+                let r2 = dx.mul_add(dx, dy * dy);
                 let r2 = if r2 < MIN_R2 { MIN_R2 } else { r2 };
                 let lg = ln_normal(r2);
-                af[l] += hw * r2 * lg;
-                let g = wj * (lg + 1.0);
-                agx[l] += g * dx;
-                agy[l] += g * dy;
+                af[l] = (hw * r2).mul_add(lg, af[l]);
+                let g = wj.mul_add(lg, wj);
+                agx[l] = g.mul_add(dx, agx[l]);
+                agy[l] = g.mul_add(dy, agy[l]);
             }
         }
         f[start..start + len].copy_from_slice(&af[..len]);
@@ -594,7 +598,7 @@ fn eval_portable(
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
+#[target_feature(enable = "avx2,fma")]
 unsafe fn eval_avx2(
     func: &ImplicitFunction,
     xs: &[f64],
@@ -608,10 +612,9 @@ unsafe fn eval_avx2(
 
 /// The same kernel with AVX-512's 32 registers of 8 doubles: 16 positions stay in two
 /// registers per accumulator without spilling. The arithmetic is the same sequence of IEEE
-/// operations per lane (no fused multiply-add is ever introduced), so results are
-/// bit-identical to the other paths.
+/// operations per lane, so results are bit-identical to the other paths.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
+#[target_feature(enable = "avx512f,fma")]
 unsafe fn eval_avx512(
     func: &ImplicitFunction,
     xs: &[f64],
@@ -720,7 +723,11 @@ mod tests {
         // Each SIMD path on its own, where the processor has it (the dispatcher picks one).
         #[cfg(target_arch = "x86_64")]
         for (name, has) in [
-            ("avx2", std::arch::is_x86_feature_detected!("avx2")),
+            (
+                "avx2",
+                std::arch::is_x86_feature_detected!("avx2")
+                    && std::arch::is_x86_feature_detected!("fma"),
+            ),
             ("avx512f", std::arch::is_x86_feature_detected!("avx512f")),
         ] {
             if !has {

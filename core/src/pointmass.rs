@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 pub use crate::contour::Bounds;
 use crate::error::ComponentError;
 use crate::frame::SensorFrame;
-use crate::grid::{DisjointSlice, UniformGrid, k_nearest_in};
+use crate::grid::{DisjointSlice, UniformGrid, k_nearest_in_with};
 
 /// Most neighbours the point-mass sensor reports per robot (its scratch lives on the stack).
 pub const MAX_NEIGHBOURS: usize = 64;
@@ -209,8 +209,70 @@ pub struct PointMassWorld {
     pub active: Vec<bool>,
     zeros: Vec<f64>,
     grid: UniformGrid,
+    /// Contact forces; valid for the state in `contacts_for` when `contacts_valid`.
     fx: Vec<f64>,
     fy: Vec<f64>,
+    /// The state the contact forces in `fx`, `fy` were computed for by [`Self::sense`]:
+    /// [`Self::step`] reuses them only if the state is still bit for bit that one (the fields
+    /// are public, so a caller may have moved robots in between).
+    contacts_for: StateCopy,
+    contacts_valid: bool,
+}
+
+/// A copy of the state that contact forces depend on.
+#[derive(Debug, Clone, Default)]
+struct StateCopy {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    vx: Vec<f64>,
+    vy: Vec<f64>,
+    active: Vec<bool>,
+}
+
+impl StateCopy {
+    fn copy_from(&mut self, w: &PointMassWorld) {
+        for (dst, src) in [
+            (&mut self.x, &w.x),
+            (&mut self.y, &w.y),
+            (&mut self.vx, &w.vx),
+            (&mut self.vy, &w.vy),
+        ] {
+            dst.clear();
+            dst.extend_from_slice(src);
+        }
+        self.active.clear();
+        self.active.extend_from_slice(&w.active);
+    }
+
+    fn matches(&self, w: &PointMassWorld) -> bool {
+        let same = |a: &[f64], b: &[f64]| {
+            a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
+        };
+        same(&self.x, &w.x)
+            && same(&self.y, &w.y)
+            && same(&self.vx, &w.vx)
+            && same(&self.vy, &w.vy)
+            && self.active == w.active
+    }
+}
+
+/// The contact force on robot i from robot j at offset (dx, dy) = q_j − q_i, d² = |dx, dy|²
+/// (< reach², > 0): a spring-damper along the line of centres that only pushes.
+#[inline(always)]
+fn contact_force(
+    p: &PointMassParams,
+    reach: f64,
+    (vx, vy): (f64, f64),
+    (vxj, vyj): (f64, f64),
+    dx: f64,
+    dy: f64,
+    d2: f64,
+) -> (f64, f64) {
+    let d = d2.sqrt();
+    let (nx, ny) = (-dx / d, -dy / d); // from j to i
+    let closing = (vx - vxj) * nx + (vy - vyj) * ny;
+    let mag = (p.contact_stiffness * (reach - d) - p.contact_damping * closing).max(0.0);
+    (mag * nx, mag * ny)
 }
 
 impl PointMassWorld {
@@ -228,6 +290,8 @@ impl PointMassWorld {
             grid: UniformGrid::new(1.0),
             fx: vec![0.0; n],
             fy: vec![0.0; n],
+            contacts_for: StateCopy::default(),
+            contacts_valid: false,
         }
     }
 
@@ -276,12 +340,17 @@ impl PointMassWorld {
 
     /// What each robot senses: its exact state and its neighbours within `range`, nearest
     /// first (a point mass has no heading, so its frame is the world frame).
+    ///
+    /// When `range` covers the contact distance, the same walk of the grid also computes the
+    /// contact forces, which the next [`Self::step`] uses if the state has not changed in
+    /// between: one grid and one walk per macro step instead of two.
     pub fn sense(&mut self, range: f64, frame: &mut SensorFrame) {
         let n = self.len();
         if frame.len() != n {
             frame.resize(n);
         }
         let k = frame.max_neighbours.min(MAX_NEIGHBOURS);
+        self.contacts_valid = false;
         self.grid.rebuild(range, &self.x, &self.y, &self.active);
         frame.active.copy_from_slice(&self.active);
         frame.x.copy_from_slice(&self.x);
@@ -295,15 +364,27 @@ impl PointMassWorld {
             frame.neighbour_count.fill(0);
             return;
         }
+        let p = self.params;
+        let reach = 2.0 * p.radius;
+        let contacts = p.collisions && range >= reach;
+        self.fx.resize(n, 0.0);
+        self.fy.resize(n, 0.0);
+        self.fx.fill(0.0);
+        self.fy.fill(0.0);
         // Cell by cell (see `UniformGrid::par_for_each_indexed`): each robot's query reads only
         // the grid and writes only its own slots, so the result is that of a serial loop.
         frame.neighbour_count.fill(0);
         let counts = DisjointSlice::new(&mut frame.neighbour_count);
         let ndx = DisjointSlice::new(&mut frame.neighbour_dx);
         let ndy = DisjointSlice::new(&mut frame.neighbour_dy);
+        let fxs = DisjointSlice::new(&mut self.fx);
+        let fys = DisjointSlice::new(&mut self.fy);
+        let (vxs, vys) = (&self.vx, &self.vy);
+        let reach2 = reach * reach;
         self.grid.par_for_each_indexed(|i, x, y, nb| {
             let mut d2 = [0.0; MAX_NEIGHBOURS];
-            // SAFETY: robot i is visited once; its count and its `stride` slots are its own.
+            // SAFETY: robot i is visited once; its count, its `stride` slots and its force
+            // are its own.
             let (count, dx, dy) = unsafe {
                 (
                     &mut counts.range_mut(i, 1)[0],
@@ -311,38 +392,59 @@ impl PointMassWorld {
                     ndy.range_mut(i * stride, k),
                 )
             };
-            *count = k_nearest_in(nb, i, x, y, range, dx, dy, &mut d2[..k]) as u32;
+            let v = (vxs[i], vys[i]);
+            let (mut fx, mut fy) = (0.0, 0.0);
+            *count = k_nearest_in_with(nb, i, x, y, range, dx, dy, &mut d2[..k], |j, ex, ey, e2| {
+                if contacts && e2 < reach2 && j != i && e2 > 0.0 {
+                    let (cx, cy) = contact_force(&p, reach, v, (vxs[j], vys[j]), ex, ey, e2);
+                    fx += cx;
+                    fy += cy;
+                }
+            }) as u32;
+            if contacts {
+                // SAFETY: as above.
+                unsafe {
+                    fxs.range_mut(i, 1)[0] = fx;
+                    fys.range_mut(i, 1)[0] = fy;
+                }
+            }
         });
+        if contacts {
+            let mut copy = std::mem::take(&mut self.contacts_for);
+            copy.copy_from(self);
+            self.contacts_for = copy;
+            self.contacts_valid = true;
+        }
     }
 
     /// Advances by `dt` under accelerations `(ax, ay)` (held constant over the step).
     pub fn step(&mut self, ax: &[f64], ay: &[f64], dt: f64) {
         let n = self.len();
+        let p = self.params;
+        let reuse = p.collisions && self.contacts_valid && self.contacts_for.matches(self);
+        self.contacts_valid = false;
         self.fx.resize(n, 0.0);
         self.fy.resize(n, 0.0);
-        self.fx.fill(0.0);
-        self.fy.fill(0.0);
-        let p = self.params;
-        if p.collisions {
+        if !reuse {
+            self.fx.fill(0.0);
+            self.fy.fill(0.0);
+        }
+        if p.collisions && !reuse {
             let reach = 2.0 * p.radius;
             self.grid.rebuild(reach, &self.x, &self.y, &self.active);
             let (vxs, vys) = (&self.vx, &self.vy);
             let fxs = DisjointSlice::new(&mut self.fx);
             let fys = DisjointSlice::new(&mut self.fy);
             self.grid.par_for_each_indexed(|i, x, y, nb| {
-                let (vx, vy) = (vxs[i], vys[i]);
+                let v = (vxs[i], vys[i]);
                 let (mut fx, mut fy) = (0.0, 0.0);
                 nb.for_each_within(x, y, reach, |j, dx, dy, d2| {
                     if j == i || d2 <= 0.0 {
                         return;
                     }
-                    let d = d2.sqrt();
-                    let (nx, ny) = (-dx / d, -dy / d); // from j to i
-                    let closing = (vx - vxs[j]) * nx + (vy - vys[j]) * ny;
-                    let mag =
-                        (p.contact_stiffness * (reach - d) - p.contact_damping * closing).max(0.0);
-                    fx += mag * nx;
-                    fy += mag * ny;
+                    let (cx, cy) = contact_force(&p, reach, v, (vxs[j], vys[j]), dx, dy, d2);
+                    fx += cx;
+                    fy += cy;
                 });
                 // SAFETY: robot i is visited once; fx[i], fy[i] are its own.
                 unsafe {
