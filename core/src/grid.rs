@@ -2,9 +2,10 @@
 //! sort into cells), O(1) expected per query at bounded density, and no allocation once its
 //! buffers have grown to the robot count.
 
-/// Cells on the longer side are capped so a few far-flung robots cannot blow up memory; the
-/// cell side then grows, which keeps queries correct (a query looks at the 3×3 cells around a
-/// point, and the radius never exceeds the cell side).
+/// The dense layout (an array over every cell of the bounding box) is used while it has at
+/// most this many cells per robot; a swarm spread thinner gets the sparse layout (occupied
+/// cells only), so memory stays O(N) however far apart robots are, and the cell stays the
+/// query radius.
 const MAX_CELLS_PER_ROBOT: usize = 4;
 
 /// Uniform grid over robot positions.
@@ -25,7 +26,22 @@ pub struct UniformGrid {
     sy: Vec<f64>,
     cell_of: Vec<u32>,
     cursor: Vec<u32>,
+    /// Sparse layout (see [`UniformGrid::rebuild`]): the occupied cells' keys `cy·nx + cx`,
+    /// ascending, and `key_start[c]..key_start[c+1]` indexing `items` for the c-th of them.
+    sparse: bool,
+    keys: Vec<u64>,
+    key_start: Vec<u32>,
+    /// Radix-sort buffers (key, robot) of the sparse layout.
+    sort_keys: [Vec<u64>; 2],
+    sort_items: [Vec<u32>; 2],
 }
+
+/// Key bits a sparse grid may use: cells beyond 2^60 mean a swarm spread over more than
+/// 10^18 cells, where growing the cell is the only sane answer.
+const MAX_KEY_BITS: u32 = 60;
+
+/// Radix of the sparse layout's sort: 2^11 buckets keep the histogram in L1.
+const RADIX_BITS: u32 = 11;
 
 impl UniformGrid {
     /// A grid for queries of radius up to `radius` (m).
@@ -48,6 +64,19 @@ impl UniformGrid {
 
     /// Re-indexes the active positions. Inactive or non-finite positions are left out.
     pub fn rebuild(&mut self, radius: f64, xs: &[f64], ys: &[f64], active: &[bool]) {
+        let budget = (MAX_CELLS_PER_ROBOT * xs.len()).max(16);
+        self.rebuild_within(radius, xs, ys, active, budget)
+    }
+
+    /// [`Self::rebuild`] with the dense layout allowed up to `budget` cells.
+    fn rebuild_within(
+        &mut self,
+        radius: f64,
+        xs: &[f64],
+        ys: &[f64],
+        active: &[bool],
+        budget: usize,
+    ) {
         use rayon::prelude::*;
         let n = xs.len();
         // The bounding box and each robot's cell are per-robot work: in parallel above
@@ -103,28 +132,44 @@ impl UniformGrid {
         if minx > maxx {
             (minx, miny, maxx, maxy) = (0.0, 0.0, 0.0, 0.0);
         }
-        let budget = (MAX_CELLS_PER_ROBOT * n).max(16) as f64;
+        let budget = budget as f64;
         let (w, h) = (maxx - minx, maxy - miny);
-        if (w / cell + 1.0) * (h / cell + 1.0) > budget {
-            // Grow the cell so that the grid fits the budget.
-            cell = cell.max(((w * h) / budget).sqrt()).max(w.max(h) / budget);
-            while (w / cell + 1.0) * (h / cell + 1.0) > budget {
-                cell *= 1.25;
-            }
+        let cells_for = |cell: f64| ((w / cell).floor() + 1.0) * ((h / cell).floor() + 1.0);
+        // A dense array of cells while it fits the budget; beyond it (a swarm spread thin,
+        // such as robots gathered along a curve kilometres long) only the occupied cells are
+        // kept, sorted by key, so the cell stays the query radius and a query still looks at
+        // a handful of robots instead of the thousands a grown cell would hold.
+        self.sparse = cells_for(cell) > budget;
+        while cells_for(cell) > (1u64 << MAX_KEY_BITS) as f64 {
+            cell *= 2.0;
         }
         self.cell = cell;
         self.min_x = minx;
         self.min_y = miny;
         self.nx = (w / cell) as usize + 1;
         self.ny = (h / cell) as usize + 1;
-        let cells = self.nx * self.ny;
+        let cells = if self.sparse { 0 } else { self.nx * self.ny };
         self.cell_start.clear();
         self.cell_start.resize(cells + 1, 0);
+        // Each robot's cell (its key in the sparse layout), in parallel chunks.
         self.cell_of.resize(n, u32::MAX);
+        self.sort_keys[0].resize(n, u64::MAX);
         let mut cell_of = std::mem::take(&mut self.cell_of);
+        let mut key_of = std::mem::take(&mut self.sort_keys[0]);
         {
             let this = &*self;
-            let cell_of_chunk = |c: usize, out: &mut [u32]| {
+            let key_chunk = |c: usize, out: &mut [u64]| {
+                for (o, slot) in out.iter_mut().enumerate() {
+                    let i = c * PAR_MIN + o;
+                    *slot = if active[i] && xs[i].is_finite() && ys[i].is_finite() {
+                        let (cx, cy) = this.cell_coords(xs[i], ys[i]);
+                        (cy * this.nx + cx) as u64
+                    } else {
+                        u64::MAX
+                    };
+                }
+            };
+            let cell_chunk = |c: usize, out: &mut [u32]| {
                 for (o, slot) in out.iter_mut().enumerate() {
                     let i = c * PAR_MIN + o;
                     *slot = if active[i] && xs[i].is_finite() && ys[i].is_finite() {
@@ -134,16 +179,27 @@ impl UniformGrid {
                     };
                 }
             };
-            if n >= PAR_MIN {
-                cell_of
+            match (self.sparse, n >= PAR_MIN) {
+                (true, true) => key_of
                     .par_chunks_mut(PAR_MIN)
                     .enumerate()
-                    .for_each(|(c, out)| cell_of_chunk(c, out));
-            } else {
-                cell_of_chunk(0, &mut cell_of);
+                    .for_each(|(c, out)| key_chunk(c, out)),
+                (true, false) => key_chunk(0, &mut key_of),
+                (false, true) => cell_of
+                    .par_chunks_mut(PAR_MIN)
+                    .enumerate()
+                    .for_each(|(c, out)| cell_chunk(c, out)),
+                (false, false) => cell_chunk(0, &mut cell_of),
             }
         }
         self.cell_of = cell_of;
+        self.sort_keys[0] = key_of;
+        if self.sparse {
+            self.rebuild_sparse(xs, ys);
+            return;
+        }
+        self.keys.clear();
+        self.key_start.clear();
         for &c in &self.cell_of {
             if c != u32::MAX {
                 self.cell_start[c as usize + 1] += 1;
@@ -170,6 +226,68 @@ impl UniformGrid {
                 *slot += 1;
             }
         }
+    }
+
+    /// The sparse layout from the keys in `sort_keys[0]` (robot order, `u64::MAX` for robots
+    /// left out): a stable least-significant-digit radix sort by key, so that robots come in
+    /// exactly the order the dense layout would list them (cells row by row, ascending index
+    /// within a cell), then the run of each occupied cell.
+    fn rebuild_sparse(&mut self, xs: &[f64], ys: &[f64]) {
+        let [k0, k1] = &mut self.sort_keys;
+        let [i0, i1] = &mut self.sort_items;
+        // Keep the robots that are in, in index order.
+        i0.clear();
+        let mut m = 0;
+        for i in 0..k0.len() {
+            if k0[i] != u64::MAX {
+                k0[m] = k0[i];
+                i0.push(i as u32);
+                m += 1;
+            }
+        }
+        k0.truncate(m);
+        k1.resize(m, 0);
+        i1.resize(m, 0);
+        let max_key = (self.nx as u64) * (self.ny as u64) - 1;
+        let bits = 64 - max_key.leading_zeros();
+        let buckets = 1usize << RADIX_BITS;
+        let mut hist = [0u32; 1 << RADIX_BITS];
+        for pass in 0..bits.div_ceil(RADIX_BITS) {
+            let shift = pass * RADIX_BITS;
+            let digit = |k: u64| ((k >> shift) as usize) & (buckets - 1);
+            hist.fill(0);
+            for &k in k0.iter() {
+                hist[digit(k)] += 1;
+            }
+            let mut sum = 0;
+            for h in hist.iter_mut() {
+                (*h, sum) = (sum, sum + *h);
+            }
+            for j in 0..m {
+                let d = digit(k0[j]);
+                let to = hist[d] as usize;
+                hist[d] += 1;
+                k1[to] = k0[j];
+                i1[to] = i0[j];
+            }
+            std::mem::swap(k0, k1);
+            std::mem::swap(i0, i1);
+        }
+        self.items.clear();
+        self.items.extend_from_slice(i0);
+        self.sx.clear();
+        self.sx.extend(i0.iter().map(|&i| xs[i as usize]));
+        self.sy.clear();
+        self.sy.extend(i0.iter().map(|&i| ys[i as usize]));
+        self.keys.clear();
+        self.key_start.clear();
+        for (j, &k) in k0.iter().enumerate() {
+            if self.keys.last() != Some(&k) {
+                self.keys.push(k);
+                self.key_start.push(j as u32);
+            }
+        }
+        self.key_start.push(m as u32);
     }
 
     fn cell_coords(&self, x: f64, y: f64) -> (usize, usize) {
@@ -218,13 +336,34 @@ impl UniformGrid {
         };
         for gy in y0..=y1 {
             let row = gy * self.nx;
-            nb.runs[nb.count] = (self.cell_start[row + x0], self.cell_start[row + x1 + 1]);
+            let run = if self.sparse {
+                let (lo, hi) = ((row + x0) as u64, (row + x1) as u64);
+                let s = self.keys.partition_point(|&k| k < lo);
+                self.sparse_run(s, hi)
+            } else {
+                (self.cell_start[row + x0], self.cell_start[row + x1 + 1])
+            };
+            nb.runs[nb.count] = run;
             nb.count += 1;
         }
         nb
     }
-}
 
+    /// The run of robots in the occupied cells `keys[s..]` with key at most `hi` (at most
+    /// three cells: the callers' rows are three cells wide).
+    #[inline]
+    fn sparse_run(&self, s: usize, hi: u64) -> (u32, u32) {
+        let mut e = s;
+        while e < self.keys.len() && self.keys[e] <= hi {
+            e += 1;
+        }
+        if s == e {
+            (0, 0)
+        } else {
+            (self.key_start[s], self.key_start[e])
+        }
+    }
+}
 /// Fills `out_dx/out_dy/out_d2` (capacity K) with the K nearest neighbours of robot `i`
 /// within `radius` (excluding itself), nearest first; returns how many. Ties keep index order.
 #[allow(clippy::too_many_arguments)]
@@ -299,6 +438,9 @@ impl UniformGrid {
         if self.nx == 0 || self.items.is_empty() {
             return;
         }
+        if self.sparse {
+            return self.par_for_each_indexed_sparse(visit);
+        }
         let (nx, ny) = (self.nx, self.ny);
         (0..ny).into_par_iter().for_each(|cy| {
             for cx in 0..nx {
@@ -313,6 +455,66 @@ impl UniformGrid {
                 }
             }
         });
+    }
+
+    /// [`Self::par_for_each_indexed`] over the sparse layout, chunks of occupied cells in
+    /// parallel. Within a chunk the rows above and below are found by two cursors that only
+    /// move forward (the cells come in key order, and so do their neighbours' rows), so a
+    /// cell's neighbourhood costs O(1) amortised rather than a search per row.
+    fn par_for_each_indexed_sparse<F>(&self, visit: F)
+    where
+        F: Fn(usize, f64, f64, &Neighbourhood<'_>) + Sync + Send,
+    {
+        use rayon::prelude::*;
+        const CELLS_PER_TASK: usize = 512;
+        let nx = self.nx as u64;
+        let keys = &self.keys;
+        keys.par_chunks(CELLS_PER_TASK)
+            .enumerate()
+            .for_each(|(t, chunk)| {
+                let first = t * CELLS_PER_TASK;
+                let (mut below, mut above) = (usize::MAX, usize::MAX);
+                for (o, &key) in chunk.iter().enumerate() {
+                    let c = first + o;
+                    let (cx, cy) = (key % nx, key / nx);
+                    let (x0, x1) = (cx.saturating_sub(1), (cx + 1).min(nx - 1));
+                    let mut nb = Neighbourhood {
+                        grid: self,
+                        runs: [(0, 0); 3],
+                        count: 0,
+                    };
+                    let row = |cursor: &mut usize, gy: u64| {
+                        let (lo, hi) = (gy * nx + x0, gy * nx + x1);
+                        if *cursor == usize::MAX {
+                            *cursor = keys.partition_point(|&k| k < lo);
+                        }
+                        while *cursor < keys.len() && keys[*cursor] < lo {
+                            *cursor += 1;
+                        }
+                        self.sparse_run(*cursor, hi)
+                    };
+                    if cy > 0 {
+                        nb.runs[nb.count] = row(&mut below, cy - 1);
+                        nb.count += 1;
+                    }
+                    // The centre row: this cell and its occupied neighbours left and right.
+                    let s = if cx > 0 && c > 0 && keys[c - 1] == key - 1 {
+                        c - 1
+                    } else {
+                        c
+                    };
+                    nb.runs[nb.count] = self.sparse_run(s, cy * nx + x1);
+                    nb.count += 1;
+                    if cy + 1 < self.ny as u64 {
+                        nb.runs[nb.count] = row(&mut above, cy + 1);
+                        nb.count += 1;
+                    }
+                    let (s, e) = (self.key_start[c] as usize, self.key_start[c + 1] as usize);
+                    for k in s..e {
+                        visit(self.items[k] as usize, self.sx[k], self.sy[k], &nb);
+                    }
+                }
+            });
     }
 }
 
@@ -520,9 +722,109 @@ mod tests {
         let ys = [0.0, 1e6, 3.0];
         let mut g = UniformGrid::new(0.5);
         g.rebuild(0.5, &xs, &ys, &[true; 3]);
-        assert!(g.nx * g.ny <= 16);
+        assert!(g.sparse);
+        assert_eq!((g.keys.len(), g.items.len(), g.cell_start.len()), (3, 3, 1));
+        assert_eq!(g.cell, 0.5, "the cell stays the query radius");
         let mut hits = 0;
         g.for_each_within(0.0, 0.0, 0.5, |_, _, _, _| hits += 1);
         assert_eq!(hits, 1);
+        // Absurd spreads grow the cell rather than overflow the keys.
+        let xs = [0.0, 1e300];
+        g.rebuild(0.5, &xs, &[0.0, 1e300], &[true; 2]);
+        assert!(g.nx as f64 * g.ny as f64 <= (1u64 << MAX_KEY_BITS) as f64);
+        let mut hits = 0;
+        g.for_each_within(1e300, 1e300, 0.5, |j, _, _, _| hits += j);
+        assert_eq!(hits, 1);
+    }
+
+    /// Robots in clusters along a long thin curve (the sparse layout's case), with inactive
+    /// and non-finite ones mixed in.
+    fn strung_out(n: usize, seed: u64) -> (Vec<f64>, Vec<f64>, Vec<bool>) {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let (mut xs, mut ys) = (Vec::new(), Vec::new());
+        for i in 0..n {
+            let a = i as f64 / n as f64 * std::f64::consts::TAU;
+            xs.push(300.0 * a.cos() + rng.random_range(-1.0..1.0));
+            ys.push(200.0 * a.sin() + rng.random_range(-1.0..1.0));
+        }
+        let mut active = vec![true; n];
+        active[1] = false;
+        xs[2] = f64::NAN;
+        (xs, ys, active)
+    }
+
+    /// Everything a caller can observe of a grid: per robot, the neighbours within `r` in
+    /// visiting order, by the per-point query and by the parallel cell-ordered walk.
+    fn observe(g: &UniformGrid, xs: &[f64], ys: &[f64], r: f64) -> Vec<(Vec<usize>, Vec<usize>)> {
+        let n = xs.len();
+        let mut out = vec![(Vec::new(), Vec::new()); n];
+        for i in 0..n {
+            g.for_each_within(xs[i], ys[i], r, |j, _, _, _| out[i].0.push(j));
+        }
+        let mut walked = vec![Vec::new(); n];
+        {
+            let w = DisjointSlice::new(&mut walked);
+            g.par_for_each_indexed(|i, x, y, nb| {
+                // SAFETY: each robot is visited once.
+                let mine = unsafe { &mut w.range_mut(i, 1)[0] };
+                assert!(mine.is_empty(), "robot {i} visited twice");
+                nb.for_each_within(x, y, r, |j, _, _, _| mine.push(j));
+                mine.push(usize::MAX); // marks the visit, even with no neighbour
+            });
+        }
+        for i in 0..n {
+            walked[i].pop();
+            out[i].1 = std::mem::take(&mut walked[i]);
+        }
+        out
+    }
+
+    #[test]
+    fn sparse_and_dense_layouts_are_indistinguishable() {
+        let (xs, ys, active) = strung_out(4000, 3);
+        let (mut dense, mut sparse) = (UniformGrid::new(0.8), UniformGrid::new(0.8));
+        dense.rebuild_within(0.8, &xs, &ys, &active, usize::MAX);
+        sparse.rebuild_within(0.8, &xs, &ys, &active, 0);
+        assert!(!dense.sparse && sparse.sparse);
+        assert_eq!(dense.cell, sparse.cell);
+        assert_eq!((&dense.items, &dense.sx), (&sparse.items, &sparse.sx));
+        let (a, b) = (
+            observe(&dense, &xs, &ys, 0.8),
+            observe(&sparse, &xs, &ys, 0.8),
+        );
+        assert_eq!(a, b);
+        // And what they find is exactly the brute-force answer.
+        let mut found = 0;
+        for i in 0..xs.len() {
+            let mut got = a[i].0.clone();
+            got.sort();
+            let want: Vec<usize> = (0..xs.len())
+                .filter(|&j| active[j] && (xs[j] - xs[i]).powi(2) + (ys[j] - ys[i]).powi(2) < 0.64)
+                .collect();
+            assert_eq!(got, want, "robot {i}");
+            found += want.len();
+            // The walk visits exactly the indexed robots, with the per-point query's answer.
+            if active[i] && xs[i].is_finite() {
+                assert_eq!(a[i].1, a[i].0, "robot {i}");
+            }
+        }
+        assert!(found > 4000, "the test needs neighbours: {found}");
+    }
+
+    #[test]
+    fn the_default_budget_picks_the_sparse_layout_for_a_long_thin_swarm() {
+        let (xs, ys, active) = strung_out(2000, 5);
+        let mut g = UniformGrid::new(0.8);
+        g.rebuild(0.8, &xs, &ys, &active);
+        assert!(
+            g.sparse,
+            "a 600 m × 400 m box for 2,000 robots exceeds 4 cells each"
+        );
+        assert_eq!(g.cell, 0.8);
+        let (xs, ys) = (&xs[..50], &ys[..50]);
+        let xs: Vec<f64> = xs.iter().map(|x| x * 1e-3).collect();
+        let ys: Vec<f64> = ys.iter().map(|y| y * 1e-3).collect();
+        g.rebuild(0.8, &xs, &ys, &active[..50]);
+        assert!(!g.sparse);
     }
 }
