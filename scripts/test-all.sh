@@ -6,10 +6,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$PWD"
+# Each section's start, in minutes and seconds since the script began: where CI time goes.
+section() { printf '== [%dm%02ds] %s\n' $((SECONDS / 60)) $((SECONDS % 60)) "$*"; }
 
 # bindgen (fmi-sys, the FMI C types) needs libclang.
 if ! ldconfig -p 2>/dev/null | grep -q libclang; then
-    echo "== apt-get install libclang-dev"
+    section "apt-get install libclang-dev"
     if [ "$(id -u)" = 0 ]; then
         apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
     else
@@ -17,25 +19,25 @@ if ! ldconfig -p 2>/dev/null | grep -q libclang; then
     fi
 fi
 
-echo "== cargo fmt --check"
+section "cargo fmt --check"
 cargo fmt --all -- --check
-echo "== cargo clippy"
+section "cargo clippy"
 cargo clippy --workspace --all-targets --locked -- -D warnings
-echo "== cargo test (workspace)"
+section "cargo test (workspace)"
 # The FMU tests package the cdylib itself, which `cargo test` does not build.
 cargo build -p isoswarm-fmu --locked
 cargo test --workspace --locked --no-fail-fast
-echo "== docs build"
+section "docs build"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
 
-echo "== Python venv (.venv) with the pinned test tools"
+section "Python venv (.venv) with the pinned test tools"
 venv="$root/.venv"
 [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
 "$venv/bin/pip" install -q --disable-pip-version-check \
     -r python_bindings/requirements-dev.txt -r tests/python/requirements.txt \
     -r tests/python/requirements-fmu.txt
-echo "== maturin develop --release (the isoswarm package)"
+section "maturin develop --release (the isoswarm package)"
 (cd python_bindings && VIRTUAL_ENV="$venv" PATH="$venv/bin:$PATH" maturin develop --release --locked -q)
-echo "== pytest"
-"$venv/bin/python" -m pytest -q python_bindings/tests tests/python
-echo "== all tests passed"
+section "pytest"
+"$venv/bin/python" -m pytest -q --durations=8 python_bindings/tests tests/python
+section "all tests passed"
