@@ -36,8 +36,18 @@ venv="$root/.venv"
 "$venv/bin/pip" install -q --disable-pip-version-check \
     -r python_bindings/requirements-dev.txt -r tests/python/requirements.txt \
     -r tests/python/requirements-fmu.txt
-section "maturin develop --release (the isoswarm package)"
-(cd python_bindings && VIRTUAL_ENV="$venv" PATH="$venv/bin:$PATH" maturin develop --release --locked -q)
+# The optimised builds the Python tests use come from the `ci` profile (Cargo.toml: release
+# code generation, no LTO, parallel codegen), which compiles several times faster than
+# `--release` on two cores and computes the same bits.
+section "maturin develop --profile ci (the isoswarm package)"
+(cd python_bindings && VIRTUAL_ENV="$venv" PATH="$venv/bin:$PATH" maturin develop --profile ci --locked -q)
+section "optimised binaries the Python tests run (one cargo invocation)"
+# One build for all of them: cargo unifies features once and keeps both cores busy, where
+# each test building its own binary would resolve, compile and link separately.
+cargo build --profile ci --locked -q -p isoswarm -p isoswarm-core -p isoswarm-fmu \
+    --lib --bin isoswarm --example record_sample \
+    --example build_fmu --example reference_run --example swarm_reference
+export ISOSWARM_RELEASE_DIR="${CARGO_TARGET_DIR:-$root/target}/ci"
 section "pytest"
 "$venv/bin/python" -m pytest -q --durations=8 python_bindings/tests tests/python
 section "all tests passed"

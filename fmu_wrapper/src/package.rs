@@ -23,8 +23,13 @@ pub fn workspace_root() -> PathBuf {
 /// File name of the cdylib cargo builds on this platform.
 pub const CDYLIB_NAME: &str = "libisoswarm_fmu.so";
 
-/// Where `cargo build --release -p isoswarm-fmu` puts the cdylib.
+/// Where `cargo build --release -p isoswarm-fmu` puts the cdylib, or, when the environment
+/// variable `ISOSWARM_RELEASE_DIR` names a directory of prebuilt optimised artefacts (as
+/// `scripts/test-all.sh` sets it for the tests), the cdylib there.
 pub fn release_cdylib() -> PathBuf {
+    if let Some(dir) = std::env::var_os("ISOSWARM_RELEASE_DIR") {
+        return PathBuf::from(dir).join(CDYLIB_NAME);
+    }
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| workspace_root().join("target"));
@@ -51,6 +56,17 @@ fn newest_source(dir: &Path, newest: &mut SystemTime) {
 /// contains.
 pub fn locate_cdylib() -> Result<PathBuf, FmuError> {
     let lib = release_cdylib();
+    if std::env::var_os("ISOSWARM_RELEASE_DIR").is_some() {
+        // Prebuilt by whoever set the variable: never rebuilt here, into another directory.
+        return if lib.exists() {
+            Ok(lib)
+        } else {
+            Err(FmuError::Package(format!(
+                "{} does not exist (ISOSWARM_RELEASE_DIR is set, so it is not built here)",
+                lib.display()
+            )))
+        };
+    }
     let root = workspace_root();
     let mut newest = SystemTime::UNIX_EPOCH;
     for d in ["fmu_wrapper/src", "core/src", "rapier_world/src"] {

@@ -15,7 +15,13 @@ DT = 0.1
 
 
 def cargo_run_example(name, *args, stdin=None):
-    cmd = ["cargo", "run", "--release", "-q", "-p", "isoswarm-fmu", "--example", name, "--"]
+    # scripts/test-all.sh builds the examples once and says where (ISOSWARM_RELEASE_DIR);
+    # run on their own, the tests build them with cargo.
+    prebuilt = os.environ.get("ISOSWARM_RELEASE_DIR")
+    if prebuilt:
+        cmd = [str(Path(prebuilt) / "examples" / name)]
+    else:
+        cmd = ["cargo", "run", "--release", "-q", "-p", "isoswarm-fmu", "--example", name, "--"]
     return subprocess.run(
         cmd + [str(a) for a in args],
         cwd=ROOT,

@@ -25,6 +25,9 @@ SECONDS = 3.0
 
 @pytest.fixture(scope="module")
 def isoswarm_bin():
+    prebuilt = os.environ.get("ISOSWARM_RELEASE_DIR")  # set by scripts/test-all.sh
+    if prebuilt:
+        return str(pathlib.Path(prebuilt) / "isoswarm")
     subprocess.run(["cargo", "build", "--release", "-q", "-p", "isoswarm"], cwd=REPO,
                    check=True, env=os.environ.copy(), timeout=1800)
     target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target"))

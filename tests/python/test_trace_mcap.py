@@ -29,13 +29,14 @@ SECONDS = 8.0
 @pytest.fixture(scope="module")
 def trace(tmp_path_factory):
     path = tmp_path_factory.mktemp("trace") / "t.mcap"
-    subprocess.run(
-        [
-            "cargo", "run", "--release", "-q", "-p", "isoswarm-core",
-            "--example", "record_sample", "--", str(path), str(SECONDS), str(ROBOTS),
-        ],
-        cwd=REPO, check=True, env=os.environ.copy(), timeout=1800,
-    )
+    args = [str(path), str(SECONDS), str(ROBOTS)]
+    prebuilt = os.environ.get("ISOSWARM_RELEASE_DIR")  # set by scripts/test-all.sh
+    if prebuilt:
+        cmd = [os.path.join(prebuilt, "examples", "record_sample")] + args
+    else:
+        cmd = ["cargo", "run", "--release", "-q", "-p", "isoswarm-core",
+               "--example", "record_sample", "--"] + args
+    subprocess.run(cmd, cwd=REPO, check=True, env=os.environ.copy(), timeout=1800)
     return path
 
 
