@@ -402,7 +402,13 @@ impl SwarmController {
             )));
         }
         let n = self.inputs.len();
-        for i in 0..n {
+        // A vectorisable scan first; the loop that names the culprit runs only if it fails.
+        let fr = &self.inputs;
+        let any_bad = |v: &[f64]| v.iter().zip(&fr.active).any(|(x, &a)| a & !x.is_finite());
+        let suspect = [&fr.x, &fr.y, &fr.theta, &fr.vx, &fr.vy, &fr.omega]
+            .into_iter()
+            .any(|v| any_bad(v));
+        for i in 0..if suspect { n } else { 0 } {
             if self.inputs.active[i] {
                 let fr = &self.inputs;
                 for (name, v) in [
