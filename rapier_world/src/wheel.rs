@@ -81,7 +81,19 @@ pub fn apply_wheel_patches(
     cmd: WheelSpeeds,
     dt: f64,
 ) -> PatchImpulses {
-    solve(vel, theta, geom, cmd, dt, None)
+    solve(vel, theta.sin_cos(), geom, cmd, dt, None)
+}
+
+/// [`apply_wheel_patches`] with the heading given as `theta.sin_cos()`, for a caller that
+/// already has it (the world's step computes each heading's sine and cosine once).
+pub(crate) fn apply_wheel_patches_sc(
+    vel: &mut BodyVelocity,
+    sin_cos: (f64, f64),
+    geom: &WheelGeometry,
+    cmd: WheelSpeeds,
+    dt: f64,
+) -> PatchImpulses {
+    solve(vel, sin_cos, geom, cmd, dt, None)
 }
 
 /// Continues the floor solve of this step after something else (rapier's contacts) changed
@@ -96,24 +108,42 @@ pub fn continue_wheel_patches(
     dt: f64,
     acc: &mut PatchImpulses,
 ) {
-    *acc = solve(vel, theta, geom, cmd, dt, Some(*acc));
+    continue_wheel_patches_sc(vel, theta.sin_cos(), geom, cmd, dt, acc);
+}
+
+/// [`continue_wheel_patches`] with the heading given as `theta.sin_cos()`.
+pub(crate) fn continue_wheel_patches_sc(
+    vel: &mut BodyVelocity,
+    sin_cos: (f64, f64),
+    geom: &WheelGeometry,
+    cmd: WheelSpeeds,
+    dt: f64,
+    acc: &mut PatchImpulses,
+) {
+    *acc = solve(vel, sin_cos, geom, cmd, dt, Some(*acc));
 }
 
 fn solve(
     vel: &mut BodyVelocity,
-    theta: f64,
+    (s, c): (f64, f64),
     geom: &WheelGeometry,
     cmd: WheelSpeeds,
     dt: f64,
     warm: Option<PatchImpulses>,
 ) -> PatchImpulses {
-    let (s, c) = theta.sin_cos();
     let t = [c, s]; // wheel rolling direction
     let n = [-s, c]; // wheel axis (lateral) direction
-    let inv_m = 1.0 / geom.mass;
-    let inv_i = 1.0 / geom.inertia;
     let long_max = geom.traction_limit * dt;
     let circle = geom.friction_limit * dt;
+    // The closed form first: it needs none of the effective masses below, and it is what
+    // nearly every robot in a crowd takes every step.
+    if warm.is_none()
+        && let Some(acc) = exact_unsaturated(vel, t, n, geom, cmd, long_max, circle)
+    {
+        return acc;
+    }
+    let inv_m = 1.0 / geom.mass;
+    let inv_i = 1.0 / geom.inertia;
     // Patch offsets from the centre of mass, world frame: body (−com_x, ±half_track) rotated.
     let offset = |y: f64| {
         let bx = -geom.com_x;
@@ -129,11 +159,6 @@ fn solve(
             let rc = cross(r[w], *dir);
             k_inv[w][d] = 1.0 / (inv_m + rc * rc * inv_i);
         }
-    }
-    if warm.is_none()
-        && let Some(acc) = exact_unsaturated(vel, t, n, geom, cmd, long_max, circle)
-    {
-        return acc;
     }
     let mut acc: PatchImpulses = warm.unwrap_or_default();
     for _ in 0..SWEEPS {
@@ -221,7 +246,15 @@ fn exact_unsaturated(
 /// heading `theta`: what the wheel encoders of a robot measure when its tyres do not spin on
 /// the floor. Lateral slip is invisible to them. Returns `[left, right]`.
 pub fn patch_ground_speeds(vel: &BodyVelocity, theta: f64, geom: &WheelGeometry) -> [f64; 2] {
-    let (s, c) = theta.sin_cos();
+    patch_ground_speeds_sc(vel, theta.sin_cos(), geom)
+}
+
+/// [`patch_ground_speeds`] with the heading given as `theta.sin_cos()`.
+pub(crate) fn patch_ground_speeds_sc(
+    vel: &BodyVelocity,
+    (s, c): (f64, f64),
+    geom: &WheelGeometry,
+) -> [f64; 2] {
     let t = [c, s];
     let bx = -geom.com_x;
     let mut out = [0.0; 2];

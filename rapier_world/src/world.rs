@@ -7,7 +7,7 @@ use isoswarm_core::{SensorFrame, WheelSpeeds};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rapier2d::geometry::{Aabb, ColliderBuilder};
-use rapier2d::math::{Pose, Vector};
+use rapier2d::math::{Pose, Rotation, Vector};
 use rapier2d::parry::mass_properties::MassProperties;
 use rapier2d::pipeline::{PhysicsWorld as RapierWorld, QueryFilter};
 use rapier2d::prelude::{RigidBodyBuilder, RigidBodyHandle, SpringCoefficients};
@@ -17,8 +17,8 @@ use crate::config::{Obstacle, WorldConfig, is_convex};
 use crate::error::{RobotId, WorldError, invalid};
 use crate::noise::gaussian;
 use crate::wheel::{
-    BodyVelocity, PatchImpulses, WheelGeometry, apply_wheel_patches, continue_wheel_patches,
-    patch_ground_speeds,
+    BodyVelocity, PatchImpulses, WheelGeometry, apply_wheel_patches_sc, continue_wheel_patches_sc,
+    patch_ground_speeds_sc,
 };
 
 /// A planar pose: position of the robot's axle centre and heading (m, rad, world frame).
@@ -127,7 +127,15 @@ pub struct PhysicsWorld {
     odo_scale: Vec<[f64; 2]>,
     /// Heading of each body at the start of the current step (scratch).
     #[serde(skip)]
-    pre_theta: Vec<f64>,
+    pre_heading: Vec<Heading>,
+    /// Heading of each body as last computed, keyed by its rotation (scratch): a body the step
+    /// did not move again starts the next step where the last one ended, without a second
+    /// `atan2` and `sin_cos`.
+    #[serde(skip)]
+    heading_cache: Vec<HeadingCache>,
+    /// Sine and cosine of each odometry heading, keyed by the heading (scratch).
+    #[serde(skip)]
+    estimate_heading: Vec<Heading>,
     /// Velocity of each body after this step's floor impulses, before rapier's solve (scratch).
     #[serde(skip)]
     pre_vel: Vec<BodyVelocity>,
@@ -153,6 +161,12 @@ pub struct PhysicsWorld {
     readings: Vec<(f64, f64, f64, u32)>,
     /// Robots were added or removed since rapier last updated its broad phase.
     broad_phase_stale: bool,
+    /// The next step must write every body through `get_mut`, changed or not: rapier's
+    /// collision-only update (run by [`Self::sense`] after robots were added or removed) takes
+    /// its list of modified bodies without updating its islands, so a body added then is in no
+    /// island until it is marked modified again. Also set after a restore, to be safe.
+    #[serde(skip)]
+    retouch_bodies: bool,
     time: f64,
 }
 
@@ -192,7 +206,9 @@ impl PhysicsWorld {
             estimate: Kinematics::default(),
             wheel_ground_speeds: Vec::new(),
             odo_scale: Vec::new(),
-            pre_theta: Vec::new(),
+            pre_heading: Vec::new(),
+            heading_cache: Vec::new(),
+            estimate_heading: Vec::new(),
             pre_vel: Vec::new(),
             pre_com: Vec::new(),
             pre_impulses: Vec::new(),
@@ -204,6 +220,7 @@ impl PhysicsWorld {
             candidates: Vec::new(),
             readings: Vec::new(),
             broad_phase_stale: false,
+            retouch_bodies: false,
             time: 0.0,
         })
     }
@@ -283,7 +300,9 @@ impl PhysicsWorld {
                 self.estimate.resize(n);
                 self.wheel_ground_speeds.push([0.0; 2]);
                 self.odo_scale.push([0.0; 2]);
-                self.pre_theta.push(0.0);
+                self.pre_heading.push(Heading::default());
+                self.heading_cache.push(HeadingCache::default());
+                self.estimate_heading.push(Heading::default());
                 self.pre_vel.push(BodyVelocity::default());
                 self.pre_com.push([0.0; 2]);
                 self.pre_impulses.push([[0.0; 2]; 2]);
@@ -477,24 +496,28 @@ impl PhysicsWorld {
             if self.is_quarantined[i] {
                 continue;
             }
-            let Some(body) = self.rapier.bodies.get_mut(h) else {
+            // Read through `get`, not `get_mut`: `get_mut` puts the body on rapier's list of
+            // user-modified bodies, which its next step walks (islands, change flags,
+            // non-finite checks), so only bodies whose velocity really changes are written.
+            let Some(body) = self.rapier.bodies.get(h) else {
                 continue;
             };
             let lv = body.linvel();
-            let theta = body.rotation().angle() as f64;
-            self.pre_theta[i] = theta;
+            let heading = self.heading_cache[i].heading_of(body.rotation());
+            self.pre_heading[i] = heading;
             let com = body.center_of_mass();
             self.pre_com[i] = [com.x as f64, com.y as f64];
+            let (lv32, w32) = (lv, body.angvel());
             let mut v = BodyVelocity {
                 vx: lv.x as f64,
                 vy: lv.y as f64,
-                omega: body.angvel() as f64,
+                omega: w32 as f64,
             };
             let push = self.pushes[i];
             if push != [0.0; 2] {
                 // Folded into the velocity before the floor impulses so friction sees it in the
                 // same step (a force rapier integrated later would get one step of free slide).
-                let (s, c) = theta.sin_cos();
+                let (s, c) = heading.sin_cos();
                 let r = [-c * geom.com_x, -s * geom.com_x];
                 v.apply(
                     [push[0] * dt, push[1] * dt],
@@ -504,15 +527,24 @@ impl PhysicsWorld {
                 );
                 self.pushes[i] = [0.0; 2];
             }
-            self.pre_impulses[i] = apply_wheel_patches(&mut v, theta, &geom, self.commands[i], dt);
+            self.pre_impulses[i] =
+                apply_wheel_patches_sc(&mut v, heading.sin_cos(), &geom, self.commands[i], dt);
             self.pre_vel[i] = v;
             if v.vx.is_finite() && v.vy.is_finite() && v.omega.is_finite() {
-                body.set_linvel(Vector::new(v.vx as f32, v.vy as f32), true);
-                body.set_angvel(v.omega as f32, true);
+                let (nv, nw) = (Vector::new(v.vx as f32, v.vy as f32), v.omega as f32);
+                // The setters below change nothing for equal values (rapier compares them), so
+                // skipping the write then is exact.
+                if (nv != lv32 || nw != w32 || self.retouch_bodies)
+                    && let Some(body) = self.rapier.bodies.get_mut(h)
+                {
+                    body.set_linvel(nv, true);
+                    body.set_angvel(nw, true);
+                }
             }
             // A non-finite state is left for the checks after the step to quarantine.
         }
 
+        self.retouch_bodies = false;
         self.rapier.step();
         self.broad_phase_stale = false;
         self.correction_margin = 0.0;
@@ -543,7 +575,9 @@ impl PhysicsWorld {
             };
             let pos = body.position();
             let (mut x, mut y) = (pos.translation.x as f64, pos.translation.y as f64);
-            let mut theta = pos.rotation.angle() as f64;
+            // Cached by rotation: the next step starts from this one unless it is moved below.
+            let mut heading = self.heading_cache[i].heading_of(&pos.rotation);
+            let mut theta = heading.theta;
             let lv = body.linvel();
             let mut v = BodyVelocity {
                 vx: lv.x as f64,
@@ -571,12 +605,13 @@ impl PhysicsWorld {
             // tyres must resist that push too.
             let pre = self.pre_vel[i];
             let pc = self.pre_com[i];
-            let (s, c) = theta.sin_cos();
+            let pre_heading = self.pre_heading[i];
+            let (s, c) = heading.sin_cos();
             let com_now = [x + c * geom.com_x, y + s * geom.com_x];
             let moved = BodyVelocity {
                 vx: (com_now[0] - pc[0]) / dt,
                 vy: (com_now[1] - pc[1]) / dt,
-                omega: wrap_angle(theta - self.pre_theta[i]) / dt,
+                omega: wrap_angle(theta - pre_heading.theta) / dt,
             };
             // Positions are f32 in rapier: below this, a displacement difference is rounding.
             let f32_noise = 1e-5 * (1.0 + com_now[0].abs() + com_now[1].abs()) / dt;
@@ -586,9 +621,9 @@ impl PhysicsWorld {
             {
                 let before = moved;
                 v = moved;
-                continue_wheel_patches(
+                continue_wheel_patches_sc(
                     &mut v,
-                    theta,
+                    heading.sin_cos(),
                     &geom,
                     self.commands[i],
                     dt,
@@ -598,7 +633,8 @@ impl PhysicsWorld {
                 // Centre of mass and heading moved by the velocity change over the step.
                 let com = [com_now[0] + dvx * dt, com_now[1] + dvy * dt];
                 theta += dw * dt;
-                let (s, c) = theta.sin_cos();
+                heading = Heading::of(theta);
+                let (s, c) = heading.sin_cos();
                 x = com[0] - c * geom.com_x;
                 y = com[1] - s * geom.com_x;
                 self.correction_margin = self
@@ -613,9 +649,10 @@ impl PhysicsWorld {
                     body.set_angvel(v.omega as f32, true);
                 }
                 theta = wrap_angle(theta);
+                heading = Heading::of(theta);
             }
             // Axle-centre velocity: centre-of-mass velocity plus ω × (axle − com).
-            let (s, c) = theta.sin_cos();
+            let (s, c) = heading.sin_cos();
             let axle_v = v.at([-c * geom.com_x, -s * geom.com_x]);
             self.truth.x[i] = x;
             self.truth.y[i] = y;
@@ -627,7 +664,7 @@ impl PhysicsWorld {
             // Encoders: the velocity that moved the body this step, seen from the wheels'
             // directions at the start of the step (rapier integrates the step with the
             // post-solve velocity from the start pose).
-            let ground = patch_ground_speeds(&v, self.pre_theta[i], &geom);
+            let ground = patch_ground_speeds_sc(&v, pre_heading.sin_cos(), &geom);
             self.wheel_ground_speeds[i] = ground;
             let mut meas = ground;
             for (m, scale) in meas.iter_mut().zip(self.odo_scale[i]) {
@@ -641,13 +678,15 @@ impl PhysicsWorld {
             // Forward Euler from the start-of-step heading: the same discretisation the
             // physics uses, so noise-free odometry follows the simulated path step for step.
             let th = self.estimate.theta[i];
-            let (s, c) = th.sin_cos();
+            let (s, c) = self.estimate_heading[i].sin_cos_of(th);
             self.estimate.x[i] += fwd * c * dt;
             self.estimate.y[i] += fwd * s * dt;
             let th = wrap_angle(th + yaw * dt);
             self.estimate.theta[i] = th;
-            self.estimate.vx[i] = fwd * th.cos();
-            self.estimate.vy[i] = fwd * th.sin();
+            // Kept for the next step, which starts from this heading.
+            let (s, c) = self.estimate_heading[i].sin_cos_of(th);
+            self.estimate.vx[i] = fwd * c;
+            self.estimate.vy[i] = fwd * s;
             self.estimate.omega[i] = yaw;
         }
         if newly.is_empty() {
@@ -688,6 +727,7 @@ impl PhysicsWorld {
             // Robots added since the last step are not in the BVH yet.
             self.rapier.detect_collisions(&(), &());
             self.broad_phase_stale = false;
+            self.retouch_bodies = true;
         }
         let params = self.config.sensing;
         let k = params.max_neighbours.min(frame.max_neighbours);
@@ -880,7 +920,10 @@ impl PhysicsWorld {
             }
         }
         (w.geom, w.footprint_radius) = derived(&w.config);
-        w.pre_theta = vec![0.0; n];
+        w.pre_heading = vec![Heading::default(); n];
+        w.heading_cache = vec![HeadingCache::default(); n];
+        w.estimate_heading = vec![Heading::default(); n];
+        w.retouch_bodies = true;
         w.pre_vel = vec![BodyVelocity::default(); n];
         w.pre_com = vec![[0.0; 2]; n];
         w.pre_impulses = vec![[[0.0; 2]; 2]; n];
@@ -913,10 +956,88 @@ impl PhysicsWorld {
     }
 }
 
+/// A heading (rad) with its sine and cosine.
+#[derive(Debug, Clone, Copy)]
+struct Heading {
+    theta: f64,
+    sin: f64,
+    cos: f64,
+}
+
+impl Default for Heading {
+    /// No heading: NaN matches no key, so the first lookup computes.
+    fn default() -> Self {
+        Self {
+            theta: f64::NAN,
+            sin: f64::NAN,
+            cos: f64::NAN,
+        }
+    }
+}
+
+impl Heading {
+    fn of(theta: f64) -> Self {
+        let (sin, cos) = theta.sin_cos();
+        Self { theta, sin, cos }
+    }
+
+    fn sin_cos(&self) -> (f64, f64) {
+        (self.sin, self.cos)
+    }
+
+    /// `theta.sin_cos()`, computed only if `theta` is not the heading held (bit for bit).
+    fn sin_cos_of(&mut self, theta: f64) -> (f64, f64) {
+        if theta.to_bits() != self.theta.to_bits() {
+            *self = Self::of(theta);
+        }
+        self.sin_cos()
+    }
+}
+
+/// The [`Heading`] of a body's rotation (a unit complex number in f32), with the rotation it
+/// came from. Compared bit for bit: ±0 differ (`atan2(±0, −1)` is ±π).
+#[derive(Debug, Clone, Copy)]
+struct HeadingCache {
+    re: u32,
+    im: u32,
+    heading: Heading,
+}
+
+impl Default for HeadingCache {
+    fn default() -> Self {
+        // A NaN rotation: no body has one that passes the finiteness checks.
+        Self {
+            re: f32::NAN.to_bits(),
+            im: f32::NAN.to_bits(),
+            heading: Heading::default(),
+        }
+    }
+}
+
+impl HeadingCache {
+    fn heading_of(&mut self, rot: &Rotation) -> Heading {
+        let (re, im) = (rot.re.to_bits(), rot.im.to_bits());
+        if re != self.re || im != self.im {
+            *self = Self {
+                re,
+                im,
+                heading: Heading::of(rot.angle() as f64),
+            };
+        }
+        self.heading
+    }
+}
+
 /// Wraps an angle to (−π, π].
 pub(crate) fn wrap_angle(a: f64) -> f64 {
     let t = std::f64::consts::TAU;
-    let mut r = a.rem_euclid(t);
+    // `rem_euclid` without its `fmod` for the usual |a| < 2π (where `a % t` is exactly `a`):
+    // the same result bit for bit.
+    let mut r = if a.abs() < t {
+        if a < 0.0 { a + t } else { a }
+    } else {
+        a.rem_euclid(t)
+    };
     if r > std::f64::consts::PI {
         r -= t;
     }
