@@ -1,48 +1,65 @@
 //! The coupled `grasp` run with N robots for a given number of controller steps, for profiling
-//! (`perf record -g`): `cargo run --release -p isoswarm-world --example coupled_step -- 10000 60`.
-//! Prints the real-time factor and the runner's time split.
+//! (`perf record -g`) and A/B runs of rapier's integration parameters:
+//!
+//! `cargo run --release -p isoswarm-world --example coupled_step -- 10000 60` prints the
+//! real-time factor and the runner's time split. With `B_ITERS=2` (or `B_PGS`, `B_STAB`,
+//! `B_CCD`, `B_RECYCLE`, and `A_…` alike) it steps two copies of the run, A and B, in lockstep,
+//! one macro step each in turn, and prints both: on a shared, noisy machine the pairing keeps
+//! the comparison fair.
 
 use std::time::Instant;
 
-fn main() {
-    let mut args = std::env::args().skip(1);
-    let n: usize = args.next().map_or(1000, |a| a.parse().expect("N"));
-    let steps: usize = args.next().map_or(100, |a| a.parse().expect("steps"));
+use isoswarm_core::sim::Runner;
+use isoswarm_world::Er1Plant;
+
+fn runner(n: usize, prefix: &str) -> (Runner<Er1Plant>, bool) {
     let mut s = isoswarm_core::scenario::Scenario::builtin("grasp").unwrap();
     s.set_robot_count(n);
     let (mut runner, _) = isoswarm_world::er1_runner(&s).unwrap();
-    // Knobs for A/B runs of rapier's integration parameters (profiling only).
     let ip = &mut runner.plant.world.rapier.integration_parameters;
-    let env = |k: &str| std::env::var(k).ok().map(|v| v.parse::<usize>().expect(k));
+    let env = |k: &str| {
+        std::env::var(format!("{prefix}{k}"))
+            .ok()
+            .map(|v| v.parse::<usize>().expect(k))
+    };
+    let mut any = false;
     if let Some(v) = env("ITERS") {
         ip.num_solver_iterations = v;
+        any = true;
     }
     if let Some(v) = env("PGS") {
         ip.num_internal_pgs_iterations = v;
+        any = true;
     }
     if let Some(v) = env("STAB") {
         ip.num_internal_stabilization_iterations = v;
+        any = true;
     }
     if let Some(v) = env("CCD") {
         ip.max_ccd_substeps = v;
+        any = true;
     }
     if let Some(v) = env("RECYCLE") {
         ip.contact_recycling = v != 0;
+        any = true;
     }
     for _ in 0..10 {
         runner.step().unwrap();
     }
-    let before = *runner.timings();
-    let t0 = Instant::now();
-    for _ in 0..steps {
-        runner.step().unwrap();
-    }
-    let wall = t0.elapsed().as_secs_f64();
-    let sim = steps as f64 * runner.settings.control_dt;
-    let after = *runner.timings();
+    (runner, any)
+}
+
+fn split(
+    name: &str,
+    r: &Runner<Er1Plant>,
+    before: isoswarm_core::sim::StepTimings,
+    wall: f64,
+    sim: f64,
+) {
+    let after = *r.timings();
     let per = |a: f64, b: f64| 1e3 * (a - b) / sim;
     println!(
-        "N = {n}: real-time factor {:.1}; per simulated second: physics {:.1} ms, sensing {:.1} ms, \
+        "{name}: real-time factor {:.1}; per simulated second: physics {:.1} ms, sensing {:.1} ms, \
          controller {:.1} ms, metrics {:.1} ms",
         sim / wall,
         per(after.physics_s, before.physics_s),
@@ -50,4 +67,57 @@ fn main() {
         per(after.control_s, before.control_s),
         per(after.metrics_s, before.metrics_s),
     );
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let n: usize = args.next().map_or(1000, |a| a.parse().expect("N"));
+    let steps: usize = args.next().map_or(100, |a| a.parse().expect("steps"));
+    let (mut a, _) = runner(n, "A_");
+    let (mut b, paired) = runner(n, "B_");
+    let runners: Vec<&mut Runner<Er1Plant>> = if paired {
+        vec![&mut a, &mut b]
+    } else {
+        vec![&mut a]
+    };
+    let mut runners = runners;
+    let before: Vec<_> = runners.iter().map(|r| *r.timings()).collect();
+    let mut wall = vec![0.0; runners.len()];
+    for _ in 0..steps {
+        for (k, r) in runners.iter_mut().enumerate() {
+            let t0 = Instant::now();
+            r.step().unwrap();
+            wall[k] += t0.elapsed().as_secs_f64();
+        }
+    }
+    let sim = steps as f64 * runners[0].settings.control_dt;
+    for (k, r) in runners.iter().enumerate() {
+        split(
+            &format!("N = {n} {}", ["A", "B"][k]),
+            r,
+            before[k],
+            wall[k],
+            sim,
+        );
+    }
+    if paired {
+        let (pa, pb) = (
+            runners[0].timings().physics_s - before[0].physics_s,
+            runners[1].timings().physics_s - before[1].physics_s,
+        );
+        let (ta, tb) = (
+            runners[0].plant.world.true_poses(),
+            runners[1].plant.world.true_poses(),
+        );
+        let diff =
+            ta.x.iter()
+                .zip(&tb.x)
+                .chain(ta.y.iter().zip(&tb.y))
+                .map(|(p, q)| (p - q).abs())
+                .fold(0.0, f64::max);
+        println!(
+            "physics B/A = {:.3}; largest position difference B − A {diff:.3e} m",
+            pb / pa
+        );
+    }
 }

@@ -185,6 +185,14 @@ impl PhysicsWorld {
         // pusher with 36 N of traction sink ~7 mm into it (~2 mm at this stiffness).
         rapier.integration_parameters.contact_softness =
             SpringCoefficients::contact_static_defaults();
+        // No continuous collision detection: rapier's CCD acts on a body that moves more than
+        // about half its thinnest extent in one step. An ER1 tops out at 0.5 m/s rim speed
+        // (models/er1.toml), and no footprint point moves faster than 0.5 + 2.6 rad/s × 0.33 m
+        // ≈ 1.4 m/s, i.e. < 2.5 cm per 60 Hz step, against a 0.40 m wide footprint and 1 m
+        // walls; rapier's speculative contacts (2 cm prediction distance) catch the rest.
+        // CCD never triggered here, so switching it off changes no trajectory (bit for bit in
+        // the coupled grasp run), but its per-step fast-body checks cost ~8% of the physics.
+        rapier.integration_parameters.max_ccd_substeps = 0;
         add_walls(&mut rapier, &config);
         for o in &config.obstacles {
             add_obstacle(&mut rapier, o);
