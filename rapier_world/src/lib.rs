@@ -75,7 +75,8 @@
 //!
 //! ## Sensing and odometry
 //!
-//! [`PhysicsWorld::sense`] finds neighbours within range R with rapier's broad-phase BVH, keeps
+//! [`PhysicsWorld::sense`] finds neighbours within range R with a uniform grid over the true
+//! positions (`isoswarm_core::grid`, cells of side R, rebuilt at each call), keeps
 //! the nearest `max_neighbours`, in the robot's frame, with optional seeded noise and dropout
 //! ([`SensingParams`]). The pose the frame reports is the robot's own estimate from wheel
 //! odometry ([`OdometryParams`]): the encoders read the longitudinal ground speed of each wheel

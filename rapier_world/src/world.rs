@@ -3,13 +3,14 @@
 
 use std::collections::BTreeSet;
 
+use isoswarm_core::grid::UniformGrid;
 use isoswarm_core::{SensorFrame, WheelSpeeds};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rapier2d::geometry::{Aabb, ColliderBuilder};
+use rapier2d::geometry::ColliderBuilder;
 use rapier2d::math::{Pose, Rotation, Vector};
 use rapier2d::parry::mass_properties::MassProperties;
-use rapier2d::pipeline::{PhysicsWorld as RapierWorld, QueryFilter};
+use rapier2d::pipeline::PhysicsWorld as RapierWorld;
 use rapier2d::prelude::{RigidBodyBuilder, RigidBodyHandle, SpringCoefficients};
 use serde::{Deserialize, Serialize};
 
@@ -109,9 +110,6 @@ pub struct PhysicsWorld {
     config: WorldConfig,
     #[serde(skip)]
     geom: WheelGeometry,
-    /// Farthest footprint corner from the centre of mass (m).
-    #[serde(skip)]
-    footprint_radius: f64,
     /// Body of each slot; `None` for a free slot.
     bodies: Vec<Option<RigidBodyHandle>>,
     /// Whether the slot's robot was quarantined (its body is disabled).
@@ -145,13 +143,17 @@ pub struct PhysicsWorld {
     /// Floor impulses applied before rapier's solve this step (scratch).
     #[serde(skip)]
     pre_impulses: Vec<PatchImpulses>,
-    /// Farthest any footprint point was moved by last step's after-contact floor correction
-    /// (m): the broad phase's boxes may lag the bodies by that much until the next step.
-    correction_margin: f64,
     free: BTreeSet<u32>,
     quarantined: Vec<RobotId>,
     sense_rng: ChaCha8Rng,
     odo_rng: ChaCha8Rng,
+    /// Sensing: the true positions of the simulated robots, binned in cells of the sensing
+    /// range (scratch, rebuilt at every `sense`).
+    #[serde(skip)]
+    grid: UniformGrid,
+    /// Sensing scratch: which slots hold a simulated robot.
+    #[serde(skip)]
+    sensed: Vec<bool>,
     /// Sensing scratch: (true squared distance, slot) of the candidates of one robot.
     #[serde(skip)]
     candidates: Vec<(f64, u32)>,
@@ -159,14 +161,6 @@ pub struct PhysicsWorld {
     /// distance) of the readings of one robot.
     #[serde(skip)]
     readings: Vec<(f64, f64, f64, u32)>,
-    /// Robots were added or removed since rapier last updated its broad phase.
-    broad_phase_stale: bool,
-    /// The next step must write every body through `get_mut`, changed or not: rapier's
-    /// collision-only update (run by [`Self::sense`] after robots were added or removed) takes
-    /// its list of modified bodies without updating its islands, so a body added then is in no
-    /// island until it is marked modified again. Also set after a restore, to be safe.
-    #[serde(skip)]
-    retouch_bodies: bool,
     time: f64,
 }
 
@@ -174,7 +168,7 @@ impl PhysicsWorld {
     /// Builds an empty world (walls and obstacles, no robots) from a validated configuration.
     pub fn new(config: WorldConfig) -> Result<Self, WorldError> {
         config.validate()?;
-        let (geom, footprint_radius) = derived(&config);
+        let geom = derived(&config);
         let mut rapier = RapierWorld::new();
         // Top-down world: the floor is the plane of the simulation, so gravity only enters
         // through the wheel loads, never as a force in the plane.
@@ -205,7 +199,6 @@ impl PhysicsWorld {
             rapier,
             config,
             geom,
-            footprint_radius,
             bodies: Vec::new(),
             is_quarantined: Vec::new(),
             commands: Vec::new(),
@@ -220,15 +213,14 @@ impl PhysicsWorld {
             pre_vel: Vec::new(),
             pre_com: Vec::new(),
             pre_impulses: Vec::new(),
-            correction_margin: 0.0,
             free: BTreeSet::new(),
             quarantined: Vec::new(),
             sense_rng,
             odo_rng,
+            grid: UniformGrid::default(),
+            sensed: Vec::new(),
             candidates: Vec::new(),
             readings: Vec::new(),
-            broad_phase_stale: false,
-            retouch_bodies: false,
             time: 0.0,
         })
     }
@@ -358,7 +350,6 @@ impl PhysicsWorld {
             s * gaussian(&mut self.odo_rng),
             s * gaussian(&mut self.odo_rng),
         ];
-        self.broad_phase_stale = true;
         Ok(RobotId(slot as u32))
     }
 
@@ -378,7 +369,6 @@ impl PhysicsWorld {
         self.pushes[i] = [0.0; 2];
         self.quarantined.retain(|&q| q != id);
         self.free.insert(id.0);
-        self.broad_phase_stale = true;
         Ok(())
     }
 
@@ -542,7 +532,7 @@ impl PhysicsWorld {
                 let (nv, nw) = (Vector::new(v.vx as f32, v.vy as f32), v.omega as f32);
                 // The setters below change nothing for equal values (rapier compares them), so
                 // skipping the write then is exact.
-                if (nv != lv32 || nw != w32 || self.retouch_bodies)
+                if (nv != lv32 || nw != w32)
                     && let Some(body) = self.rapier.bodies.get_mut(h)
                 {
                     body.set_linvel(nv, true);
@@ -552,10 +542,7 @@ impl PhysicsWorld {
             // A non-finite state is left for the checks after the step to quarantine.
         }
 
-        self.retouch_bodies = false;
         self.rapier.step();
-        self.broad_phase_stale = false;
-        self.correction_margin = 0.0;
         self.time += dt;
 
         let mut newly: Vec<RobotId> = Vec::new(); // allocates only if something is quarantined
@@ -645,9 +632,6 @@ impl PhysicsWorld {
                 let (s, c) = heading.sin_cos();
                 x = com[0] - c * geom.com_x;
                 y = com[1] - s * geom.com_x;
-                self.correction_margin = self
-                    .correction_margin
-                    .max((dvx.hypot(dvy) + dw.abs() * self.footprint_radius) * dt);
                 if let Some(body) = self.rapier.bodies.get_mut(h) {
                     body.set_position(
                         Pose::new(Vector::new(x as f32, y as f32), theta as f32),
@@ -710,7 +694,6 @@ impl PhysicsWorld {
             }
             self.quarantined.push(id);
         }
-        self.broad_phase_stale = true;
         Err(WorldError::Quarantined { robots: newly })
     }
 
@@ -721,8 +704,8 @@ impl PhysicsWorld {
     /// (true positions: range is physics); it is then reported, with Gaussian noise of
     /// `noise_std` on each coordinate and unless dropped out, as a relative position in the
     /// robot's own frame. Up to `min(sensing.max_neighbours, frame.max_neighbours)` are kept,
-    /// nearest (as measured) first. Candidates come from rapier's broad-phase BVH (a box query
-    /// around each robot), never from a scan over all pairs.
+    /// nearest (as measured) first. Candidates come from a uniform grid over the true positions
+    /// (cells of side R, rebuilt at each call), never from a scan over all pairs.
     ///
     /// `frame` is resized to [`Self::slot_count`] if needed; free and quarantined slots are
     /// marked inactive with no neighbours.
@@ -731,34 +714,30 @@ impl PhysicsWorld {
         if frame.len() != n {
             frame.resize(n);
         }
-        if self.broad_phase_stale {
-            // Robots added since the last step are not in the BVH yet.
-            self.rapier.detect_collisions(&(), &());
-            self.broad_phase_stale = false;
-            self.retouch_bodies = true;
-        }
         let params = self.config.sensing;
         let k = params.max_neighbours.min(frame.max_neighbours);
         let fk = frame.max_neighbours;
         let range2 = params.range * params.range;
-        // The BVH holds f32 boxes: widen the query a little so rounding never loses a neighbour
-        // exactly at range; the exact f64 distance test below decides.
-        // And the last step's floor correction moved some bodies after rapier had boxed them.
-        let reach =
-            (params.range + 1e-3 + 1e-6 * params.range + 2.0 * self.correction_margin) as f32;
         let reported = if self.config.odometry.enabled {
             &self.estimate
         } else {
             &self.truth
         };
-        let query = self.rapier.broad_phase.as_query_pipeline(
-            self.rapier.narrow_phase.query_dispatcher(),
-            &self.rapier.bodies,
-            &self.rapier.colliders,
-            QueryFilter::default(),
-        );
+        self.sensed.clear();
+        self.sensed
+            .extend((0..n).map(|i| self.bodies[i].is_some() && !self.is_quarantined[i]));
+        // Candidates from a uniform grid over the true positions (the ones the range test
+        // uses), rebuilt here in O(N): it reads only the world's own position arrays, where a
+        // query of rapier's broad-phase BVH walks the tree and reads every candidate collider
+        // to learn whose it is. The grid's test is strict (d² < r²) and the range inclusive,
+        // so it is built a hair wider and the exact test below decides, as before.
+        let reach = params.range * (1.0 + 1e-9) + 1e-12;
+        if k > 0 {
+            self.grid
+                .rebuild(reach, &self.truth.x, &self.truth.y, &self.sensed);
+        }
         for i in 0..n {
-            let active = self.bodies[i].is_some() && !self.is_quarantined[i];
+            let active = self.sensed[i];
             frame.active[i] = active;
             frame.neighbour_count[i] = 0;
             if !active {
@@ -774,32 +753,17 @@ impl PhysicsWorld {
                 continue;
             }
             let (x, y) = (self.truth.x[i], self.truth.y[i]);
-            // One top-down BVH query per robot, a box of half-size R around it. A robot's pose
-            // point lies inside its collider's box, so no neighbour within R is missed. (A
-            // single traversal of the tree against itself was tried: no faster here, and its
-            // deeper traversal stack spills to the heap.)
-            let centre = Vector::new(x as f32, y as f32);
-            let aabb = Aabb::new(centre - Vector::splat(reach), centre + Vector::splat(reach));
             self.candidates.clear();
-            for (_, co) in query.intersect_aabb_conservative(aabb) {
-                // Walls and obstacles carry u128::MAX in `user_data`, robots their slot.
-                let j = co.user_data;
-                if j >= n as u128 {
-                    continue;
+            let candidates = &mut self.candidates;
+            // The grid's d² is `(x_j − x)² + (y_j − y)²` from copies of the same f64 positions:
+            // bit for bit the distance the BVH path computed.
+            self.grid.for_each_within(x, y, reach, |j, _, _, d2| {
+                if j != i && d2 <= range2 {
+                    candidates.push((d2, j as u32));
                 }
-                let j = j as usize;
-                if j == i || self.bodies[j].is_none() || self.is_quarantined[j] {
-                    continue;
-                }
-                let dx = self.truth.x[j] - x;
-                let dy = self.truth.y[j] - y;
-                let d2 = dx * dx + dy * dy;
-                if d2 <= range2 {
-                    self.candidates.push((d2, j as u32));
-                }
-            }
+            });
             // Sorted by true distance (ties by id) so the noise draws do not depend on the
-            // BVH's traversal order.
+            // grid's traversal order.
             self.candidates
                 .sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             let (s, c) = self.truth.theta[i].sin_cos();
@@ -837,7 +801,7 @@ impl PhysicsWorld {
 }
 
 /// First bytes of a [`PhysicsWorld::snapshot`]: format name and version.
-const SNAPSHOT_MAGIC: &[u8; 8] = b"ISWORLD1";
+const SNAPSHOT_MAGIC: &[u8; 8] = b"ISWORLD2";
 
 /// [`WorldConfig`] through its TOML text (Rust prints floats so that they read back exactly).
 mod config_as_toml {
@@ -854,21 +818,17 @@ mod config_as_toml {
     }
 }
 
-/// What the wheel model and the sensing derive from the configuration: not part of a snapshot.
-fn derived(config: &WorldConfig) -> (WheelGeometry, f64) {
+/// What the wheel model derives from the configuration: not part of a snapshot.
+fn derived(config: &WorldConfig) -> WheelGeometry {
     let robot = &config.robot;
-    let geom = WheelGeometry {
+    WheelGeometry {
         mass: robot.mass(),
         inertia: robot.inertia(),
         half_track: 0.5 * robot.track_width,
         com_x: robot.center_of_mass_x,
         traction_limit: robot.traction_limit(),
         friction_limit: robot.wheel_friction_limit(),
-    };
-    // Farthest footprint corner from the centre of mass.
-    let dx =
-        (robot.footprint_center_x - robot.center_of_mass_x).abs() + 0.5 * robot.footprint_length;
-    (geom, dx.hypot(0.5 * robot.footprint_width))
+    }
 }
 
 impl PhysicsWorld {
@@ -927,11 +887,10 @@ impl PhysicsWorld {
                 )));
             }
         }
-        (w.geom, w.footprint_radius) = derived(&w.config);
+        w.geom = derived(&w.config);
         w.pre_heading = vec![Heading::default(); n];
         w.heading_cache = vec![HeadingCache::default(); n];
         w.estimate_heading = vec![Heading::default(); n];
-        w.retouch_bodies = true;
         w.pre_vel = vec![BodyVelocity::default(); n];
         w.pre_com = vec![[0.0; 2]; n];
         w.pre_impulses = vec![[[0.0; 2]; 2]; n];
