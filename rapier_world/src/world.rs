@@ -3,13 +3,14 @@
 
 use std::collections::BTreeSet;
 
+use isoswarm_core::grid::UniformGrid;
 use isoswarm_core::{SensorFrame, WheelSpeeds};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rapier2d::geometry::{Aabb, ColliderBuilder};
-use rapier2d::math::{Pose, Vector};
+use rapier2d::geometry::ColliderBuilder;
+use rapier2d::math::{Pose, Rotation, Vector};
 use rapier2d::parry::mass_properties::MassProperties;
-use rapier2d::pipeline::{PhysicsWorld as RapierWorld, QueryFilter};
+use rapier2d::pipeline::PhysicsWorld as RapierWorld;
 use rapier2d::prelude::{RigidBodyBuilder, RigidBodyHandle, SpringCoefficients};
 use serde::{Deserialize, Serialize};
 
@@ -17,8 +18,8 @@ use crate::config::{Obstacle, WorldConfig, is_convex};
 use crate::error::{RobotId, WorldError, invalid};
 use crate::noise::gaussian;
 use crate::wheel::{
-    BodyVelocity, PatchImpulses, WheelGeometry, apply_wheel_patches, continue_wheel_patches,
-    patch_ground_speeds,
+    BodyVelocity, PatchImpulses, WheelGeometry, apply_wheel_patches_sc, continue_wheel_patches_sc,
+    patch_ground_speeds_sc,
 };
 
 /// A planar pose: position of the robot's axle centre and heading (m, rad, world frame).
@@ -109,9 +110,6 @@ pub struct PhysicsWorld {
     config: WorldConfig,
     #[serde(skip)]
     geom: WheelGeometry,
-    /// Farthest footprint corner from the centre of mass (m).
-    #[serde(skip)]
-    footprint_radius: f64,
     /// Body of each slot; `None` for a free slot.
     bodies: Vec<Option<RigidBodyHandle>>,
     /// Whether the slot's robot was quarantined (its body is disabled).
@@ -127,7 +125,15 @@ pub struct PhysicsWorld {
     odo_scale: Vec<[f64; 2]>,
     /// Heading of each body at the start of the current step (scratch).
     #[serde(skip)]
-    pre_theta: Vec<f64>,
+    pre_heading: Vec<Heading>,
+    /// Heading of each body as last computed, keyed by its rotation (scratch): a body the step
+    /// did not move again starts the next step where the last one ended, without a second
+    /// `atan2` and `sin_cos`.
+    #[serde(skip)]
+    heading_cache: Vec<HeadingCache>,
+    /// Sine and cosine of each odometry heading, keyed by the heading (scratch).
+    #[serde(skip)]
+    estimate_heading: Vec<Heading>,
     /// Velocity of each body after this step's floor impulses, before rapier's solve (scratch).
     #[serde(skip)]
     pre_vel: Vec<BodyVelocity>,
@@ -137,13 +143,17 @@ pub struct PhysicsWorld {
     /// Floor impulses applied before rapier's solve this step (scratch).
     #[serde(skip)]
     pre_impulses: Vec<PatchImpulses>,
-    /// Farthest any footprint point was moved by last step's after-contact floor correction
-    /// (m): the broad phase's boxes may lag the bodies by that much until the next step.
-    correction_margin: f64,
     free: BTreeSet<u32>,
     quarantined: Vec<RobotId>,
     sense_rng: ChaCha8Rng,
     odo_rng: ChaCha8Rng,
+    /// Sensing: the true positions of the simulated robots, binned in cells of the sensing
+    /// range (scratch, rebuilt at every `sense`).
+    #[serde(skip)]
+    grid: UniformGrid,
+    /// Sensing scratch: which slots hold a simulated robot.
+    #[serde(skip)]
+    sensed: Vec<bool>,
     /// Sensing scratch: (true squared distance, slot) of the candidates of one robot.
     #[serde(skip)]
     candidates: Vec<(f64, u32)>,
@@ -151,8 +161,6 @@ pub struct PhysicsWorld {
     /// distance) of the readings of one robot.
     #[serde(skip)]
     readings: Vec<(f64, f64, f64, u32)>,
-    /// Robots were added or removed since rapier last updated its broad phase.
-    broad_phase_stale: bool,
     time: f64,
 }
 
@@ -160,7 +168,7 @@ impl PhysicsWorld {
     /// Builds an empty world (walls and obstacles, no robots) from a validated configuration.
     pub fn new(config: WorldConfig) -> Result<Self, WorldError> {
         config.validate()?;
-        let (geom, footprint_radius) = derived(&config);
+        let geom = derived(&config);
         let mut rapier = RapierWorld::new();
         // Top-down world: the floor is the plane of the simulation, so gravity only enters
         // through the wheel loads, never as a force in the plane.
@@ -171,6 +179,14 @@ impl PhysicsWorld {
         // pusher with 36 N of traction sink ~7 mm into it (~2 mm at this stiffness).
         rapier.integration_parameters.contact_softness =
             SpringCoefficients::contact_static_defaults();
+        // No continuous collision detection: rapier's CCD acts on a body that moves more than
+        // about half its thinnest extent in one step. An ER1 tops out at 0.5 m/s rim speed
+        // (models/er1.toml), and no footprint point moves faster than 0.5 + 2.6 rad/s × 0.33 m
+        // ≈ 1.4 m/s, i.e. < 2.5 cm per 60 Hz step, against a 0.40 m wide footprint and 1 m
+        // walls; rapier's speculative contacts (2 cm prediction distance) catch the rest.
+        // CCD never triggered here, so switching it off changes no trajectory (bit for bit in
+        // the coupled grasp run), but its per-step fast-body checks cost ~8% of the physics.
+        rapier.integration_parameters.max_ccd_substeps = 0;
         add_walls(&mut rapier, &config);
         for o in &config.obstacles {
             add_obstacle(&mut rapier, o);
@@ -183,7 +199,6 @@ impl PhysicsWorld {
             rapier,
             config,
             geom,
-            footprint_radius,
             bodies: Vec::new(),
             is_quarantined: Vec::new(),
             commands: Vec::new(),
@@ -192,18 +207,20 @@ impl PhysicsWorld {
             estimate: Kinematics::default(),
             wheel_ground_speeds: Vec::new(),
             odo_scale: Vec::new(),
-            pre_theta: Vec::new(),
+            pre_heading: Vec::new(),
+            heading_cache: Vec::new(),
+            estimate_heading: Vec::new(),
             pre_vel: Vec::new(),
             pre_com: Vec::new(),
             pre_impulses: Vec::new(),
-            correction_margin: 0.0,
             free: BTreeSet::new(),
             quarantined: Vec::new(),
             sense_rng,
             odo_rng,
+            grid: UniformGrid::default(),
+            sensed: Vec::new(),
             candidates: Vec::new(),
             readings: Vec::new(),
-            broad_phase_stale: false,
             time: 0.0,
         })
     }
@@ -283,7 +300,9 @@ impl PhysicsWorld {
                 self.estimate.resize(n);
                 self.wheel_ground_speeds.push([0.0; 2]);
                 self.odo_scale.push([0.0; 2]);
-                self.pre_theta.push(0.0);
+                self.pre_heading.push(Heading::default());
+                self.heading_cache.push(HeadingCache::default());
+                self.estimate_heading.push(Heading::default());
                 self.pre_vel.push(BodyVelocity::default());
                 self.pre_com.push([0.0; 2]);
                 self.pre_impulses.push([[0.0; 2]; 2]);
@@ -331,7 +350,6 @@ impl PhysicsWorld {
             s * gaussian(&mut self.odo_rng),
             s * gaussian(&mut self.odo_rng),
         ];
-        self.broad_phase_stale = true;
         Ok(RobotId(slot as u32))
     }
 
@@ -351,7 +369,6 @@ impl PhysicsWorld {
         self.pushes[i] = [0.0; 2];
         self.quarantined.retain(|&q| q != id);
         self.free.insert(id.0);
-        self.broad_phase_stale = true;
         Ok(())
     }
 
@@ -477,24 +494,28 @@ impl PhysicsWorld {
             if self.is_quarantined[i] {
                 continue;
             }
-            let Some(body) = self.rapier.bodies.get_mut(h) else {
+            // Read through `get`, not `get_mut`: `get_mut` puts the body on rapier's list of
+            // user-modified bodies, which its next step walks (islands, change flags,
+            // non-finite checks), so only bodies whose velocity really changes are written.
+            let Some(body) = self.rapier.bodies.get(h) else {
                 continue;
             };
             let lv = body.linvel();
-            let theta = body.rotation().angle() as f64;
-            self.pre_theta[i] = theta;
+            let heading = self.heading_cache[i].heading_of(body.rotation());
+            self.pre_heading[i] = heading;
             let com = body.center_of_mass();
             self.pre_com[i] = [com.x as f64, com.y as f64];
+            let (lv32, w32) = (lv, body.angvel());
             let mut v = BodyVelocity {
                 vx: lv.x as f64,
                 vy: lv.y as f64,
-                omega: body.angvel() as f64,
+                omega: w32 as f64,
             };
             let push = self.pushes[i];
             if push != [0.0; 2] {
                 // Folded into the velocity before the floor impulses so friction sees it in the
                 // same step (a force rapier integrated later would get one step of free slide).
-                let (s, c) = theta.sin_cos();
+                let (s, c) = heading.sin_cos();
                 let r = [-c * geom.com_x, -s * geom.com_x];
                 v.apply(
                     [push[0] * dt, push[1] * dt],
@@ -504,18 +525,24 @@ impl PhysicsWorld {
                 );
                 self.pushes[i] = [0.0; 2];
             }
-            self.pre_impulses[i] = apply_wheel_patches(&mut v, theta, &geom, self.commands[i], dt);
+            self.pre_impulses[i] =
+                apply_wheel_patches_sc(&mut v, heading.sin_cos(), &geom, self.commands[i], dt);
             self.pre_vel[i] = v;
             if v.vx.is_finite() && v.vy.is_finite() && v.omega.is_finite() {
-                body.set_linvel(Vector::new(v.vx as f32, v.vy as f32), true);
-                body.set_angvel(v.omega as f32, true);
+                let (nv, nw) = (Vector::new(v.vx as f32, v.vy as f32), v.omega as f32);
+                // The setters below change nothing for equal values (rapier compares them), so
+                // skipping the write then is exact.
+                if (nv != lv32 || nw != w32)
+                    && let Some(body) = self.rapier.bodies.get_mut(h)
+                {
+                    body.set_linvel(nv, true);
+                    body.set_angvel(nw, true);
+                }
             }
             // A non-finite state is left for the checks after the step to quarantine.
         }
 
         self.rapier.step();
-        self.broad_phase_stale = false;
-        self.correction_margin = 0.0;
         self.time += dt;
 
         let mut newly: Vec<RobotId> = Vec::new(); // allocates only if something is quarantined
@@ -543,7 +570,9 @@ impl PhysicsWorld {
             };
             let pos = body.position();
             let (mut x, mut y) = (pos.translation.x as f64, pos.translation.y as f64);
-            let mut theta = pos.rotation.angle() as f64;
+            // Cached by rotation: the next step starts from this one unless it is moved below.
+            let mut heading = self.heading_cache[i].heading_of(&pos.rotation);
+            let mut theta = heading.theta;
             let lv = body.linvel();
             let mut v = BodyVelocity {
                 vx: lv.x as f64,
@@ -571,12 +600,13 @@ impl PhysicsWorld {
             // tyres must resist that push too.
             let pre = self.pre_vel[i];
             let pc = self.pre_com[i];
-            let (s, c) = theta.sin_cos();
+            let pre_heading = self.pre_heading[i];
+            let (s, c) = heading.sin_cos();
             let com_now = [x + c * geom.com_x, y + s * geom.com_x];
             let moved = BodyVelocity {
                 vx: (com_now[0] - pc[0]) / dt,
                 vy: (com_now[1] - pc[1]) / dt,
-                omega: wrap_angle(theta - self.pre_theta[i]) / dt,
+                omega: wrap_angle(theta - pre_heading.theta) / dt,
             };
             // Positions are f32 in rapier: below this, a displacement difference is rounding.
             let f32_noise = 1e-5 * (1.0 + com_now[0].abs() + com_now[1].abs()) / dt;
@@ -586,9 +616,9 @@ impl PhysicsWorld {
             {
                 let before = moved;
                 v = moved;
-                continue_wheel_patches(
+                continue_wheel_patches_sc(
                     &mut v,
-                    theta,
+                    heading.sin_cos(),
                     &geom,
                     self.commands[i],
                     dt,
@@ -598,12 +628,10 @@ impl PhysicsWorld {
                 // Centre of mass and heading moved by the velocity change over the step.
                 let com = [com_now[0] + dvx * dt, com_now[1] + dvy * dt];
                 theta += dw * dt;
-                let (s, c) = theta.sin_cos();
+                heading = Heading::of(theta);
+                let (s, c) = heading.sin_cos();
                 x = com[0] - c * geom.com_x;
                 y = com[1] - s * geom.com_x;
-                self.correction_margin = self
-                    .correction_margin
-                    .max((dvx.hypot(dvy) + dw.abs() * self.footprint_radius) * dt);
                 if let Some(body) = self.rapier.bodies.get_mut(h) {
                     body.set_position(
                         Pose::new(Vector::new(x as f32, y as f32), theta as f32),
@@ -613,9 +641,10 @@ impl PhysicsWorld {
                     body.set_angvel(v.omega as f32, true);
                 }
                 theta = wrap_angle(theta);
+                heading = Heading::of(theta);
             }
             // Axle-centre velocity: centre-of-mass velocity plus ω × (axle − com).
-            let (s, c) = theta.sin_cos();
+            let (s, c) = heading.sin_cos();
             let axle_v = v.at([-c * geom.com_x, -s * geom.com_x]);
             self.truth.x[i] = x;
             self.truth.y[i] = y;
@@ -627,7 +656,7 @@ impl PhysicsWorld {
             // Encoders: the velocity that moved the body this step, seen from the wheels'
             // directions at the start of the step (rapier integrates the step with the
             // post-solve velocity from the start pose).
-            let ground = patch_ground_speeds(&v, self.pre_theta[i], &geom);
+            let ground = patch_ground_speeds_sc(&v, pre_heading.sin_cos(), &geom);
             self.wheel_ground_speeds[i] = ground;
             let mut meas = ground;
             for (m, scale) in meas.iter_mut().zip(self.odo_scale[i]) {
@@ -641,13 +670,15 @@ impl PhysicsWorld {
             // Forward Euler from the start-of-step heading: the same discretisation the
             // physics uses, so noise-free odometry follows the simulated path step for step.
             let th = self.estimate.theta[i];
-            let (s, c) = th.sin_cos();
+            let (s, c) = self.estimate_heading[i].sin_cos_of(th);
             self.estimate.x[i] += fwd * c * dt;
             self.estimate.y[i] += fwd * s * dt;
             let th = wrap_angle(th + yaw * dt);
             self.estimate.theta[i] = th;
-            self.estimate.vx[i] = fwd * th.cos();
-            self.estimate.vy[i] = fwd * th.sin();
+            // Kept for the next step, which starts from this heading.
+            let (s, c) = self.estimate_heading[i].sin_cos_of(th);
+            self.estimate.vx[i] = fwd * c;
+            self.estimate.vy[i] = fwd * s;
             self.estimate.omega[i] = yaw;
         }
         if newly.is_empty() {
@@ -663,7 +694,6 @@ impl PhysicsWorld {
             }
             self.quarantined.push(id);
         }
-        self.broad_phase_stale = true;
         Err(WorldError::Quarantined { robots: newly })
     }
 
@@ -674,8 +704,8 @@ impl PhysicsWorld {
     /// (true positions: range is physics); it is then reported, with Gaussian noise of
     /// `noise_std` on each coordinate and unless dropped out, as a relative position in the
     /// robot's own frame. Up to `min(sensing.max_neighbours, frame.max_neighbours)` are kept,
-    /// nearest (as measured) first. Candidates come from rapier's broad-phase BVH (a box query
-    /// around each robot), never from a scan over all pairs.
+    /// nearest (as measured) first. Candidates come from a uniform grid over the true positions
+    /// (cells of side R, rebuilt at each call), never from a scan over all pairs.
     ///
     /// `frame` is resized to [`Self::slot_count`] if needed; free and quarantined slots are
     /// marked inactive with no neighbours.
@@ -684,33 +714,30 @@ impl PhysicsWorld {
         if frame.len() != n {
             frame.resize(n);
         }
-        if self.broad_phase_stale {
-            // Robots added since the last step are not in the BVH yet.
-            self.rapier.detect_collisions(&(), &());
-            self.broad_phase_stale = false;
-        }
         let params = self.config.sensing;
         let k = params.max_neighbours.min(frame.max_neighbours);
         let fk = frame.max_neighbours;
         let range2 = params.range * params.range;
-        // The BVH holds f32 boxes: widen the query a little so rounding never loses a neighbour
-        // exactly at range; the exact f64 distance test below decides.
-        // And the last step's floor correction moved some bodies after rapier had boxed them.
-        let reach =
-            (params.range + 1e-3 + 1e-6 * params.range + 2.0 * self.correction_margin) as f32;
         let reported = if self.config.odometry.enabled {
             &self.estimate
         } else {
             &self.truth
         };
-        let query = self.rapier.broad_phase.as_query_pipeline(
-            self.rapier.narrow_phase.query_dispatcher(),
-            &self.rapier.bodies,
-            &self.rapier.colliders,
-            QueryFilter::default(),
-        );
+        self.sensed.clear();
+        self.sensed
+            .extend((0..n).map(|i| self.bodies[i].is_some() && !self.is_quarantined[i]));
+        // Candidates from a uniform grid over the true positions (the ones the range test
+        // uses), rebuilt here in O(N): it reads only the world's own position arrays, where a
+        // query of rapier's broad-phase BVH walks the tree and reads every candidate collider
+        // to learn whose it is. The grid's test is strict (d² < r²) and the range inclusive,
+        // so it is built a hair wider and the exact test below decides, as before.
+        let reach = params.range * (1.0 + 1e-9) + 1e-12;
+        if k > 0 {
+            self.grid
+                .rebuild(reach, &self.truth.x, &self.truth.y, &self.sensed);
+        }
         for i in 0..n {
-            let active = self.bodies[i].is_some() && !self.is_quarantined[i];
+            let active = self.sensed[i];
             frame.active[i] = active;
             frame.neighbour_count[i] = 0;
             if !active {
@@ -726,32 +753,17 @@ impl PhysicsWorld {
                 continue;
             }
             let (x, y) = (self.truth.x[i], self.truth.y[i]);
-            // One top-down BVH query per robot, a box of half-size R around it. A robot's pose
-            // point lies inside its collider's box, so no neighbour within R is missed. (A
-            // single traversal of the tree against itself was tried: no faster here, and its
-            // deeper traversal stack spills to the heap.)
-            let centre = Vector::new(x as f32, y as f32);
-            let aabb = Aabb::new(centre - Vector::splat(reach), centre + Vector::splat(reach));
             self.candidates.clear();
-            for (_, co) in query.intersect_aabb_conservative(aabb) {
-                // Walls and obstacles carry u128::MAX in `user_data`, robots their slot.
-                let j = co.user_data;
-                if j >= n as u128 {
-                    continue;
+            let candidates = &mut self.candidates;
+            // The grid's d² is `(x_j − x)² + (y_j − y)²` from copies of the same f64 positions:
+            // bit for bit the distance the BVH path computed.
+            self.grid.for_each_within(x, y, reach, |j, _, _, d2| {
+                if j != i && d2 <= range2 {
+                    candidates.push((d2, j as u32));
                 }
-                let j = j as usize;
-                if j == i || self.bodies[j].is_none() || self.is_quarantined[j] {
-                    continue;
-                }
-                let dx = self.truth.x[j] - x;
-                let dy = self.truth.y[j] - y;
-                let d2 = dx * dx + dy * dy;
-                if d2 <= range2 {
-                    self.candidates.push((d2, j as u32));
-                }
-            }
+            });
             // Sorted by true distance (ties by id) so the noise draws do not depend on the
-            // BVH's traversal order.
+            // grid's traversal order.
             self.candidates
                 .sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             let (s, c) = self.truth.theta[i].sin_cos();
@@ -789,7 +801,7 @@ impl PhysicsWorld {
 }
 
 /// First bytes of a [`PhysicsWorld::snapshot`]: format name and version.
-const SNAPSHOT_MAGIC: &[u8; 8] = b"ISWORLD1";
+const SNAPSHOT_MAGIC: &[u8; 8] = b"ISWORLD2";
 
 /// [`WorldConfig`] through its TOML text (Rust prints floats so that they read back exactly).
 mod config_as_toml {
@@ -806,21 +818,17 @@ mod config_as_toml {
     }
 }
 
-/// What the wheel model and the sensing derive from the configuration: not part of a snapshot.
-fn derived(config: &WorldConfig) -> (WheelGeometry, f64) {
+/// What the wheel model derives from the configuration: not part of a snapshot.
+fn derived(config: &WorldConfig) -> WheelGeometry {
     let robot = &config.robot;
-    let geom = WheelGeometry {
+    WheelGeometry {
         mass: robot.mass(),
         inertia: robot.inertia(),
         half_track: 0.5 * robot.track_width,
         com_x: robot.center_of_mass_x,
         traction_limit: robot.traction_limit(),
         friction_limit: robot.wheel_friction_limit(),
-    };
-    // Farthest footprint corner from the centre of mass.
-    let dx =
-        (robot.footprint_center_x - robot.center_of_mass_x).abs() + 0.5 * robot.footprint_length;
-    (geom, dx.hypot(0.5 * robot.footprint_width))
+    }
 }
 
 impl PhysicsWorld {
@@ -879,8 +887,10 @@ impl PhysicsWorld {
                 )));
             }
         }
-        (w.geom, w.footprint_radius) = derived(&w.config);
-        w.pre_theta = vec![0.0; n];
+        w.geom = derived(&w.config);
+        w.pre_heading = vec![Heading::default(); n];
+        w.heading_cache = vec![HeadingCache::default(); n];
+        w.estimate_heading = vec![Heading::default(); n];
         w.pre_vel = vec![BodyVelocity::default(); n];
         w.pre_com = vec![[0.0; 2]; n];
         w.pre_impulses = vec![[[0.0; 2]; 2]; n];
@@ -913,10 +923,88 @@ impl PhysicsWorld {
     }
 }
 
+/// A heading (rad) with its sine and cosine.
+#[derive(Debug, Clone, Copy)]
+struct Heading {
+    theta: f64,
+    sin: f64,
+    cos: f64,
+}
+
+impl Default for Heading {
+    /// No heading: NaN matches no key, so the first lookup computes.
+    fn default() -> Self {
+        Self {
+            theta: f64::NAN,
+            sin: f64::NAN,
+            cos: f64::NAN,
+        }
+    }
+}
+
+impl Heading {
+    fn of(theta: f64) -> Self {
+        let (sin, cos) = theta.sin_cos();
+        Self { theta, sin, cos }
+    }
+
+    fn sin_cos(&self) -> (f64, f64) {
+        (self.sin, self.cos)
+    }
+
+    /// `theta.sin_cos()`, computed only if `theta` is not the heading held (bit for bit).
+    fn sin_cos_of(&mut self, theta: f64) -> (f64, f64) {
+        if theta.to_bits() != self.theta.to_bits() {
+            *self = Self::of(theta);
+        }
+        self.sin_cos()
+    }
+}
+
+/// The [`Heading`] of a body's rotation (a unit complex number in f32), with the rotation it
+/// came from. Compared bit for bit: ±0 differ (`atan2(±0, −1)` is ±π).
+#[derive(Debug, Clone, Copy)]
+struct HeadingCache {
+    re: u32,
+    im: u32,
+    heading: Heading,
+}
+
+impl Default for HeadingCache {
+    fn default() -> Self {
+        // A NaN rotation: no body has one that passes the finiteness checks.
+        Self {
+            re: f32::NAN.to_bits(),
+            im: f32::NAN.to_bits(),
+            heading: Heading::default(),
+        }
+    }
+}
+
+impl HeadingCache {
+    fn heading_of(&mut self, rot: &Rotation) -> Heading {
+        let (re, im) = (rot.re.to_bits(), rot.im.to_bits());
+        if re != self.re || im != self.im {
+            *self = Self {
+                re,
+                im,
+                heading: Heading::of(rot.angle() as f64),
+            };
+        }
+        self.heading
+    }
+}
+
 /// Wraps an angle to (−π, π].
 pub(crate) fn wrap_angle(a: f64) -> f64 {
     let t = std::f64::consts::TAU;
-    let mut r = a.rem_euclid(t);
+    // `rem_euclid` without its `fmod` for the usual |a| < 2π (where `a % t` is exactly `a`):
+    // the same result bit for bit.
+    let mut r = if a.abs() < t {
+        if a < 0.0 { a + t } else { a }
+    } else {
+        a.rem_euclid(t)
+    };
     if r > std::f64::consts::PI {
         r -= t;
     }
