@@ -191,7 +191,8 @@ fn main() {
 fn real_main() -> Result<()> {
     let cli = Cli::parse();
     match cli.command.unwrap_or(Command::Run(RunArgs::default())) {
-        Command::Run(args) => run(args),
+        // The run loop on a pool thread: see `isoswarm_core::sim::on_pool`.
+        Command::Run(args) => isoswarm_core::sim::on_pool(|| run(args)),
         Command::Shape { shape } => shape_info(shape),
         Command::Import {
             input,

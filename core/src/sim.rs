@@ -555,6 +555,23 @@ impl<P: Plant> Runner<P> {
     }
 }
 
+/// Runs `f` on a worker thread of rayon's global pool (inline when already on one), and
+/// returns its result. Wrap a simulation loop in it.
+///
+/// A run alternates serial work (rapier's step, the trap escape's draws, logging) with
+/// parallel sections (field, sensing, control law, metrics). Stepped from a thread outside
+/// the pool, every section is handed to the pool while that thread sleeps: on two cores its
+/// workers must wake each time (they have gone to sleep during the serial physics), and a
+/// third thread competes for the cores. Stepped from a worker, the loop's own thread takes
+/// part in each section. Measured on the 2-core machine with 10,000 ER1 robots
+/// (`cargo run --release -p isoswarm-world --example coupled_step -- 10000 50`, with and
+/// without `IN_POOL=1`, three runs each): the controller's share fell from 21–23 to 12–17 ms
+/// per simulated second and the metrics' from 16–18 to 10–13 ms. Results are the same bits
+/// either way (each parallel section is deterministic for any number of threads).
+pub fn on_pool<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    rayon::scope(|_| f())
+}
+
 /// A controller library, the phases that index it, and the shapes behind it.
 pub type ResolvedSchedule = (Vec<LibraryEntry>, Vec<Phase>, Vec<Shape>);
 
@@ -624,4 +641,21 @@ pub fn point_mass_runner(
     let runner = Runner::new(world, ctrl, settings_of(s), phases)
         .map_err(|e| s.error_at(None, e.to_string()))?;
     Ok((runner, shapes))
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn on_pool_runs_on_a_pool_thread_and_returns_the_result() {
+        assert_eq!(rayon::current_thread_index(), None);
+        let (on_worker, v) = super::on_pool(|| (rayon::current_thread_index().is_some(), 41 + 1));
+        assert!(on_worker);
+        assert_eq!(v, 42);
+        // Nested: inline on the same worker.
+        let nested = super::on_pool(|| {
+            let outer = rayon::current_thread_index();
+            super::on_pool(move || rayon::current_thread_index() == outer)
+        });
+        assert!(nested);
+    }
 }

@@ -115,10 +115,13 @@ fn report_coupled(n: usize) {
     }
     let before = *runner.timings();
     let steps = if n >= 10_000 { 20 } else { 50 };
+    // Stepped on a pool thread, as `isoswarm run` steps it (see `sim::on_pool`).
     let t0 = Instant::now();
-    for _ in 0..steps {
-        runner.step().unwrap();
-    }
+    isoswarm_core::sim::on_pool(|| {
+        for _ in 0..steps {
+            runner.step().unwrap();
+        }
+    });
     let wall = t0.elapsed().as_secs_f64();
     let sim = steps as f64 * runner.settings.control_dt;
     let after = *runner.timings();

@@ -83,12 +83,20 @@ fn main() {
     let mut runners = runners;
     let before: Vec<_> = runners.iter().map(|r| *r.timings()).collect();
     let mut wall = vec![0.0; runners.len()];
-    for _ in 0..steps {
-        for (k, r) in runners.iter_mut().enumerate() {
-            let t0 = Instant::now();
-            r.step().unwrap();
-            wall[k] += t0.elapsed().as_secs_f64();
+    let mut body = || {
+        for _ in 0..steps {
+            for (k, r) in runners.iter_mut().enumerate() {
+                let t0 = Instant::now();
+                r.step().unwrap();
+                wall[k] += t0.elapsed().as_secs_f64();
+            }
         }
+    };
+    // IN_POOL=1: the loop on a pool thread, as `isoswarm run` steps it (see `on_pool`).
+    if std::env::var_os("IN_POOL").is_some() {
+        isoswarm_core::sim::on_pool(body);
+    } else {
+        body();
     }
     let sim = steps as f64 * runners[0].settings.control_dt;
     for (k, r) in runners.iter().enumerate() {
