@@ -88,6 +88,18 @@ fn step(s: &mut Setup, range: f64) {
     s.world.step(&s.ctrl.outputs.ax, &s.ctrl.outputs.ay, 0.1);
 }
 
+/// `iters` steps on a pool thread, as a simulation loop runs them (`sim::on_pool`), timed
+/// there: criterion's per-iteration figure is one step.
+fn steps_on_pool(s: &mut Setup, range: f64, iters: u64) -> std::time::Duration {
+    isoswarm_core::sim::on_pool(|| {
+        let t0 = std::time::Instant::now();
+        for _ in 0..iters {
+            step(s, range);
+        }
+        t0.elapsed()
+    })
+}
+
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("point_mass_step");
     g.sample_size(20);
@@ -101,7 +113,7 @@ fn bench(c: &mut Criterion) {
             g.throughput(Throughput::Elements(n as u64));
             let label = if gathered { "gathered" } else { "uniform" };
             g.bench_with_input(BenchmarkId::new(label, n), &n, |b, _| {
-                b.iter(|| step(&mut s, range))
+                b.iter_custom(|iters| steps_on_pool(&mut s, range, iters))
             });
         }
     }
