@@ -6,6 +6,7 @@ use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_m
 use isoswarm_core::implicit::{Constraint, ImplicitFunction, Similarity};
 use isoswarm_core::pointmass::{Bounds, InitialDistribution, PointMassParams, PointMassWorld};
 use isoswarm_core::{ControllerParams, LibraryEntry, SwarmController};
+use std::time::{Duration, Instant};
 
 /// A wavy closed curve through 92 centres around a 10 m circle, plus one inside.
 fn wavy() -> (ImplicitFunction, Vec<(f64, f64)>) {
@@ -88,15 +89,26 @@ fn step(s: &mut Setup, range: f64) {
     s.world.step(&s.ctrl.outputs.ax, &s.ctrl.outputs.ay, 0.1);
 }
 
-/// `iters` steps on a pool thread, as a simulation loop runs them (`sim::on_pool`), timed
-/// there: criterion's per-iteration figure is one step.
-fn steps_on_pool(s: &mut Setup, range: f64, iters: u64) -> std::time::Duration {
+/// `iters` steps on a pool thread, as a simulation loop runs them (`sim::on_pool`), each from
+/// the configuration the benchmark names: the robots' state is put back (untimed) before every
+/// step, since thousands of steps would otherwise carry a uniform start onto the curve, and
+/// crowd a curve too short for N robots into a dense pile that is neither configuration.
+fn steps_on_pool(s: &mut Setup, start: &[Vec<f64>; 4], range: f64, iters: u64) -> Duration {
     isoswarm_core::sim::on_pool(|| {
-        let t0 = std::time::Instant::now();
+        let mut total = Duration::ZERO;
         for _ in 0..iters {
+            let w = &mut s.world;
+            for (dst, src) in [&mut w.x, &mut w.y, &mut w.vx, &mut w.vy]
+                .into_iter()
+                .zip(start)
+            {
+                dst.copy_from_slice(src);
+            }
+            let t0 = Instant::now();
             step(s, range);
+            total += t0.elapsed();
         }
-        t0.elapsed()
+        total
     })
 }
 
@@ -110,10 +122,12 @@ fn bench(c: &mut Criterion) {
             for _ in 0..3 {
                 step(&mut s, range); // warm-up: buffers reach their size
             }
+            let w = &s.world;
+            let start = [w.x.clone(), w.y.clone(), w.vx.clone(), w.vy.clone()];
             g.throughput(Throughput::Elements(n as u64));
             let label = if gathered { "gathered" } else { "uniform" };
             g.bench_with_input(BenchmarkId::new(label, n), &n, |b, _| {
-                b.iter_custom(|iters| steps_on_pool(&mut s, range, iters))
+                b.iter_custom(|iters| steps_on_pool(&mut s, &start, range, iters))
             });
         }
     }

@@ -38,7 +38,8 @@ use crate::params::{Limits, RepulsionParams, UnicycleGains};
 #[inline]
 pub fn wrap_angle(a: f64) -> f64 {
     let t = std::f64::consts::TAU;
-    let mut r = a % t;
+    // `a % t` is `a` itself for |a| < 2π (fmod is exact); skip the libm call there.
+    let mut r = if a.abs() < t { a } else { a % t };
     if r <= -std::f64::consts::PI {
         r += t;
     } else if r > std::f64::consts::PI {
@@ -115,7 +116,22 @@ pub fn unicycle(
     omega: f64,
     dt: f64,
 ) -> (f64, f64) {
-    let (s, c) = theta.sin_cos();
+    unicycle_with(g, limits, a, theta, theta.sin_cos(), v, omega, dt)
+}
+
+/// [`unicycle`] with the heading's `(sin θ, cos θ)` already computed by the caller.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn unicycle_with(
+    g: &UnicycleGains,
+    limits: &Limits,
+    a: (f64, f64),
+    theta: f64,
+    (s, c): (f64, f64),
+    v: f64,
+    omega: f64,
+    dt: f64,
+) -> (f64, f64) {
     let along = a.0 * c + a.1 * s;
     let dv = (g.k_v * along - g.c_v * v).clamp(-limits.acceleration, limits.acceleration);
     let dw = if a.0 * a.0 + a.1 * a.1 > 1e-18 {

@@ -548,11 +548,12 @@ impl SwarmController {
                         RobotKind::Unicycle => {
                             let (s, c) = fr.theta[i].sin_cos();
                             let v = fr.vx[i] * c + fr.vy[i] * s;
-                            let (vc, wc) = control::unicycle(
+                            let (vc, wc) = control::unicycle_with(
                                 &p.unicycle,
                                 &p.limits,
                                 (ax[o], ay[o]),
                                 fr.theta[i],
+                                (s, c),
                                 v,
                                 fr.omega[i],
                                 dt,
