@@ -43,6 +43,22 @@ const MAX_KEY_BITS: u32 = 60;
 /// Radix of the sparse layout's sort: 2^11 buckets keep the histogram in L1.
 const RADIX_BITS: u32 = 11;
 
+/// `out[i] = f(i)` for every i, in parallel chunks of `chunk` once there is more than one.
+fn fill_per_robot<T: Send>(out: &mut [T], chunk: usize, f: impl Fn(usize) -> T + Sync) {
+    use rayon::prelude::*;
+    if out.len() >= chunk {
+        out.par_chunks_mut(chunk).enumerate().for_each(|(c, o)| {
+            for (k, slot) in o.iter_mut().enumerate() {
+                *slot = f(c * chunk + k);
+            }
+        });
+    } else {
+        for (i, slot) in out.iter_mut().enumerate() {
+            *slot = f(i);
+        }
+    }
+}
+
 impl UniformGrid {
     /// A grid for queries of radius up to `radius` (m).
     pub fn new(radius: f64) -> Self {
@@ -151,49 +167,27 @@ impl UniformGrid {
         let cells = if self.sparse { 0 } else { self.nx * self.ny };
         self.cell_start.clear();
         self.cell_start.resize(cells + 1, 0);
-        // Each robot's cell (its key in the sparse layout), in parallel chunks.
-        self.cell_of.resize(n, u32::MAX);
-        self.sort_keys[0].resize(n, u64::MAX);
-        let mut cell_of = std::mem::take(&mut self.cell_of);
-        let mut key_of = std::mem::take(&mut self.sort_keys[0]);
-        {
-            let this = &*self;
-            let key_chunk = |c: usize, out: &mut [u64]| {
-                for (o, slot) in out.iter_mut().enumerate() {
-                    let i = c * PAR_MIN + o;
-                    *slot = if active[i] && xs[i].is_finite() && ys[i].is_finite() {
-                        let (cx, cy) = this.cell_coords(xs[i], ys[i]);
-                        (cy * this.nx + cx) as u64
-                    } else {
-                        u64::MAX
-                    };
-                }
-            };
-            let cell_chunk = |c: usize, out: &mut [u32]| {
-                for (o, slot) in out.iter_mut().enumerate() {
-                    let i = c * PAR_MIN + o;
-                    *slot = if active[i] && xs[i].is_finite() && ys[i].is_finite() {
-                        this.cell_index(xs[i], ys[i]) as u32
-                    } else {
-                        u32::MAX
-                    };
-                }
-            };
-            match (self.sparse, n >= PAR_MIN) {
-                (true, true) => key_of
-                    .par_chunks_mut(PAR_MIN)
-                    .enumerate()
-                    .for_each(|(c, out)| key_chunk(c, out)),
-                (true, false) => key_chunk(0, &mut key_of),
-                (false, true) => cell_of
-                    .par_chunks_mut(PAR_MIN)
-                    .enumerate()
-                    .for_each(|(c, out)| cell_chunk(c, out)),
-                (false, false) => cell_chunk(0, &mut cell_of),
-            }
+        // Each robot's cell (its key in the sparse layout), in parallel chunks; `MAX` marks a
+        // robot left out.
+        let cell = |this: &Self, i: usize| {
+            (active[i] && xs[i].is_finite() && ys[i].is_finite())
+                .then(|| this.cell_index(xs[i], ys[i]))
+        };
+        if self.sparse {
+            let mut key_of = std::mem::take(&mut self.sort_keys[0]);
+            key_of.resize(n, u64::MAX);
+            fill_per_robot(&mut key_of, PAR_MIN, |i| {
+                cell(self, i).map_or(u64::MAX, |c| c as u64)
+            });
+            self.sort_keys[0] = key_of;
+        } else {
+            let mut cell_of = std::mem::take(&mut self.cell_of);
+            cell_of.resize(n, u32::MAX);
+            fill_per_robot(&mut cell_of, PAR_MIN, |i| {
+                cell(self, i).map_or(u32::MAX, |c| c as u32)
+            });
+            self.cell_of = cell_of;
         }
-        self.cell_of = cell_of;
-        self.sort_keys[0] = key_of;
         if self.sparse {
             self.rebuild_sparse(xs, ys);
             return;
