@@ -402,29 +402,26 @@ impl SwarmController {
             )));
         }
         let n = self.inputs.len();
-        // A vectorisable scan first; the loop that names the culprit runs only if it fails.
+        // A vectorisable scan first; the search that names the culprit runs only if it fails.
         let fr = &self.inputs;
+        let poses = [
+            ("x", &fr.x),
+            ("y", &fr.y),
+            ("theta", &fr.theta),
+            ("vx", &fr.vx),
+            ("vy", &fr.vy),
+            ("omega", &fr.omega),
+        ];
+        let bad = |i: usize, v: &[f64]| fr.active[i] & !v[i].is_finite();
         let any_bad = |v: &[f64]| v.iter().zip(&fr.active).any(|(x, &a)| a & !x.is_finite());
-        let suspect = [&fr.x, &fr.y, &fr.theta, &fr.vx, &fr.vy, &fr.omega]
-            .into_iter()
-            .any(|v| any_bad(v));
-        for i in 0..if suspect { n } else { 0 } {
-            if self.inputs.active[i] {
-                let fr = &self.inputs;
-                for (name, v) in [
-                    ("x", fr.x[i]),
-                    ("y", fr.y[i]),
-                    ("theta", fr.theta[i]),
-                    ("vx", fr.vx[i]),
-                    ("vy", fr.vy[i]),
-                    ("omega", fr.omega[i]),
-                ] {
-                    if !v.is_finite() {
-                        return Err(ComponentError::InvalidValue {
-                            name: format!("{name}[{i}]"),
-                            message: format!("{v} is not finite"),
-                        });
-                    }
+        if poses.iter().any(|(_, v)| any_bad(v)) {
+            // The first robot in index order, then its first variable in table order.
+            for i in 0..n {
+                if let Some((name, v)) = poses.iter().find(|(_, v)| bad(i, v)) {
+                    return Err(ComponentError::InvalidValue {
+                        name: format!("{name}[{i}]"),
+                        message: format!("{} is not finite", v[i]),
+                    });
                 }
             }
         }
