@@ -36,6 +36,41 @@ fn for_each_chunk(n: usize, body: impl Fn(std::ops::Range<usize>) + Sync + Send)
     }
 }
 
+/// The robot model's command for robot `i` from its wanted acceleration `a` (world frame),
+/// with `sc` the sine and cosine of its heading: `(ax, ay, v, omega, wheel_left, wheel_right)`,
+/// the unused ones zero (a point mass has no wheels; a unicycle's ax, ay stay the wanted ones).
+#[inline(always)]
+fn command(
+    p: &ControllerParams,
+    fr: &SensorFrame,
+    i: usize,
+    a: (f64, f64),
+    (s, c): (f64, f64),
+    dt: f64,
+) -> (f64, f64, f64, f64, f64, f64) {
+    match p.robot {
+        RobotKind::PointMass => {
+            let (ux, uy) = control::holonomic(a, p.c, (fr.vx[i], fr.vy[i]), &p.limits, dt);
+            (ux, uy, 0.0, 0.0, 0.0, 0.0)
+        }
+        RobotKind::Unicycle => {
+            let v = fr.vx[i] * c + fr.vy[i] * s;
+            let (vc, wc) = control::unicycle_with(
+                &p.unicycle,
+                &p.limits,
+                a,
+                fr.theta[i],
+                (s, c),
+                v,
+                fr.omega[i],
+                dt,
+            );
+            let (ws, vr, wrr) = control::wheels(vc, wc, &p.limits);
+            (a.0, a.1, vr, wrr, ws.left, ws.right)
+        }
+    }
+}
+
 /// A function the controller can be switched to, by index.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LibraryEntry {
@@ -239,6 +274,8 @@ pub struct SwarmController {
     bindings: Vec<Binding>,
     gx: Vec<f64>,
     gy: Vec<f64>,
+    /// Per step: robots whose trap logic runs in the serial pass.
+    deferred: Vec<bool>,
 }
 
 /// The controller's serialisable state (what FMI's FMU state and Python's rollback carry).
@@ -297,6 +334,7 @@ impl SwarmController {
             bindings,
             gx: vec![0.0; robots],
             gy: vec![0.0; robots],
+            deferred: vec![false; robots],
         })
     }
 
@@ -430,45 +468,75 @@ impl SwarmController {
         let fr = &self.inputs;
         let k = fr.max_neighbours;
         let function = &self.function;
-        // Three passes, so the per-robot work runs on every core while the trap escape's
-        // random draws stay in robot order (one shared seeded stream): the result is bit for
-        // bit that of one serial loop, for any number of threads.
+        let trap = p.trap;
+        self.deferred.resize(n, false);
+        // Two passes, so the per-robot work runs on every core while the trap escape's random
+        // draws stay in robot order (one shared seeded stream): the result is bit for bit that
+        // of one serial loop, for any number of threads.
         // Pass 1 (parallel): the field on the chunk (while its positions are in cache), then
-        // descent and repulsion into ax, ay; inactive slots zeroed.
+        // descent, repulsion and the robot model's command. A robot the trap logic must see
+        // (an escape under way, or a plateau of f away from the curve that starts one) is left
+        // with its wanted acceleration in ax, ay and marked `deferred` for pass 2; for every
+        // other robot the trap logic would change nothing, so its command is final here.
         {
             let ax = DisjointSlice::new(&mut out.ax);
             let ay = DisjointSlice::new(&mut out.ay);
             let gnorm = DisjointSlice::new(&mut out.grad_norm);
             let fv = DisjointSlice::new(&mut out.f);
+            let vo = DisjointSlice::new(&mut out.v);
+            let wo = DisjointSlice::new(&mut out.omega);
+            let wl = DisjointSlice::new(&mut out.wheel_left);
+            let wr = DisjointSlice::new(&mut out.wheel_right);
+            let trapped = DisjointSlice::new(&mut out.trapped);
+            let timer = DisjointSlice::new(&mut self.escape_timer);
+            let deferred = DisjointSlice::new(&mut self.deferred);
             let gxs = DisjointSlice::new(&mut self.gx);
             let gys = DisjointSlice::new(&mut self.gy);
             for_each_chunk(n, |r| {
+                let (at, len) = (r.start, r.len());
                 // SAFETY: chunks are disjoint index ranges.
                 let (ax, ay, gnorm, fv, gxs, gys) = unsafe {
                     (
-                        ax.range_mut(r.start, r.len()),
-                        ay.range_mut(r.start, r.len()),
-                        gnorm.range_mut(r.start, r.len()),
-                        fv.range_mut(r.start, r.len()),
-                        gxs.range_mut(r.start, r.len()),
-                        gys.range_mut(r.start, r.len()),
+                        ax.range_mut(at, len),
+                        ay.range_mut(at, len),
+                        gnorm.range_mut(at, len),
+                        fv.range_mut(at, len),
+                        gxs.range_mut(at, len),
+                        gys.range_mut(at, len),
+                    )
+                };
+                // SAFETY: as above.
+                let (vo, wo, wl, wr, trapped, timer, deferred) = unsafe {
+                    (
+                        vo.range_mut(at, len),
+                        wo.range_mut(at, len),
+                        wl.range_mut(at, len),
+                        wr.range_mut(at, len),
+                        trapped.range_mut(at, len),
+                        timer.range_mut(at, len),
+                        deferred.range_mut(at, len),
                     )
                 };
                 function.eval_batch(&fr.x[r.clone()], &fr.y[r.clone()], fv, gxs, gys);
                 for (o, i) in r.enumerate() {
                     if !fr.active[i] {
                         (ax[o], ay[o], gnorm[o], fv[o]) = (0.0, 0.0, 0.0, 0.0);
+                        (vo[o], wo[o], wl[o], wr[o]) = (0.0, 0.0, 0.0, 0.0);
+                        (timer[o], trapped[o], deferred[o]) = (0.0, false, false);
                         continue;
                     }
                     let f = fv[o];
                     let (gx, gy) = (gxs[o], gys[o]);
                     // No overflow to guard against (|∇f| of a fitted shape is of order 1),
                     // so the plain root rather than libm's slower `hypot`.
-                    gnorm[o] = gx.mul_add(gx, gy * gy).sqrt();
+                    let gn = gx.mul_add(gx, gy * gy).sqrt();
+                    gnorm[o] = gn;
                     let (mut dax, mut day) = control::descent(p.k, f, gx, gy);
-                    // Point masses sense in the world frame (θ = 0): skip the libm call.
+                    // Point masses sense in the world frame (θ = 0): skip the libm call
+                    // (sin ±0 = ±0 and cos ±0 = 1 exactly, so the pair is sin_cos's own).
                     let th = fr.theta[i];
-                    let (s, c) = if th == 0.0 { (0.0, 1.0) } else { th.sin_cos() };
+                    let sc = if th == 0.0 { (th, 1.0) } else { th.sin_cos() };
+                    let (s, c) = if th == 0.0 { (0.0, 1.0) } else { sc };
                     let cnt = (fr.neighbour_count[i] as usize).min(k);
                     let nb = (0..cnt).map(|j| {
                         let (dx, dy) = (fr.neighbour_dx[i * k + j], fr.neighbour_dy[i * k + j]);
@@ -477,90 +545,50 @@ impl SwarmController {
                     let (rx, ry) = control::repulsion(&p.repulsion, f, nb);
                     dax += rx;
                     day += ry;
-                    (ax[o], ay[o]) = (dax, day);
+                    let watched = trap.enabled
+                        && (timer[o] > 0.0
+                            || (gn < trap.gradient_threshold && f.abs() > trap.value_threshold));
+                    deferred[o] = watched;
+                    if watched {
+                        (ax[o], ay[o]) = (dax, day);
+                        continue;
+                    }
+                    if !trap.enabled {
+                        timer[o] = 0.0;
+                    }
+                    trapped[o] = false;
+                    let c = command(&p, fr, i, (dax, day), sc, dt);
+                    (ax[o], ay[o], vo[o], wo[o], wl[o], wr[o]) = c;
                 }
             });
         }
-        // Pass 2 (serial, robot order): trap escape (§IV), a plateau of f away from the curve.
+        // Pass 2 (serial, robot order): trap escape (§IV) for the deferred robots, then their
+        // command.
         for i in 0..n {
-            if !fr.active[i] || !p.trap.enabled {
-                self.escape_timer[i] = 0.0;
-                out.trapped[i] = false;
+            if !self.deferred[i] {
                 continue;
             }
             let (f, gn) = (out.f[i], out.grad_norm[i]);
             if self.escape_timer[i] <= 0.0
-                && gn < p.trap.gradient_threshold
-                && f.abs() > p.trap.value_threshold
+                && gn < trap.gradient_threshold
+                && f.abs() > trap.value_threshold
             {
                 let a: f64 = self.rng.random_range(0.0..std::f64::consts::TAU);
                 self.escape_x[i] = a.cos();
                 self.escape_y[i] = a.sin();
-                self.escape_timer[i] = p.trap.escape_duration;
+                self.escape_timer[i] = trap.escape_duration;
             }
             if self.escape_timer[i] > 0.0 {
-                out.ax[i] += p.trap.escape_acceleration * self.escape_x[i];
-                out.ay[i] += p.trap.escape_acceleration * self.escape_y[i];
+                out.ax[i] += trap.escape_acceleration * self.escape_x[i];
+                out.ay[i] += trap.escape_acceleration * self.escape_y[i];
                 self.escape_timer[i] -= dt;
             }
             out.trapped[i] = self.escape_timer[i] > 0.0;
-        }
-        // Pass 3 (parallel): the robot model's command from the wanted acceleration.
-        {
-            let ax = DisjointSlice::new(&mut out.ax);
-            let ay = DisjointSlice::new(&mut out.ay);
-            let vo = DisjointSlice::new(&mut out.v);
-            let wo = DisjointSlice::new(&mut out.omega);
-            let wl = DisjointSlice::new(&mut out.wheel_left);
-            let wr = DisjointSlice::new(&mut out.wheel_right);
-            for_each_chunk(n, |r| {
-                // SAFETY: chunks are disjoint index ranges.
-                let (ax, ay, vo, wo, wl, wr) = unsafe {
-                    (
-                        ax.range_mut(r.start, r.len()),
-                        ay.range_mut(r.start, r.len()),
-                        vo.range_mut(r.start, r.len()),
-                        wo.range_mut(r.start, r.len()),
-                        wl.range_mut(r.start, r.len()),
-                        wr.range_mut(r.start, r.len()),
-                    )
-                };
-                for (o, i) in r.enumerate() {
-                    if !fr.active[i] {
-                        (vo[o], wo[o], wl[o], wr[o]) = (0.0, 0.0, 0.0, 0.0);
-                        continue;
-                    }
-                    match p.robot {
-                        RobotKind::PointMass => {
-                            let (ux, uy) = control::holonomic(
-                                (ax[o], ay[o]),
-                                p.c,
-                                (fr.vx[i], fr.vy[i]),
-                                &p.limits,
-                                dt,
-                            );
-                            (ax[o], ay[o]) = (ux, uy);
-                            (vo[o], wo[o], wl[o], wr[o]) = (0.0, 0.0, 0.0, 0.0);
-                        }
-                        RobotKind::Unicycle => {
-                            let (s, c) = fr.theta[i].sin_cos();
-                            let v = fr.vx[i] * c + fr.vy[i] * s;
-                            let (vc, wc) = control::unicycle_with(
-                                &p.unicycle,
-                                &p.limits,
-                                (ax[o], ay[o]),
-                                fr.theta[i],
-                                (s, c),
-                                v,
-                                fr.omega[i],
-                                dt,
-                            );
-                            let (ws, vr, wrr) = control::wheels(vc, wc, &p.limits);
-                            (vo[o], wo[o], wl[o], wr[o]) = (vr, wrr, ws.left, ws.right);
-                        }
-                    }
-                }
-            });
+            let th = fr.theta[i];
+            let sc = if th == 0.0 { (th, 1.0) } else { th.sin_cos() };
+            let c = command(&p, fr, i, (out.ax[i], out.ay[i]), sc, dt);
+            (out.ax[i], out.ay[i], out.v[i], out.omega[i]) = (c.0, c.1, c.2, c.3);
+            (out.wheel_left[i], out.wheel_right[i]) = (c.4, c.5);
         }
         self.time += dt;
         Ok(())
@@ -576,6 +604,7 @@ impl SwarmController {
         self.escape_y.resize(robots, 0.0);
         self.gx.resize(robots, 0.0);
         self.gy.resize(robots, 0.0);
+        self.deferred.resize(robots, false);
         let (table, bindings) = build_table(robots, self.inputs.max_neighbours, &self.params);
         self.table = table;
         self.bindings = bindings;

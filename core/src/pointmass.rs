@@ -382,7 +382,17 @@ impl PointMassWorld {
         let (vxs, vys) = (&self.vx, &self.vy);
         let reach2 = reach * reach;
         self.grid.par_for_each_indexed(|i, x, y, nb| {
-            let mut d2 = [0.0; MAX_NEIGHBOURS];
+            // Scratch for the squared distances of the kept neighbours. Zeroing all
+            // MAX_NEIGHBOURS slots per robot was a 512-byte memset each (5% of a 10,000-robot
+            // step); the usual k fits a 16-slot array, zeroed in two vector stores.
+            let mut small = [0.0; 16];
+            let mut large;
+            let d2: &mut [f64] = if k <= small.len() {
+                &mut small[..k]
+            } else {
+                large = [0.0; MAX_NEIGHBOURS];
+                &mut large[..k]
+            };
             // SAFETY: robot i is visited once; its count, its `stride` slots and its force
             // are its own.
             let (count, dx, dy) = unsafe {
@@ -394,7 +404,7 @@ impl PointMassWorld {
             };
             let v = (vxs[i], vys[i]);
             let (mut fx, mut fy) = (0.0, 0.0);
-            *count = k_nearest_in_with(nb, i, x, y, range, dx, dy, &mut d2[..k], |j, ex, ey, e2| {
+            *count = k_nearest_in_with(nb, i, x, y, range, dx, dy, d2, |j, ex, ey, e2| {
                 if contacts && e2 < reach2 && j != i && e2 > 0.0 {
                     let (cx, cy) = contact_force(&p, reach, v, (vxs[j], vys[j]), ex, ey, e2);
                     fx += cx;
@@ -453,33 +463,54 @@ impl PointMassWorld {
                 }
             });
         }
-        for i in 0..n {
-            if !self.active[i] {
-                continue;
-            }
-            self.vx[i] += (ax[i] + self.fx[i]) * dt;
-            self.vy[i] += (ay[i] + self.fy[i]) * dt;
-            self.x[i] += self.vx[i] * dt;
-            self.y[i] += self.vy[i] * dt;
-            if let Some(a) = p.arena {
-                let r = p.radius;
-                if self.x[i] < a.min_x + r {
-                    self.x[i] = a.min_x + r;
-                    self.vx[i] = self.vx[i].max(0.0);
+        // Semi-implicit Euler per robot, in parallel chunks (each robot's update reads and
+        // writes only its own slots).
+        use rayon::prelude::*;
+        const CHUNK: usize = 2048;
+        let (fx, fy, active) = (&self.fx, &self.fy, &self.active);
+        let arena = p.arena;
+        let r = p.radius;
+        let integrate =
+            |at: usize, x: &mut [f64], y: &mut [f64], vx: &mut [f64], vy: &mut [f64]| {
+                for o in 0..x.len() {
+                    let i = at + o;
+                    if !active[i] {
+                        continue;
+                    }
+                    vx[o] += (ax[i] + fx[i]) * dt;
+                    vy[o] += (ay[i] + fy[i]) * dt;
+                    x[o] += vx[o] * dt;
+                    y[o] += vy[o] * dt;
+                    if let Some(a) = arena {
+                        if x[o] < a.min_x + r {
+                            x[o] = a.min_x + r;
+                            vx[o] = vx[o].max(0.0);
+                        }
+                        if x[o] > a.max_x - r {
+                            x[o] = a.max_x - r;
+                            vx[o] = vx[o].min(0.0);
+                        }
+                        if y[o] < a.min_y + r {
+                            y[o] = a.min_y + r;
+                            vy[o] = vy[o].max(0.0);
+                        }
+                        if y[o] > a.max_y - r {
+                            y[o] = a.max_y - r;
+                            vy[o] = vy[o].min(0.0);
+                        }
+                    }
                 }
-                if self.x[i] > a.max_x - r {
-                    self.x[i] = a.max_x - r;
-                    self.vx[i] = self.vx[i].min(0.0);
-                }
-                if self.y[i] < a.min_y + r {
-                    self.y[i] = a.min_y + r;
-                    self.vy[i] = self.vy[i].max(0.0);
-                }
-                if self.y[i] > a.max_y - r {
-                    self.y[i] = a.max_y - r;
-                    self.vy[i] = self.vy[i].min(0.0);
-                }
-            }
+            };
+        if n <= CHUNK {
+            integrate(0, &mut self.x, &mut self.y, &mut self.vx, &mut self.vy);
+        } else {
+            self.x
+                .par_chunks_mut(CHUNK)
+                .zip(self.y.par_chunks_mut(CHUNK))
+                .zip(self.vx.par_chunks_mut(CHUNK))
+                .zip(self.vy.par_chunks_mut(CHUNK))
+                .enumerate()
+                .for_each(|(c, (((x, y), vx), vy))| integrate(c * CHUNK, x, y, vx, vy));
         }
     }
 }
