@@ -113,6 +113,15 @@ fn steps_on_pool(s: &mut Setup, start: &[Vec<f64>; 4], range: f64, iters: u64) -
 }
 
 fn bench(c: &mut Criterion) {
+    // The machine's yardstick (see `ImplicitFunction::reference_rate`): the targets were set
+    // where this read about 160 M terms/s.
+    let s = setup(10_000, false);
+    let (f, x, y) = (s.ctrl.function(), &s.world.x, &s.world.y);
+    println!(
+        "yardstick: the scalar reference field loop runs at {:.0} M terms/s on this machine \
+         (the targets were set where it ran at about 160 M/s)",
+        f.reference_rate(x, y, 5) / 1e6
+    );
     let mut g = c.benchmark_group("point_mass_step");
     g.sample_size(20);
     for &n in &[1_000usize, 10_000, 100_000] {

@@ -467,6 +467,26 @@ impl ImplicitFunction {
         }
     }
 
+    /// Terms per second of [`Self::eval_batch_reference`] on this machine, best of `runs`
+    /// passes over `xs`, `ys` (one term is one centre × one position).
+    ///
+    /// The benchmarks print it as the machine's yardstick: the project's speed targets were
+    /// set on a machine where this loop ran at about 160 M terms/s for 93 centres, and
+    /// virtual machines of the same nominal kind have differed from that by a factor of
+    /// three, so a figure is only comparable with the yardstick measured beside it.
+    pub fn reference_rate(&self, xs: &[f64], ys: &[f64], runs: usize) -> f64 {
+        let n = xs.len().min(ys.len());
+        let (mut f, mut gx, mut gy) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let mut best = f64::INFINITY;
+        for _ in 0..runs.max(1) {
+            let t = std::time::Instant::now();
+            self.eval_batch_reference(&xs[..n], &ys[..n], &mut f, &mut gx, &mut gy);
+            std::hint::black_box((&f, &gx, &gy));
+            best = best.min(t.elapsed().as_secs_f64());
+        }
+        (n * self.w.len()) as f64 / best
+    }
+
     /// The function of the transformed shape, without refitting:
     /// `f_T(q) = s · f(T⁻¹ q)`.
     ///
