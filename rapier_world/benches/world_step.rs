@@ -99,6 +99,13 @@ fn report(n: usize) {
     println!(
         "           rapier step alone {rapier_ms:8.3} ms; with every body touched by get_mut {touched_ms:8.3} ms"
     );
+    if n == 10_000 {
+        // The machine's yardstick for the world targets: they were set where rapier alone
+        // stepped 10,000 such bodies in about 6.6 ms.
+        println!(
+            "           yardstick: rapier alone, 10,000 bodies: {rapier_ms:.2} ms here (the targets were set where it took about 6.6 ms)"
+        );
+    }
 }
 
 /// The coupled run of the shipped `grasp` scenario with `n` robots (start region and arena
