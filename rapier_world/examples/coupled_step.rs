@@ -5,7 +5,8 @@
 //! real-time factor and the runner's time split. With `B_ITERS=2` (or `B_PGS`, `B_STAB`,
 //! `B_CCD`, `B_RECYCLE`, and `A_…` alike) it steps two copies of the run, A and B, in lockstep,
 //! one macro step each in turn, and prints both: on a shared, noisy machine the pairing keeps
-//! the comparison fair.
+//! the comparison fair. `A_PAR_MIN=1000000000 B_PAR_MIN=0` compares the world step's per-robot
+//! work serial (A) and spread over rayon's pool (B); see `PhysicsWorld::set_parallel_min_slots`.
 
 use std::time::Instant;
 
@@ -41,6 +42,10 @@ fn runner(n: usize, prefix: &str) -> (Runner<Er1Plant>, bool) {
     }
     if let Some(v) = env("RECYCLE") {
         ip.contact_recycling = v != 0;
+        any = true;
+    }
+    if let Some(v) = env("PAR_MIN") {
+        runner.plant.world.set_parallel_min_slots(v);
         any = true;
     }
     for _ in 0..10 {

@@ -11,10 +11,13 @@ use rapier2d::geometry::ColliderBuilder;
 use rapier2d::math::{Pose, Rotation, Vector};
 use rapier2d::parry::mass_properties::MassProperties;
 use rapier2d::pipeline::PhysicsWorld as RapierWorld;
-use rapier2d::prelude::{RigidBodyBuilder, RigidBodyHandle, SpringCoefficients};
+use rapier2d::prelude::{
+    RigidBody, RigidBodyBuilder, RigidBodyHandle, RigidBodySet, SpringCoefficients,
+};
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::config::{Obstacle, WorldConfig, is_convex};
+use crate::config::{Obstacle, OdometryParams, WorldConfig, is_convex};
 use crate::error::{RobotId, WorldError, invalid};
 use crate::noise::gaussian;
 use crate::wheel::{
@@ -123,26 +126,17 @@ pub struct PhysicsWorld {
     wheel_ground_speeds: Vec<[f64; 2]>,
     /// Per-robot, per-wheel odometry scale error (dimensionless).
     odo_scale: Vec<[f64; 2]>,
-    /// Heading of each body at the start of the current step (scratch).
+    /// Per-robot scratch of the step (headings, velocities and floor impulses between the
+    /// passes before and after rapier's solve).
     #[serde(skip)]
-    pre_heading: Vec<Heading>,
-    /// Heading of each body as last computed, keyed by its rotation (scratch): a body the step
-    /// did not move again starts the next step where the last one ended, without a second
-    /// `atan2` and `sin_cos`.
+    scratch: Vec<StepScratch>,
+    /// What the serial pass after each parallel pass of the step writes back, per robot
+    /// (scratch; apart from [`StepScratch`] so that the serial pass reads a compact array).
     #[serde(skip)]
-    heading_cache: Vec<HeadingCache>,
-    /// Sine and cosine of each odometry heading, keyed by the heading (scratch).
-    #[serde(skip)]
-    estimate_heading: Vec<Heading>,
-    /// Velocity of each body after this step's floor impulses, before rapier's solve (scratch).
-    #[serde(skip)]
-    pre_vel: Vec<BodyVelocity>,
-    /// Centre of mass of each body at the start of the step (scratch, m).
-    #[serde(skip)]
-    pre_com: Vec<[f64; 2]>,
-    /// Floor impulses applied before rapier's solve this step (scratch).
-    #[serde(skip)]
-    pre_impulses: Vec<PatchImpulses>,
+    todo: Vec<Todo>,
+    /// Fewest robot slots for which the step's per-robot work is spread over rayon's pool.
+    #[serde(skip, default = "default_parallel_min_slots")]
+    parallel_min_slots: usize,
     free: BTreeSet<u32>,
     quarantined: Vec<RobotId>,
     sense_rng: ChaCha8Rng,
@@ -207,12 +201,9 @@ impl PhysicsWorld {
             estimate: Kinematics::default(),
             wheel_ground_speeds: Vec::new(),
             odo_scale: Vec::new(),
-            pre_heading: Vec::new(),
-            heading_cache: Vec::new(),
-            estimate_heading: Vec::new(),
-            pre_vel: Vec::new(),
-            pre_com: Vec::new(),
-            pre_impulses: Vec::new(),
+            scratch: Vec::new(),
+            todo: Vec::new(),
+            parallel_min_slots: default_parallel_min_slots(),
             free: BTreeSet::new(),
             quarantined: Vec::new(),
             sense_rng,
@@ -300,12 +291,8 @@ impl PhysicsWorld {
                 self.estimate.resize(n);
                 self.wheel_ground_speeds.push([0.0; 2]);
                 self.odo_scale.push([0.0; 2]);
-                self.pre_heading.push(Heading::default());
-                self.heading_cache.push(HeadingCache::default());
-                self.estimate_heading.push(Heading::default());
-                self.pre_vel.push(BodyVelocity::default());
-                self.pre_com.push([0.0; 2]);
-                self.pre_impulses.push([[0.0; 2]; 2]);
+                self.scratch.push(StepScratch::default());
+                self.todo.push(Todo::Skip);
                 n - 1
             }
         };
@@ -486,60 +473,61 @@ impl PhysicsWorld {
     /// Returns [`WorldError::Quarantined`] if some robots' state went non-finite during this
     /// step: they were disabled and marked inactive, and everything else stepped normally, so
     /// the world can keep going.
+    ///
+    /// The per-robot work before and after rapier's step runs in chunks on rayon's pool for
+    /// worlds of [`Self::set_parallel_min_slots`] slots or more. Each robot's values depend on
+    /// its own body and buffers only; what has to happen in robot order (writes into rapier,
+    /// which records the bodies it hands out mutably in that order; the encoder noise draws;
+    /// the quarantine list) is done by serial passes in between. The results are the same
+    /// bits for any number of threads, serial or parallel.
     pub fn step(&mut self) -> Result<(), WorldError> {
         let dt = self.config.dt;
-        let geom = self.geom;
-        for i in 0..self.bodies.len() {
-            let Some(h) = self.bodies[i] else { continue };
-            if self.is_quarantined[i] {
-                continue;
-            }
-            // Read through `get`, not `get_mut`: `get_mut` puts the body on rapier's list of
-            // user-modified bodies, which its next step walks (islands, change flags,
-            // non-finite checks), so only bodies whose velocity really changes are written.
-            let Some(body) = self.rapier.bodies.get(h) else {
-                continue;
+        let n = self.bodies.len();
+        let parallel = n >= self.parallel_min_slots && rayon::current_num_threads() > 1;
+        let odo = self.config.odometry;
+        let noisy = odo.encoder_noise_std > 0.0;
+
+        // Before rapier's solve: floor impulses from each robot's own body, in parallel.
+        {
+            let ctx = StepInputs {
+                bodies: &self.bodies,
+                is_quarantined: &self.is_quarantined,
+                rapier: &self.rapier.bodies,
+                commands: &self.commands,
+                odo_scale: &self.odo_scale,
+                geom: self.geom,
+                dt,
+                track: self.config.robot.track_width,
+                odo,
             };
-            let lv = body.linvel();
-            let heading = self.heading_cache[i].heading_of(body.rotation());
-            self.pre_heading[i] = heading;
-            let com = body.center_of_mass();
-            self.pre_com[i] = [com.x as f64, com.y as f64];
-            let (lv32, w32) = (lv, body.angvel());
-            let mut v = BodyVelocity {
-                vx: lv.x as f64,
-                vy: lv.y as f64,
-                omega: w32 as f64,
-            };
-            let push = self.pushes[i];
-            if push != [0.0; 2] {
-                // Folded into the velocity before the floor impulses so friction sees it in the
-                // same step (a force rapier integrated later would get one step of free slide).
-                let (s, c) = heading.sin_cos();
-                let r = [-c * geom.com_x, -s * geom.com_x];
-                v.apply(
-                    [push[0] * dt, push[1] * dt],
-                    r,
-                    1.0 / geom.mass,
-                    1.0 / geom.inertia,
-                );
-                self.pushes[i] = [0.0; 2];
-            }
-            self.pre_impulses[i] =
-                apply_wheel_patches_sc(&mut v, heading.sin_cos(), &geom, self.commands[i], dt);
-            self.pre_vel[i] = v;
-            if v.vx.is_finite() && v.vy.is_finite() && v.omega.is_finite() {
-                let (nv, nw) = (Vector::new(v.vx as f32, v.vy as f32), v.omega as f32);
-                // The setters below change nothing for equal values (rapier compares them), so
-                // skipping the write then is exact.
-                if (nv != lv32 || nw != w32)
-                    && let Some(body) = self.rapier.bodies.get_mut(h)
-                {
-                    body.set_linvel(nv, true);
-                    body.set_angvel(nw, true);
+            let run = |start: usize, s: &mut [StepScratch], t: &mut [Todo], p: &mut [[f64; 2]]| {
+                for (k, ((s, t), p)) in s.iter_mut().zip(t).zip(p).enumerate() {
+                    *t = ctx.before_solve(start + k, s, p);
                 }
+            };
+            if parallel {
+                (
+                    self.scratch.par_chunks_mut(STEP_CHUNK),
+                    self.todo.par_chunks_mut(STEP_CHUNK),
+                    self.pushes.par_chunks_mut(STEP_CHUNK),
+                )
+                    .into_par_iter()
+                    .enumerate()
+                    .for_each(|(c, (s, t, p))| run(c * STEP_CHUNK, s, t, p));
+            } else {
+                run(0, &mut self.scratch, &mut self.todo, &mut self.pushes);
             }
-            // A non-finite state is left for the checks after the step to quarantine.
+        }
+        // Serial, in slot order: only bodies whose velocity really changes are written
+        // (`get_mut` puts a body on rapier's list of user-modified bodies, which its next step
+        // walks: islands, change flags, non-finite checks).
+        for (i, t) in self.todo.iter().enumerate() {
+            if let Todo::Velocity { linvel, angvel } = *t
+                && let Some(body) = self.bodies[i].and_then(|h| self.rapier.bodies.get_mut(h))
+            {
+                body.set_linvel(linvel, true);
+                body.set_angvel(angvel, true);
+            }
         }
 
         self.rapier.step();
@@ -558,129 +546,123 @@ impl PhysicsWorld {
                 }
             }
         }
-        let odo = self.config.odometry;
-        let track = self.config.robot.track_width;
-        for i in 0..self.bodies.len() {
-            let Some(h) = self.bodies[i] else { continue };
-            if self.is_quarantined[i] {
-                continue;
-            }
-            let Some(body) = self.rapier.bodies.get(h) else {
-                continue;
-            };
-            let pos = body.position();
-            let (mut x, mut y) = (pos.translation.x as f64, pos.translation.y as f64);
-            // Cached by rotation: the next step starts from this one unless it is moved below.
-            let mut heading = self.heading_cache[i].heading_of(&pos.rotation);
-            let mut theta = heading.theta;
-            let lv = body.linvel();
-            let mut v = BodyVelocity {
-                vx: lv.x as f64,
-                vy: lv.y as f64,
-                omega: body.angvel() as f64,
-            };
-            let finite = x.is_finite()
-                && y.is_finite()
-                && theta.is_finite()
-                && v.vx.is_finite()
-                && v.vy.is_finite()
-                && v.omega.is_finite();
-            if !finite || !body.is_enabled() {
-                self.is_quarantined[i] = true;
-                newly.push(RobotId(i as u32));
-                continue;
-            }
-            // If contacts changed the body's motion during rapier's solve, let the tyres react
-            // within what is left of this step's grip, and move the body as if they had acted
-            // together with the contacts. Without this, a robot shoved by another would slide
-            // one step's worth every step (floor friction lagging the contact by a step), so a
-            // pusher with less traction than the pushed robot's grip could still shove it along.
-            // The motion is taken from the displacement, not the final velocity: rapier's
-            // penetration correction moves bodies without leaving velocity behind, and the
-            // tyres must resist that push too.
-            let pre = self.pre_vel[i];
-            let pc = self.pre_com[i];
-            let pre_heading = self.pre_heading[i];
-            let (s, c) = heading.sin_cos();
-            let com_now = [x + c * geom.com_x, y + s * geom.com_x];
-            let moved = BodyVelocity {
-                vx: (com_now[0] - pc[0]) / dt,
-                vy: (com_now[1] - pc[1]) / dt,
-                omega: wrap_angle(theta - pre_heading.theta) / dt,
-            };
-            // Positions are f32 in rapier: below this, a displacement difference is rounding.
-            let f32_noise = 1e-5 * (1.0 + com_now[0].abs() + com_now[1].abs()) / dt;
-            if (moved.vx - pre.vx).abs() + (moved.vy - pre.vy).abs() > f32_noise
-                || (v.vx - pre.vx).abs() + (v.vy - pre.vy).abs() + (v.omega - pre.omega).abs()
-                    > 1e-6
-            {
-                let before = moved;
-                v = moved;
-                continue_wheel_patches_sc(
-                    &mut v,
-                    heading.sin_cos(),
-                    &geom,
-                    self.commands[i],
-                    dt,
-                    &mut self.pre_impulses[i],
-                );
-                let (dvx, dvy, dw) = (v.vx - before.vx, v.vy - before.vy, v.omega - before.omega);
-                // Centre of mass and heading moved by the velocity change over the step.
-                let com = [com_now[0] + dvx * dt, com_now[1] + dvy * dt];
-                theta += dw * dt;
-                heading = Heading::of(theta);
-                let (s, c) = heading.sin_cos();
-                x = com[0] - c * geom.com_x;
-                y = com[1] - s * geom.com_x;
-                if let Some(body) = self.rapier.bodies.get_mut(h) {
-                    body.set_position(
-                        Pose::new(Vector::new(x as f32, y as f32), theta as f32),
-                        true,
-                    );
-                    body.set_linvel(Vector::new(v.vx as f32, v.vy as f32), true);
-                    body.set_angvel(v.omega as f32, true);
-                }
-                theta = wrap_angle(theta);
-                heading = Heading::of(theta);
-            }
-            // Axle-centre velocity: centre-of-mass velocity plus ω × (axle − com).
-            let (s, c) = heading.sin_cos();
-            let axle_v = v.at([-c * geom.com_x, -s * geom.com_x]);
-            self.truth.x[i] = x;
-            self.truth.y[i] = y;
-            self.truth.theta[i] = theta;
-            self.truth.vx[i] = axle_v[0];
-            self.truth.vy[i] = axle_v[1];
-            self.truth.omega[i] = v.omega;
 
-            // Encoders: the velocity that moved the body this step, seen from the wheels'
-            // directions at the start of the step (rapier integrates the step with the
-            // post-solve velocity from the start pose).
-            let ground = patch_ground_speeds_sc(&v, pre_heading.sin_cos(), &geom);
-            self.wheel_ground_speeds[i] = ground;
-            let mut meas = ground;
-            for (m, scale) in meas.iter_mut().zip(self.odo_scale[i]) {
-                *m *= 1.0 + scale;
-                if odo.encoder_noise_std > 0.0 {
-                    *m += odo.encoder_noise_std * gaussian(&mut self.odo_rng);
+        // After rapier's solve: ground truth (and, without encoder noise, odometry), in parallel.
+        {
+            let ctx = StepInputs {
+                bodies: &self.bodies,
+                is_quarantined: &self.is_quarantined,
+                rapier: &self.rapier.bodies,
+                commands: &self.commands,
+                odo_scale: &self.odo_scale,
+                geom: self.geom,
+                dt,
+                track: self.config.robot.track_width,
+                odo,
+            };
+            let run = |start: usize,
+                       s: &mut [StepScratch],
+                       t: &mut [Todo],
+                       g: &mut [[f64; 2]],
+                       mut truth: KinematicsMut<'_>,
+                       mut estimate: KinematicsMut<'_>| {
+                for (k, ((s, t), g)) in s.iter_mut().zip(t).zip(g).enumerate() {
+                    *t = ctx.after_solve(start + k, s, g, &mut truth, k);
+                    if !noisy && t.is_live() {
+                        ctx.odometry(start + k, s, *g, None, &mut estimate, k);
+                    }
                 }
+            };
+            if parallel {
+                (
+                    self.scratch.par_chunks_mut(STEP_CHUNK),
+                    self.todo.par_chunks_mut(STEP_CHUNK),
+                    self.wheel_ground_speeds.par_chunks_mut(STEP_CHUNK),
+                    self.truth.par_chunks_mut(STEP_CHUNK),
+                    self.estimate.par_chunks_mut(STEP_CHUNK),
+                )
+                    .into_par_iter()
+                    .enumerate()
+                    .for_each(|(c, (s, t, g, truth, estimate))| {
+                        run(c * STEP_CHUNK, s, t, g, truth, estimate)
+                    });
+            } else {
+                run(
+                    0,
+                    &mut self.scratch,
+                    &mut self.todo,
+                    &mut self.wheel_ground_speeds,
+                    self.truth.as_mut(),
+                    self.estimate.as_mut(),
+                );
             }
-            let fwd = 0.5 * (meas[0] + meas[1]);
-            let yaw = (meas[1] - meas[0]) / track;
-            // Forward Euler from the start-of-step heading: the same discretisation the
-            // physics uses, so noise-free odometry follows the simulated path step for step.
-            let th = self.estimate.theta[i];
-            let (s, c) = self.estimate_heading[i].sin_cos_of(th);
-            self.estimate.x[i] += fwd * c * dt;
-            self.estimate.y[i] += fwd * s * dt;
-            let th = wrap_angle(th + yaw * dt);
-            self.estimate.theta[i] = th;
-            // Kept for the next step, which starts from this heading.
-            let (s, c) = self.estimate_heading[i].sin_cos_of(th);
-            self.estimate.vx[i] = fwd * c;
-            self.estimate.vy[i] = fwd * s;
-            self.estimate.omega[i] = yaw;
         }
+        // Serial, in slot order: bodies the tyres moved, the quarantine list, and the encoder
+        // noise (one stream, drawn robot by robot, left wheel then right).
+        for (i, t) in self.todo.iter().enumerate() {
+            match *t {
+                Todo::Skip | Todo::Velocity { .. } => continue,
+                Todo::Quarantine => {
+                    self.is_quarantined[i] = true;
+                    newly.push(RobotId(i as u32));
+                    continue;
+                }
+                Todo::Move {
+                    pose,
+                    linvel,
+                    angvel,
+                } => {
+                    if let Some(body) = self.bodies[i].and_then(|h| self.rapier.bodies.get_mut(h)) {
+                        body.set_position(pose, true);
+                        body.set_linvel(linvel, true);
+                        body.set_angvel(angvel, true);
+                    }
+                }
+                Todo::Keep => {}
+            }
+            if noisy {
+                self.scratch[i].noise = [gaussian(&mut self.odo_rng), gaussian(&mut self.odo_rng)];
+            }
+        }
+        if noisy {
+            let ctx = StepInputs {
+                bodies: &self.bodies,
+                is_quarantined: &self.is_quarantined,
+                rapier: &self.rapier.bodies,
+                commands: &self.commands,
+                odo_scale: &self.odo_scale,
+                geom: self.geom,
+                dt,
+                track: self.config.robot.track_width,
+                odo,
+            };
+            let ground = &self.wheel_ground_speeds;
+            let run = |start: usize,
+                       s: &mut [StepScratch],
+                       t: &[Todo],
+                       mut estimate: KinematicsMut<'_>| {
+                for (k, (s, t)) in s.iter_mut().zip(t).enumerate() {
+                    if t.is_live() {
+                        let i = start + k;
+                        let noise = Some(s.noise);
+                        ctx.odometry(i, s, ground[i], noise, &mut estimate, k);
+                    }
+                }
+            };
+            if parallel {
+                (
+                    self.scratch.par_chunks_mut(STEP_CHUNK),
+                    self.todo.par_chunks(STEP_CHUNK),
+                    self.estimate.par_chunks_mut(STEP_CHUNK),
+                )
+                    .into_par_iter()
+                    .enumerate()
+                    .for_each(|(c, (s, t, estimate))| run(c * STEP_CHUNK, s, t, estimate));
+            } else {
+                run(0, &mut self.scratch, &self.todo, self.estimate.as_mut());
+            }
+        }
+
         if newly.is_empty() {
             return Ok(());
         }
@@ -695,6 +677,13 @@ impl PhysicsWorld {
             self.quarantined.push(id);
         }
         Err(WorldError::Quarantined { robots: newly })
+    }
+
+    /// Fewest robot slots for which [`Self::step`] spreads its per-robot work over rayon's
+    /// pool (default [`PARALLEL_MIN_SLOTS`]); `usize::MAX` keeps it serial. The results are
+    /// the same bits either way: this only trades the pool's overhead against the work.
+    pub fn set_parallel_min_slots(&mut self, slots: usize) {
+        self.parallel_min_slots = slots;
     }
 
     /// Fills `frame` with what each robot knows: its pose and velocity (the odometry estimate,
@@ -888,12 +877,8 @@ impl PhysicsWorld {
             }
         }
         w.geom = derived(&w.config);
-        w.pre_heading = vec![Heading::default(); n];
-        w.heading_cache = vec![HeadingCache::default(); n];
-        w.estimate_heading = vec![Heading::default(); n];
-        w.pre_vel = vec![BodyVelocity::default(); n];
-        w.pre_com = vec![[0.0; 2]; n];
-        w.pre_impulses = vec![[[0.0; 2]; 2]; n];
+        w.scratch = vec![StepScratch::default(); n];
+        w.todo = vec![Todo::Skip; n];
         Ok(w)
     }
 
@@ -918,7 +903,9 @@ impl PhysicsWorld {
                 }
             )));
         }
+        let parallel_min_slots = self.parallel_min_slots;
         *self = w;
+        self.parallel_min_slots = parallel_min_slots;
         Ok(())
     }
 }
@@ -992,6 +979,321 @@ impl HeadingCache {
             };
         }
         self.heading
+    }
+}
+
+/// Robots per chunk of the step's parallel per-robot work: a few hundred microseconds of work
+/// each at 10,000 robots (~20 chunks to balance over the pool), one chunk for a small swarm.
+const STEP_CHUNK: usize = 512;
+
+/// Default of [`PhysicsWorld::set_parallel_min_slots`].
+pub const PARALLEL_MIN_SLOTS: usize = 1024;
+
+fn default_parallel_min_slots() -> usize {
+    PARALLEL_MIN_SLOTS
+}
+
+/// Per-robot scratch of one step.
+#[derive(Debug, Clone, Copy, Default)]
+struct StepScratch {
+    /// Heading of the body at the start of the current step.
+    pre_heading: Heading,
+    /// Heading of the body as last computed, keyed by its rotation: a body the step did not
+    /// move again starts the next step where the last one ended, without a second `atan2` and
+    /// `sin_cos`.
+    heading: HeadingCache,
+    /// Sine and cosine of the odometry heading, keyed by the heading.
+    estimate_heading: Heading,
+    /// Velocity of the body after this step's floor impulses, before rapier's solve.
+    pre_vel: BodyVelocity,
+    /// Centre of mass of the body at the start of the step (m).
+    pre_com: [f64; 2],
+    /// Floor impulses applied before rapier's solve this step.
+    pre_impulses: PatchImpulses,
+    /// This step's encoder noise draws, `[left, right]` (standard normal).
+    noise: [f64; 2],
+}
+
+/// What a serial pass of the step does for one robot after a parallel pass computed it.
+#[derive(Debug, Clone, Copy)]
+enum Todo {
+    /// Not stepped (free slot, quarantined, or no body).
+    Skip,
+    /// Stepped; nothing to write into rapier.
+    Keep,
+    /// Before rapier's solve: the velocity after the floor impulses.
+    Velocity { linvel: Vector, angvel: f32 },
+    /// After rapier's solve: the tyres reacted to a contact, moving the body.
+    Move {
+        pose: Pose,
+        linvel: Vector,
+        angvel: f32,
+    },
+    /// After rapier's solve: its state went non-finite or its body is disabled.
+    Quarantine,
+}
+
+impl Todo {
+    /// Whether the robot got its ground truth this step (and takes odometry).
+    fn is_live(&self) -> bool {
+        matches!(self, Todo::Keep | Todo::Move { .. })
+    }
+}
+
+/// Mutable views of [`Kinematics`]' arrays over a range of slots.
+struct KinematicsMut<'a> {
+    x: &'a mut [f64],
+    y: &'a mut [f64],
+    theta: &'a mut [f64],
+    vx: &'a mut [f64],
+    vy: &'a mut [f64],
+    omega: &'a mut [f64],
+}
+
+impl Kinematics {
+    fn as_mut(&mut self) -> KinematicsMut<'_> {
+        KinematicsMut {
+            x: &mut self.x,
+            y: &mut self.y,
+            theta: &mut self.theta,
+            vx: &mut self.vx,
+            vy: &mut self.vy,
+            omega: &mut self.omega,
+        }
+    }
+
+    /// The arrays in chunks of `chunk` slots.
+    fn par_chunks_mut(
+        &mut self,
+        chunk: usize,
+    ) -> impl IndexedParallelIterator<Item = KinematicsMut<'_>> {
+        (
+            self.x.par_chunks_mut(chunk),
+            self.y.par_chunks_mut(chunk),
+            self.theta.par_chunks_mut(chunk),
+            self.vx.par_chunks_mut(chunk),
+            self.vy.par_chunks_mut(chunk),
+            self.omega.par_chunks_mut(chunk),
+        )
+            .into_par_iter()
+            .map(|(x, y, theta, vx, vy, omega)| KinematicsMut {
+                x,
+                y,
+                theta,
+                vx,
+                vy,
+                omega,
+            })
+    }
+}
+
+/// What the step's per-robot work reads, shared by every chunk.
+struct StepInputs<'a> {
+    bodies: &'a [Option<RigidBodyHandle>],
+    is_quarantined: &'a [bool],
+    rapier: &'a RigidBodySet,
+    commands: &'a [WheelSpeeds],
+    odo_scale: &'a [[f64; 2]],
+    geom: WheelGeometry,
+    dt: f64,
+    track: f64,
+    odo: OdometryParams,
+}
+
+impl StepInputs<'_> {
+    /// The body of slot `i` if it is stepped.
+    fn body(&self, i: usize) -> Option<&RigidBody> {
+        let h = self.bodies[i]?;
+        if self.is_quarantined[i] {
+            return None;
+        }
+        self.rapier.get(h)
+    }
+
+    /// Slot `i` before rapier's solve: the pending push and the floor impulses, from the body
+    /// as it is (read through `get`; the new velocity is returned for the serial pass to write).
+    fn before_solve(&self, i: usize, s: &mut StepScratch, push: &mut [f64; 2]) -> Todo {
+        let Some(body) = self.body(i) else {
+            return Todo::Skip;
+        };
+        let (geom, dt) = (self.geom, self.dt);
+        let lv = body.linvel();
+        let heading = s.heading.heading_of(body.rotation());
+        s.pre_heading = heading;
+        let com = body.center_of_mass();
+        s.pre_com = [com.x as f64, com.y as f64];
+        let (lv32, w32) = (lv, body.angvel());
+        let mut v = BodyVelocity {
+            vx: lv.x as f64,
+            vy: lv.y as f64,
+            omega: w32 as f64,
+        };
+        if *push != [0.0; 2] {
+            // Folded into the velocity before the floor impulses so friction sees it in the
+            // same step (a force rapier integrated later would get one step of free slide).
+            let (s, c) = heading.sin_cos();
+            let r = [-c * geom.com_x, -s * geom.com_x];
+            v.apply(
+                [push[0] * dt, push[1] * dt],
+                r,
+                1.0 / geom.mass,
+                1.0 / geom.inertia,
+            );
+            *push = [0.0; 2];
+        }
+        s.pre_impulses =
+            apply_wheel_patches_sc(&mut v, heading.sin_cos(), &geom, self.commands[i], dt);
+        s.pre_vel = v;
+        if v.vx.is_finite() && v.vy.is_finite() && v.omega.is_finite() {
+            let (nv, nw) = (Vector::new(v.vx as f32, v.vy as f32), v.omega as f32);
+            // The setters change nothing for equal values (rapier compares them), so skipping
+            // the write then is exact.
+            if nv != lv32 || nw != w32 {
+                return Todo::Velocity {
+                    linvel: nv,
+                    angvel: nw,
+                };
+            }
+        }
+        // A non-finite state is left for the checks after the step to quarantine.
+        Todo::Keep
+    }
+
+    /// Slot `i` after rapier's solve: the tyres' reaction to contacts, ground truth (into
+    /// `truth` at `k`) and the patch ground speeds (into `ground`).
+    fn after_solve(
+        &self,
+        i: usize,
+        s: &mut StepScratch,
+        ground: &mut [f64; 2],
+        truth: &mut KinematicsMut<'_>,
+        k: usize,
+    ) -> Todo {
+        let Some(body) = self.body(i) else {
+            return Todo::Skip;
+        };
+        let (geom, dt) = (self.geom, self.dt);
+        let pos = body.position();
+        let (mut x, mut y) = (pos.translation.x as f64, pos.translation.y as f64);
+        // Cached by rotation: the next step starts from this one unless it is moved below.
+        let mut heading = s.heading.heading_of(&pos.rotation);
+        let mut theta = heading.theta;
+        let lv = body.linvel();
+        let mut v = BodyVelocity {
+            vx: lv.x as f64,
+            vy: lv.y as f64,
+            omega: body.angvel() as f64,
+        };
+        let finite = x.is_finite()
+            && y.is_finite()
+            && theta.is_finite()
+            && v.vx.is_finite()
+            && v.vy.is_finite()
+            && v.omega.is_finite();
+        if !finite || !body.is_enabled() {
+            return Todo::Quarantine;
+        }
+        let mut todo = Todo::Keep;
+        // If contacts changed the body's motion during rapier's solve, let the tyres react
+        // within what is left of this step's grip, and move the body as if they had acted
+        // together with the contacts. Without this, a robot shoved by another would slide
+        // one step's worth every step (floor friction lagging the contact by a step), so a
+        // pusher with less traction than the pushed robot's grip could still shove it along.
+        // The motion is taken from the displacement, not the final velocity: rapier's
+        // penetration correction moves bodies without leaving velocity behind, and the
+        // tyres must resist that push too.
+        let pre = s.pre_vel;
+        let pc = s.pre_com;
+        let pre_heading = s.pre_heading;
+        let (sn, c) = heading.sin_cos();
+        let com_now = [x + c * geom.com_x, y + sn * geom.com_x];
+        let moved = BodyVelocity {
+            vx: (com_now[0] - pc[0]) / dt,
+            vy: (com_now[1] - pc[1]) / dt,
+            omega: wrap_angle(theta - pre_heading.theta) / dt,
+        };
+        // Positions are f32 in rapier: below this, a displacement difference is rounding.
+        let f32_noise = 1e-5 * (1.0 + com_now[0].abs() + com_now[1].abs()) / dt;
+        if (moved.vx - pre.vx).abs() + (moved.vy - pre.vy).abs() > f32_noise
+            || (v.vx - pre.vx).abs() + (v.vy - pre.vy).abs() + (v.omega - pre.omega).abs() > 1e-6
+        {
+            let before = moved;
+            v = moved;
+            continue_wheel_patches_sc(
+                &mut v,
+                heading.sin_cos(),
+                &geom,
+                self.commands[i],
+                dt,
+                &mut s.pre_impulses,
+            );
+            let (dvx, dvy, dw) = (v.vx - before.vx, v.vy - before.vy, v.omega - before.omega);
+            // Centre of mass and heading moved by the velocity change over the step.
+            let com = [com_now[0] + dvx * dt, com_now[1] + dvy * dt];
+            theta += dw * dt;
+            heading = Heading::of(theta);
+            let (sn, c) = heading.sin_cos();
+            x = com[0] - c * geom.com_x;
+            y = com[1] - sn * geom.com_x;
+            todo = Todo::Move {
+                pose: Pose::new(Vector::new(x as f32, y as f32), theta as f32),
+                linvel: Vector::new(v.vx as f32, v.vy as f32),
+                angvel: v.omega as f32,
+            };
+            theta = wrap_angle(theta);
+            heading = Heading::of(theta);
+        }
+        // Axle-centre velocity: centre-of-mass velocity plus ω × (axle − com).
+        let (sn, c) = heading.sin_cos();
+        let axle_v = v.at([-c * geom.com_x, -sn * geom.com_x]);
+        truth.x[k] = x;
+        truth.y[k] = y;
+        truth.theta[k] = theta;
+        truth.vx[k] = axle_v[0];
+        truth.vy[k] = axle_v[1];
+        truth.omega[k] = v.omega;
+
+        // Encoders: the velocity that moved the body this step, seen from the wheels'
+        // directions at the start of the step (rapier integrates the step with the
+        // post-solve velocity from the start pose).
+        *ground = patch_ground_speeds_sc(&v, pre_heading.sin_cos(), &geom);
+        todo
+    }
+
+    /// Odometry of slot `i` (into `estimate` at `k`) from its patch ground speeds and, with
+    /// encoder noise, this step's standard normal draws.
+    fn odometry(
+        &self,
+        i: usize,
+        s: &mut StepScratch,
+        ground: [f64; 2],
+        noise: Option<[f64; 2]>,
+        estimate: &mut KinematicsMut<'_>,
+        k: usize,
+    ) {
+        let (odo, dt) = (self.odo, self.dt);
+        let mut meas = ground;
+        for (w, (m, scale)) in meas.iter_mut().zip(self.odo_scale[i]).enumerate() {
+            *m *= 1.0 + scale;
+            if let Some(g) = noise {
+                *m += odo.encoder_noise_std * g[w];
+            }
+        }
+        let fwd = 0.5 * (meas[0] + meas[1]);
+        let yaw = (meas[1] - meas[0]) / self.track;
+        // Forward Euler from the start-of-step heading: the same discretisation the
+        // physics uses, so noise-free odometry follows the simulated path step for step.
+        let th = estimate.theta[k];
+        let (sn, c) = s.estimate_heading.sin_cos_of(th);
+        estimate.x[k] += fwd * c * dt;
+        estimate.y[k] += fwd * sn * dt;
+        let th = wrap_angle(th + yaw * dt);
+        estimate.theta[k] = th;
+        // Kept for the next step, which starts from this heading.
+        let (sn, c) = s.estimate_heading.sin_cos_of(th);
+        estimate.vx[k] = fwd * c;
+        estimate.vy[k] = fwd * sn;
+        estimate.omega[k] = yaw;
     }
 }
 

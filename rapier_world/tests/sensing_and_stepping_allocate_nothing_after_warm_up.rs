@@ -1,5 +1,6 @@
 //! The hot path allocates nothing once warmed up: `sense` nothing at all, and `step` only what
-//! rapier's pipeline allocates inside its own step (a few dozen per step, not one per robot).
+//! rapier's pipeline allocates inside its own step (a few dozen per step, not one per robot),
+//! serial or parallel.
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -101,4 +102,18 @@ fn sensing_and_stepping_allocate_nothing_after_warm_up() {
     let per_step = step_allocs as f64 / 60.0;
     assert!(per_step < 100.0, "{per_step} allocations per step");
     assert!(rapier_allocs > 0, "the baseline measured nothing");
+
+    // The same with the step's per-robot work spread over rayon's pool: its chunks write into
+    // the world's buffers in place, so the count stays the same order.
+    world.set_parallel_min_slots(0);
+    for _ in 0..10 {
+        world.step().unwrap();
+    }
+    let mut par_allocs = 0;
+    for _ in 0..60 {
+        par_allocs += count(|| world.step().unwrap()).1;
+    }
+    eprintln!("allocations over 60 parallel world steps: {par_allocs}");
+    let per_step = par_allocs as f64 / 60.0;
+    assert!(per_step < 100.0, "{per_step} allocations per parallel step");
 }

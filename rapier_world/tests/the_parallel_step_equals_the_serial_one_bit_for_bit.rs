@@ -1,0 +1,152 @@
+//! The step's per-robot work spread over rayon's pool gives the same bits as the serial loop,
+//! for any number of threads: ground truth, odometry (with and without encoder noise), wheel
+//! ground speeds, every rapier body, the quarantine reports. The crowd is dense enough that
+//! robots collide from the start (the tyres' reaction to contacts moves bodies after rapier's
+//! solve), some are pushed, free slots are left in the middle, and one goes non-finite.
+
+use isoswarm_core::WheelSpeeds;
+use isoswarm_world::{
+    Arena, OdometryParams, PhysicsWorld, RobotId, RobotPose, WorldConfig, WorldError,
+};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rapier2d::math::Vector;
+
+/// More than two chunks of the parallel pass (512 robots each), the last one partial.
+const ROBOTS: usize = 1300;
+
+fn world(noise: f64) -> PhysicsWorld {
+    let side = (ROBOTS as f64).sqrt().ceil() as usize;
+    let half = 0.3 * side as f64 + 1.0;
+    let config = WorldConfig {
+        arena: Arena {
+            min_x: -half,
+            min_y: -half,
+            max_x: half,
+            max_y: half,
+        },
+        odometry: OdometryParams {
+            enabled: true,
+            encoder_noise_std: noise,
+            scale_error_std: 0.02,
+        },
+        seed: 11,
+        ..WorldConfig::default()
+    };
+    let mut w = PhysicsWorld::new(config).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for i in 0..ROBOTS {
+        // 0.6 m apart with random headings: 0.45 × 0.40 m footprints overlap here and there.
+        let (gx, gy) = ((i % side) as f64, (i / side) as f64);
+        let pose = RobotPose::new(
+            -half + 1.0 + 0.6 * gx,
+            -half + 1.0 + 0.6 * gy,
+            rng.random_range(-3.1..3.1),
+        );
+        let id = w.add_robot(pose).unwrap();
+        let cmd = WheelSpeeds {
+            left: rng.random_range(-0.3..0.5),
+            right: rng.random_range(-0.3..0.5),
+        };
+        w.set_wheel_speeds(id, cmd).unwrap();
+    }
+    // Free slots inside the chunks.
+    for i in [3, 600, 1100] {
+        w.remove_robot(RobotId(i)).unwrap();
+    }
+    w
+}
+
+/// Every bit the world shows after a step.
+fn record(w: &PhysicsWorld, out: &mut Vec<u64>) {
+    for k in [w.true_poses(), w.estimated_poses()] {
+        for v in [&k.x, &k.y, &k.theta, &k.vx, &k.vy, &k.omega] {
+            out.extend(v.iter().map(|x| x.to_bits()));
+        }
+    }
+    out.extend(
+        w.wheel_ground_speeds()
+            .iter()
+            .flatten()
+            .map(|x| x.to_bits()),
+    );
+    for i in 0..w.slot_count() {
+        if let Some(h) = w.body_handle(RobotId(i as u32)) {
+            let b = &w.rapier.bodies[h];
+            let p = b.position();
+            let v = b.linvel();
+            out.extend(
+                [
+                    p.translation.x,
+                    p.translation.y,
+                    p.rotation.re,
+                    p.rotation.im,
+                    v.x,
+                    v.y,
+                    b.angvel(),
+                ]
+                .map(|x| u64::from(x.to_bits())),
+            );
+        }
+    }
+}
+
+/// Steps a fresh world 90 times and returns its record and the quarantine reports.
+fn run(noise: f64, parallel_min_slots: usize) -> (Vec<u64>, Vec<Vec<RobotId>>) {
+    let mut w = world(noise);
+    w.set_parallel_min_slots(parallel_min_slots);
+    let mut out = Vec::new();
+    let mut reports = Vec::new();
+    for k in 0..90 {
+        if k % 10 == 0 {
+            for i in [7u32, 515, 1299] {
+                w.apply_force(RobotId(i), 40.0, -25.0).unwrap();
+            }
+        }
+        if k == 40 {
+            // A solver blow-up behind the world's back, in the second chunk.
+            let h = w.body_handle(RobotId(700)).unwrap();
+            w.rapier.bodies[h].set_linvel(Vector::new(f32::NAN, 0.0), true);
+        }
+        match w.step() {
+            Ok(()) => {}
+            Err(WorldError::Quarantined { robots }) => reports.push(robots),
+            Err(e) => panic!("{e}"),
+        }
+        record(&w, &mut out);
+    }
+    (out, reports)
+}
+
+fn on_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(f)
+}
+
+#[test]
+fn the_parallel_step_equals_the_serial_one_bit_for_bit() {
+    for noise in [0.0, 0.004] {
+        let serial = run(noise, usize::MAX);
+        assert!(
+            serial.1.iter().flatten().any(|&id| id == RobotId(700)),
+            "the corrupted robot was quarantined: {:?}",
+            serial.1
+        );
+        for threads in [1, 2, 3] {
+            let parallel = on_threads(threads, || run(noise, 0));
+            assert_eq!(
+                parallel.1, serial.1,
+                "quarantine reports, noise {noise}, {threads} threads"
+            );
+            let first = parallel.0.iter().zip(&serial.0).position(|(a, b)| a != b);
+            assert!(
+                parallel.0.len() == serial.0.len() && first.is_none(),
+                "noise {noise}, {threads} threads: first difference at word {first:?} of {}",
+                serial.0.len()
+            );
+        }
+    }
+}
