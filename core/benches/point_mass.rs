@@ -120,7 +120,7 @@ fn bench(c: &mut Criterion) {
     println!(
         "yardstick: the scalar reference field loop runs at {:.0} M terms/s on this machine \
          (the targets were set where it ran at about 160 M/s)",
-        f.reference_rate(x, y, 5) / 1e6
+        f.reference_rate(x, y, 20) / 1e6
     );
     let mut g = c.benchmark_group("point_mass_step");
     g.sample_size(20);
