@@ -275,6 +275,20 @@ fn contact_force(
     (mag * nx, mag * ny)
 }
 
+/// Holds one coordinate inside [lo, hi]: a robot at a wall stops there and keeps only the
+/// velocity that leads back in.
+#[inline(always)]
+fn keep_within(p: &mut f64, v: &mut f64, lo: f64, hi: f64) {
+    if *p < lo {
+        *p = lo;
+        *v = v.max(0.0);
+    }
+    if *p > hi {
+        *p = hi;
+        *v = v.min(0.0);
+    }
+}
+
 impl PointMassWorld {
     /// A world with robots at `poses` (headings are ignored), at rest.
     pub fn new(params: PointMassParams, poses: &[[f64; 3]]) -> Self {
@@ -482,22 +496,8 @@ impl PointMassWorld {
                     x[o] += vx[o] * dt;
                     y[o] += vy[o] * dt;
                     if let Some(a) = arena {
-                        if x[o] < a.min_x + r {
-                            x[o] = a.min_x + r;
-                            vx[o] = vx[o].max(0.0);
-                        }
-                        if x[o] > a.max_x - r {
-                            x[o] = a.max_x - r;
-                            vx[o] = vx[o].min(0.0);
-                        }
-                        if y[o] < a.min_y + r {
-                            y[o] = a.min_y + r;
-                            vy[o] = vy[o].max(0.0);
-                        }
-                        if y[o] > a.max_y - r {
-                            y[o] = a.max_y - r;
-                            vy[o] = vy[o].min(0.0);
-                        }
+                        keep_within(&mut x[o], &mut vx[o], a.min_x + r, a.max_x - r);
+                        keep_within(&mut y[o], &mut vy[o], a.min_y + r, a.max_y - r);
                     }
                 }
             };

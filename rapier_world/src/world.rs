@@ -486,20 +486,28 @@ impl PhysicsWorld {
         let parallel = n >= self.parallel_min_slots && rayon::current_num_threads() > 1;
         let odo = self.config.odometry;
         let noisy = odo.encoder_noise_std > 0.0;
+        // What the per-robot passes read, borrowed field by field (a method would borrow all
+        // of `self` while the passes write its scratch buffers). Rebuilt per pass: the serial
+        // passes in between change `is_quarantined`.
+        macro_rules! step_inputs {
+            () => {
+                StepInputs {
+                    bodies: &self.bodies,
+                    is_quarantined: &self.is_quarantined,
+                    rapier: &self.rapier.bodies,
+                    commands: &self.commands,
+                    odo_scale: &self.odo_scale,
+                    geom: self.geom,
+                    dt,
+                    track: self.config.robot.track_width,
+                    odo,
+                }
+            };
+        }
 
         // Before rapier's solve: floor impulses from each robot's own body, in parallel.
         {
-            let ctx = StepInputs {
-                bodies: &self.bodies,
-                is_quarantined: &self.is_quarantined,
-                rapier: &self.rapier.bodies,
-                commands: &self.commands,
-                odo_scale: &self.odo_scale,
-                geom: self.geom,
-                dt,
-                track: self.config.robot.track_width,
-                odo,
-            };
+            let ctx = step_inputs!();
             let run = |start: usize, s: &mut [StepScratch], t: &mut [Todo], p: &mut [[f64; 2]]| {
                 for (k, ((s, t), p)) in s.iter_mut().zip(t).zip(p).enumerate() {
                     *t = ctx.before_solve(start + k, s, p);
@@ -549,17 +557,7 @@ impl PhysicsWorld {
 
         // After rapier's solve: ground truth (and, without encoder noise, odometry), in parallel.
         {
-            let ctx = StepInputs {
-                bodies: &self.bodies,
-                is_quarantined: &self.is_quarantined,
-                rapier: &self.rapier.bodies,
-                commands: &self.commands,
-                odo_scale: &self.odo_scale,
-                geom: self.geom,
-                dt,
-                track: self.config.robot.track_width,
-                odo,
-            };
+            let ctx = step_inputs!();
             let run = |start: usize,
                        s: &mut [StepScratch],
                        t: &mut [Todo],
@@ -625,17 +623,7 @@ impl PhysicsWorld {
             }
         }
         if noisy {
-            let ctx = StepInputs {
-                bodies: &self.bodies,
-                is_quarantined: &self.is_quarantined,
-                rapier: &self.rapier.bodies,
-                commands: &self.commands,
-                odo_scale: &self.odo_scale,
-                geom: self.geom,
-                dt,
-                track: self.config.robot.track_width,
-                odo,
-            };
+            let ctx = step_inputs!();
             let ground = &self.wheel_ground_speeds;
             let run = |start: usize,
                        s: &mut [StepScratch],

@@ -3,6 +3,8 @@
 //! sensing with dropout, noisy odometry and pushes. Bad bytes and mismatched worlds are clear
 //! errors that leave the world as it was.
 
+mod common;
+
 use isoswarm_core::component::Component;
 use isoswarm_core::{SensorFrame, WheelSpeeds};
 use isoswarm_world::{
@@ -69,17 +71,7 @@ fn drive(w: &mut PhysicsWorld, k: usize) {
 fn record(w: &mut PhysicsWorld, frame: &mut SensorFrame) -> Vec<u64> {
     w.sense(frame);
     let mut out = Vec::new();
-    for k in [w.true_poses(), w.estimated_poses()] {
-        for v in [&k.x, &k.y, &k.theta, &k.vx, &k.vy, &k.omega] {
-            out.extend(v.iter().map(|x| x.to_bits()));
-        }
-    }
-    out.extend(
-        w.wheel_ground_speeds()
-            .iter()
-            .flatten()
-            .map(|x| x.to_bits()),
-    );
+    common::push_kinematics_bits(w, &mut out);
     out.extend(frame.neighbour_count.iter().map(|&c| c as u64));
     out.extend(frame.neighbour_dx.iter().map(|x| x.to_bits()));
     out.extend(frame.neighbour_dy.iter().map(|x| x.to_bits()));

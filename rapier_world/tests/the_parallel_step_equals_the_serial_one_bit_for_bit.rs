@@ -4,6 +4,8 @@
 //! robots collide from the start (the tyres' reaction to contacts moves bodies after rapier's
 //! solve), some are pushed, free slots are left in the middle, and one goes non-finite.
 
+mod common;
+
 use isoswarm_core::WheelSpeeds;
 use isoswarm_world::{
     Arena, OdometryParams, PhysicsWorld, RobotId, RobotPose, WorldConfig, WorldError,
@@ -59,17 +61,7 @@ fn world(noise: f64) -> PhysicsWorld {
 
 /// Every bit the world shows after a step.
 fn record(w: &PhysicsWorld, out: &mut Vec<u64>) {
-    for k in [w.true_poses(), w.estimated_poses()] {
-        for v in [&k.x, &k.y, &k.theta, &k.vx, &k.vy, &k.omega] {
-            out.extend(v.iter().map(|x| x.to_bits()));
-        }
-    }
-    out.extend(
-        w.wheel_ground_speeds()
-            .iter()
-            .flatten()
-            .map(|x| x.to_bits()),
-    );
+    common::push_kinematics_bits(w, out);
     for i in 0..w.slot_count() {
         if let Some(h) = w.body_handle(RobotId(i as u32)) {
             let b = &w.rapier.bodies[h];

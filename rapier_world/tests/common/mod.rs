@@ -67,3 +67,19 @@ fn collider_of(world: &PhysicsWorld, id: RobotId) -> &rapier2d::geometry::Collid
     let ch = world.rapier.bodies[h].colliders()[0];
     &world.rapier.colliders[ch]
 }
+
+/// Appends the bits of every robot's ground truth, odometry estimate and wheel ground speeds:
+/// what two runs must agree on to be the same run.
+pub fn push_kinematics_bits(w: &PhysicsWorld, out: &mut Vec<u64>) {
+    for k in [w.true_poses(), w.estimated_poses()] {
+        for v in [&k.x, &k.y, &k.theta, &k.vx, &k.vy, &k.omega] {
+            out.extend(v.iter().map(|x| x.to_bits()));
+        }
+    }
+    out.extend(
+        w.wheel_ground_speeds()
+            .iter()
+            .flatten()
+            .map(|x| x.to_bits()),
+    );
+}
