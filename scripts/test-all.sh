@@ -21,12 +21,22 @@ fi
 
 section "cargo fmt --check"
 cargo fmt --all -- --check
+section "build sharing (scripts/check_build_sharing.py)"
+python3 scripts/check_build_sharing.py
 section "cargo clippy"
 cargo clippy --workspace --all-targets --locked -- -D warnings
-section "cargo test (workspace)"
-# The FMU tests package the cdylib itself, which `cargo test` does not build.
-cargo build -p isoswarm-fmu --locked
-cargo test --workspace --locked --no-fail-fast
+
+# Every optimised build here, the Rust tests', the binaries and FMU the Python tests run, and
+# maturin's Python package, uses the `ci` profile (Cargo.toml: release code generation with
+# debug assertions and overflow checks, no LTO, parallel codegen). Built with the same
+# features (workspace_hack/), they compile each dependency once; on two cores that halves the
+# run against separate test, release and Python builds.
+section "optimised build (ci profile): libraries, FMU cdylib, binaries, examples, tests"
+ci=(--profile ci --locked --workspace --exclude isoswarm-py)
+cargo build "${ci[@]}" --lib --bins --examples --tests
+export ISOSWARM_RELEASE_DIR="${CARGO_TARGET_DIR:-$root/target}/ci"
+section "cargo test (ci profile)"
+cargo test "${ci[@]}" --no-fail-fast
 section "docs build"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
 
@@ -36,18 +46,8 @@ venv="$root/.venv"
 "$venv/bin/pip" install -q --disable-pip-version-check \
     -r python_bindings/requirements-dev.txt -r tests/python/requirements.txt \
     -r tests/python/requirements-fmu.txt
-# The optimised builds the Python tests use come from the `ci` profile (Cargo.toml: release
-# code generation, no LTO, parallel codegen), which compiles several times faster than
-# `--release` on two cores and computes the same bits.
 section "maturin develop --profile ci (the isoswarm package)"
 (cd python_bindings && VIRTUAL_ENV="$venv" PATH="$venv/bin:$PATH" maturin develop --profile ci --locked -q)
-section "optimised binaries the Python tests run (one cargo invocation)"
-# One build for all of them: cargo unifies features once and keeps both cores busy, where
-# each test building its own binary would resolve, compile and link separately.
-cargo build --profile ci --locked -q -p isoswarm -p isoswarm-core -p isoswarm-fmu \
-    --lib --bin isoswarm --example record_sample \
-    --example build_fmu --example reference_run --example swarm_reference
-export ISOSWARM_RELEASE_DIR="${CARGO_TARGET_DIR:-$root/target}/ci"
 section "pytest"
 "$venv/bin/python" -m pytest -q --durations=8 python_bindings/tests tests/python
 section "all tests passed"
