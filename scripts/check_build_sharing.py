@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""Lists the dependencies that the workspace's optimised build and maturin's build of the
-Python package would compile with different features.
+"""Lists the dependencies that two of scripts/test-all.sh's builds would compile with different
+features.
 
-scripts/test-all.sh builds the workspace (libraries, binaries, examples, tests: dev-dependencies
-included) and then maturin builds `isoswarm-py` alone. Cargo resolves a dependency's features
+scripts/test-all.sh runs clippy over the workspace, builds it (libraries, binaries, examples,
+tests: dev-dependencies included), and then maturin builds `isoswarm-py` alone, all in the `ci`
+profile so that they can share what they compile. Cargo resolves a dependency's features
 from the packages a build selects, so a package enabled with other features in the second
 build compiles again, and so does every crate above it (nalgebra, rapier2d, isoswarm-core...).
 workspace_hack/Cargo.toml pins the union; this script says what it misses. Features resolve
@@ -58,17 +59,37 @@ def units(*args):
 
 
 def main():
-    ws = units("--workspace", "--exclude", "isoswarm-py", "-e", "normal,build,dev")
-    py = units("-p", "isoswarm-py", "-F", "isoswarm-py/extension-module", "-e", "normal,build")
-    shared = sorted(ws.keys() & py.keys())
-    bad = [(k, ws[k], py[k]) for k in shared if ws[k] != py[k]]
-    for (pkg, side), a, b in bad:
-        print(f"{pkg} ({side}): workspace build {sorted(a)}, Python build {sorted(b)}")
+    # The three resolves of scripts/test-all.sh: the workspace's build and tests, clippy and
+    # rustdoc over every member, and maturin's build of the Python package.
+    builds = {
+        "the workspace build": units(
+            "--workspace", "--exclude", "isoswarm-py", "-e", "normal,build,dev"
+        ),
+        "clippy": units(
+            "--workspace", "-F", "isoswarm-py/extension-module", "-e", "normal,build,dev"
+        ),
+        "the Python build": units(
+            "-p", "isoswarm-py", "-F", "isoswarm-py/extension-module", "-e", "normal,build"
+        ),
+    }
+    names = list(builds)
+    bad = 0
+    shared_total = set()
+    for i, a in enumerate(names):
+        for b in names[i + 1:]:
+            shared = builds[a].keys() & builds[b].keys()
+            shared_total |= shared
+            for key in sorted(shared):
+                if builds[a][key] != builds[b][key]:
+                    (pkg, side) = key
+                    print(f"{pkg} ({side}): {a} {sorted(builds[a][key])}, "
+                          f"{b} {sorted(builds[b][key])}")
+                    bad += 1
     if bad:
         print("check_build_sharing: add these features to workspace_hack/Cargo.toml", file=sys.stderr)
         return 1
-    print(f"check_build_sharing: the workspace and Python builds agree on all {len(shared)} "
-          "shared dependencies")
+    print(f"check_build_sharing: {', '.join(names)} agree on the features of all "
+          f"{len(shared_total)} dependencies they share")
     return 0
 
 

@@ -23,22 +23,24 @@ section "cargo fmt --check"
 cargo fmt --all -- --check
 section "build sharing (scripts/check_build_sharing.py)"
 python3 scripts/check_build_sharing.py
-section "cargo clippy"
-cargo clippy --workspace --all-targets --locked -- -D warnings
-
-# Every optimised build here, the Rust tests', the binaries and FMU the Python tests run, and
-# maturin's Python package, uses the `ci` profile (Cargo.toml: release code generation with
-# debug assertions and overflow checks, no LTO, parallel codegen). Built with the same
-# features (workspace_hack/), they compile each dependency once; on two cores that halves the
-# run against separate test, release and Python builds.
+# Every build here, clippy's and rustdoc's checks, the Rust tests, the binaries and FMU the
+# Python tests run, and maturin's Python package, uses the `ci` profile (Cargo.toml: release
+# code generation with debug assertions and overflow checks, no LTO, parallel codegen). With
+# the same features (workspace_hack/, checked above) they compile each dependency, build
+# script and proc-macro once instead of once per profile. (The extension-module feature only
+# changes how the Python extension links, which clippy does not do.)
+ci=(--profile ci --locked)
+section "cargo clippy (ci profile)"
+cargo clippy "${ci[@]}" --workspace --all-targets -F isoswarm-py/extension-module -- -D warnings
 section "optimised build (ci profile): libraries, FMU cdylib, binaries, examples, tests"
-ci=(--profile ci --locked --workspace --exclude isoswarm-py)
+ci+=(--workspace --exclude isoswarm-py)
 cargo build "${ci[@]}" --lib --bins --examples --tests
 export ISOSWARM_RELEASE_DIR="${CARGO_TARGET_DIR:-$root/target}/ci"
 section "cargo test (ci profile)"
 cargo test "${ci[@]}" --no-fail-fast
-section "docs build"
-RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
+section "docs build (ci profile)"
+RUSTDOCFLAGS="-D warnings" cargo doc --profile ci --locked --workspace --no-deps --quiet \
+    -F isoswarm-py/extension-module
 
 section "Python venv (.venv) with the pinned test tools"
 venv="$root/.venv"
