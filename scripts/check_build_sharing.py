@@ -42,7 +42,6 @@ def units(*args):
             continue
         kind_at.pop(depth + 1, None)
         pkg, _, feats = rest.partition("|")
-        pkg = pkg.removesuffix(" (*)")
         proc_macro = pkg.endswith(" (proc-macro)")
         pkg = pkg.removesuffix(" (proc-macro)")
         host = (

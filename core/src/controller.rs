@@ -495,7 +495,7 @@ impl SwarmController {
             for_each_chunk(n, |r| {
                 let (at, len) = (r.start, r.len());
                 // SAFETY: chunks are disjoint index ranges.
-                let (ax, ay, gnorm, fv, gxs, gys) = unsafe {
+                let (ax, ay, gnorm, fv, gxs, gys, vo, wo, wl, wr, trapped, timer, deferred) = unsafe {
                     (
                         ax.range_mut(at, len),
                         ay.range_mut(at, len),
@@ -503,11 +503,6 @@ impl SwarmController {
                         fv.range_mut(at, len),
                         gxs.range_mut(at, len),
                         gys.range_mut(at, len),
-                    )
-                };
-                // SAFETY: as above.
-                let (vo, wo, wl, wr, trapped, timer, deferred) = unsafe {
-                    (
                         vo.range_mut(at, len),
                         wo.range_mut(at, len),
                         wl.range_mut(at, len),
