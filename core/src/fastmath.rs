@@ -14,11 +14,15 @@
 //! check. Fused multiply-adds are correctly rounded wherever they run (hardware or libm), so
 //! every build of the kernel computes the same bits.
 //!
-//! Inputs must be positive, finite and normal; callers clamp `r²` to [`MIN_R2`] first.
-
-/// Smallest argument handed to [`ln_normal`]: far below any distance that matters (1e-150 m) and
-/// still a normal double, so `0.5·r²·ln r²` is exactly 0 when a robot sits on a centre.
-pub const MIN_R2: f64 = 1e-300;
+//! The kernel is bound by the latency of this chain, not by the processor's arithmetic
+//! throughput: the out-of-order window holds about one block of positions, so every operation
+//! on the path from `r²` to `ln r²` costs time. Hence the polynomial in Estrin's form (three
+//! fused multiply-adds deep, not Horner's six), `m + 1` in place of `2 + f` (the same double,
+//! without waiting for `f`), the exponent's terms added while the polynomial runs, and no clamp
+//! in front: see [`ln_normal`] for what it returns at 0.
+//!
+//! Inputs are meant to be positive, finite and normal, where the result is within two ulp of
+//! `f64::ln`.
 
 // The constants are quoted digit for digit from e_log.c, beyond what f64 holds, so that they
 // can be checked against the source.
@@ -52,6 +56,12 @@ const SQRT_HALF_BITS: u64 = 0x3fe6_a09e_667f_3bcd;
 const FOLD: u64 = 0x3ff0_0000_0000_0000 - SQRT_HALF_BITS;
 
 /// Natural logarithm of a positive normal `x`, branch-free.
+///
+/// For `x = 0` and subnormal `x` it returns a finite number between `−1024·ln 2` and
+/// `−1021·ln 2` instead (the bit split reads them as exponent −1023). The thin-plate kernel
+/// relies on that rather than clamping `r²`: it multiplies the logarithm by `r²` or by a
+/// coordinate difference, which are then 0 or below 1e-153, so a robot on a centre gets that
+/// centre's exact zero term and nothing on the kernel's critical path checks for it.
 #[inline(always)]
 pub fn ln_normal(x: f64) -> f64 {
     let u = x.to_bits().wrapping_add(FOLD);
@@ -60,17 +70,21 @@ pub fn ln_normal(x: f64) -> f64 {
     // The mantissa, re-based so that m = x / 2^k lies in [√½, √2).
     let m = f64::from_bits((u & 0x000f_ffff_ffff_ffff) + SQRT_HALF_BITS);
     let f = m - 1.0; // exact: m is within a factor 2 of 1 (Sterbenz)
-    let s = f / (2.0 + f);
+    // `m + 1` is `2 + f` as a real number, so it rounds to the same double.
+    let s = f / (m + 1.0);
     let z = s * s;
-    let p = z.mul_add(LG7, LG6);
-    let p = z.mul_add(p, LG5);
-    let p = z.mul_add(p, LG4);
-    let p = z.mul_add(p, LG3);
-    let p = z.mul_add(p, LG2);
-    let p = z.mul_add(p, LG1);
-    let r = z * p;
-    let ln_m = s.mul_add(r, s + s);
-    k.mul_add(LN2_HI, k.mul_add(LN2_LO, ln_m))
+    // R(z) = Lg1 + Lg2·z + … + Lg7·z⁶ in Estrin's form.
+    let z2 = z * z;
+    let a = z.mul_add(LG2, LG1);
+    let b = z.mul_add(LG4, LG3);
+    let c = z.mul_add(LG6, LG5);
+    let d = z2.mul_add(LG7, c);
+    let e = z2.mul_add(b, a);
+    let z4 = z2 * z2;
+    let r = z4.mul_add(d, e);
+    // ln x = k·ln2_hi + k·ln2_lo + 2s + s·z·R(z); all but the last term are ready before R is.
+    let t = k.mul_add(LN2_HI, k.mul_add(LN2_LO, s + s));
+    (s * z).mul_add(r, t)
 }
 
 #[cfg(test)]
@@ -111,10 +125,28 @@ mod tests {
             0.5,
             2.0,
             std::f64::consts::E,
-            MIN_R2,
+            f64::MIN_POSITIVE,
         ] {
             assert!((ln_normal(v) - v.ln()).abs() <= 2.0 * f64::EPSILON * v.ln().abs().max(1e-16));
         }
         assert!(worst <= 2.0, "worst error {worst} ulp");
+    }
+
+    #[test]
+    fn zero_and_subnormals_give_a_finite_value_below_ln_min_positive() {
+        let lo = -1024.0 * std::f64::consts::LN_2;
+        let hi = -1021.0 * std::f64::consts::LN_2;
+        for v in [
+            0.0,
+            f64::from_bits(1),
+            f64::MIN_POSITIVE * 0.5,
+            f64::MIN_POSITIVE * (1.0 - f64::EPSILON),
+        ] {
+            let l = ln_normal(v);
+            assert!(
+                l.is_finite() && (lo..hi).contains(&l),
+                "ln_normal({v:e}) = {l}"
+            );
+        }
     }
 }

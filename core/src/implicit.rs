@@ -26,7 +26,7 @@ use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 use crate::error::FitError;
-use crate::fastmath::{MIN_R2, ln_normal};
+use crate::fastmath::ln_normal;
 
 /// One interpolation constraint: the function must take `value` at (`x`, `y`).
 ///
@@ -591,7 +591,8 @@ fn eval_generic<const LANES: usize>(
                 let dx = px[l] - cx;
                 let dy = py[l] - cy;
                 let r2 = dx.mul_add(dx, dy * dy);
-                let r2 = if r2 < MIN_R2 { MIN_R2 } else { r2 };
+                // No clamp for r² = 0: `ln_normal(0)` is finite and both uses of it are
+                // multiplied by 0 there (see its docs), which keeps a compare off the chain.
                 let lg = ln_normal(r2);
                 af[l] = (hw * r2).mul_add(lg, af[l]);
                 let g = wj.mul_add(lg, wj);
@@ -763,6 +764,35 @@ mod tests {
                 }
             }
             assert_eq!(c, b, "{name} kernel differs from the portable one");
+        }
+    }
+
+    #[test]
+    fn batched_kernel_on_and_next_to_centres_matches_the_reference_loop() {
+        // Positions exactly on every centre, and a hair (1e-160 m, r² subnormal) off them:
+        // the batched kernel takes no logarithm branch there, the reference loop does.
+        let (f, _) = ImplicitFunction::fit(&ring(12, 3.0)).unwrap();
+        let mut xs = f.centres_x().to_vec();
+        let mut ys = f.centres_y().to_vec();
+        for j in 0..f.len() {
+            xs.push(f.centres_x()[j] + 1e-160);
+            ys.push(f.centres_y()[j]);
+        }
+        let n = xs.len();
+        let mut a = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        let mut b = a.clone();
+        let [af, agx, agy] = &mut a;
+        f.eval_batch(&xs, &ys, af, agx, agy);
+        let [bf, bgx, bgy] = &mut b;
+        f.eval_batch_reference(&xs, &ys, bf, bgx, bgy);
+        for i in 0..n {
+            for (got, want) in [(a[0][i], b[0][i]), (a[1][i], b[1][i]), (a[2][i], b[2][i])] {
+                assert!(got.is_finite(), "position {i}: {got}");
+                assert!(
+                    (got - want).abs() <= 1e-12 * (1.0 + want.abs()),
+                    "position {i}: {got} vs {want}"
+                );
+            }
         }
     }
 
