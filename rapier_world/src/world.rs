@@ -923,6 +923,26 @@ impl Heading {
         Self { theta, sin, cos }
     }
 
+    /// The heading of a body whose rotation is the unit complex number `(re, im)` (rapier's,
+    /// in f32) at angle `theta`: the sine and cosine are the components, renormalised in f64.
+    /// They are the orientation rapier has for the body (its collider is placed with them), and
+    /// they cost a square root where `theta.sin_cos()` costs a libm call (`sin_cos` took 7% of
+    /// the processor time of a coupled 10,000-robot run).
+    fn of_rotation(re: f32, im: f32, theta: f64) -> Self {
+        let (re, im) = (re as f64, im as f64);
+        let inv = 1.0 / (re * re + im * im).sqrt();
+        if !inv.is_finite() {
+            // Not a rotation (zero or non-finite): the checks after the step quarantine the
+            // body; until then its heading is that of its angle.
+            return Self::of(theta);
+        }
+        Self {
+            theta,
+            sin: im * inv,
+            cos: re * inv,
+        }
+    }
+
     fn sin_cos(&self) -> (f64, f64) {
         (self.sin, self.cos)
     }
@@ -963,7 +983,7 @@ impl HeadingCache {
             *self = Self {
                 re,
                 im,
-                heading: Heading::of(rot.angle() as f64),
+                heading: Heading::of_rotation(rot.re, rot.im, rot.angle() as f64),
             };
         }
         self.heading
@@ -1228,8 +1248,12 @@ impl StepInputs<'_> {
                 linvel: Vector::new(v.vx as f32, v.vy as f32),
                 angvel: v.omega as f32,
             };
-            theta = wrap_angle(theta);
-            heading = Heading::of(theta);
+            let wrapped = wrap_angle(theta);
+            if wrapped.to_bits() != theta.to_bits() {
+                // Otherwise `heading` is already that of `wrapped`.
+                heading = Heading::of(wrapped);
+            }
+            theta = wrapped;
         }
         // Axle-centre velocity: centre-of-mass velocity plus ω × (axle − com).
         let (sn, c) = heading.sin_cos();
