@@ -136,6 +136,7 @@ fn interleaved(
         rate.push(r);
         scaled.push(t * r / TARGET_YARDSTICK);
     }
+    let best = scaled.iter().copied().fold(f64::INFINITY, f64::min);
     let median = |v: &mut Vec<f64>| {
         v.sort_by(f64::total_cmp);
         v[v.len() / 2]
@@ -144,7 +145,7 @@ fn interleaved(
         median(&mut step_ms),
         median(&mut rate),
         median(&mut scaled),
-        scaled[0],
+        best,
     ]
 }
 

@@ -923,13 +923,14 @@ impl Heading {
         Self { theta, sin, cos }
     }
 
-    /// The heading of a body whose rotation is the unit complex number `(re, im)` (rapier's,
-    /// in f32) at angle `theta`: the sine and cosine are the components, renormalised in f64.
-    /// They are the orientation rapier has for the body (its collider is placed with them), and
-    /// they cost a square root where `theta.sin_cos()` costs a libm call (`sin_cos` took 7% of
-    /// the processor time of a coupled 10,000-robot run).
-    fn of_rotation(re: f32, im: f32, theta: f64) -> Self {
-        let (re, im) = (re as f64, im as f64);
+    /// The heading of a body's rotation (rapier's unit complex number `(re, im)`, in f32): its
+    /// angle, with the components, renormalised in f64, as sine and cosine. They are the
+    /// orientation rapier has for the body (its collider is placed with them), and they cost a
+    /// square root where `theta.sin_cos()` costs a libm call (`sin_cos` took 7% of the
+    /// processor time of a coupled 10,000-robot run).
+    fn of_rotation(rot: &Rotation) -> Self {
+        let theta = rot.angle() as f64;
+        let (re, im) = (rot.re as f64, rot.im as f64);
         let inv = 1.0 / (re * re + im * im).sqrt();
         if !inv.is_finite() {
             // Not a rotation (zero or non-finite): the checks after the step quarantine the
@@ -947,7 +948,9 @@ impl Heading {
         (self.sin, self.cos)
     }
 
-    /// `theta.sin_cos()`, computed only if `theta` is not the heading held (bit for bit).
+    /// `theta.sin_cos()`, computed only if `theta` is not the heading held (bit for bit). For
+    /// headings made by [`Self::of`] only (the odometry's): one made by [`Self::of_rotation`]
+    /// holds its rotation's components, not `theta.sin_cos()`.
     fn sin_cos_of(&mut self, theta: f64) -> (f64, f64) {
         if theta.to_bits() != self.theta.to_bits() {
             *self = Self::of(theta);
@@ -983,7 +986,7 @@ impl HeadingCache {
             *self = Self {
                 re,
                 im,
-                heading: Heading::of_rotation(rot.re, rot.im, rot.angle() as f64),
+                heading: Heading::of_rotation(rot),
             };
         }
         self.heading
