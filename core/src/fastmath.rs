@@ -64,6 +64,15 @@ const FOLD: u64 = 0x3ff0_0000_0000_0000 - SQRT_HALF_BITS;
 /// centre's exact zero term and nothing on the kernel's critical path checks for it.
 #[inline(always)]
 pub fn ln_normal(x: f64) -> f64 {
+    let (s, k) = ln_reduce(x);
+    ln_finish(s, k)
+}
+
+/// The first half of [`ln_normal`]: `x = 2^k · m` and the quotient `s = (m − 1)/(m + 1)`.
+/// Split out so a kernel can run it one term ahead of [`ln_finish`] (see the kernel in
+/// `implicit`); the two together are exactly `ln_normal`.
+#[inline(always)]
+pub fn ln_reduce(x: f64) -> (f64, f64) {
     let u = x.to_bits().wrapping_add(FOLD);
     // Biased exponent of x/√½ as a double (at most 2047, so it fits the mantissa of 2^52).
     let k = (f64::from_bits(TWO52.to_bits() | (u >> 52)) - TWO52) - 1023.0;
@@ -71,7 +80,12 @@ pub fn ln_normal(x: f64) -> f64 {
     let m = f64::from_bits((u & 0x000f_ffff_ffff_ffff) + SQRT_HALF_BITS);
     let f = m - 1.0; // exact: m is within a factor 2 of 1 (Sterbenz)
     // `m + 1` is `2 + f` as a real number, so it rounds to the same double.
-    let s = f / (m + 1.0);
+    (f / (m + 1.0), k)
+}
+
+/// The second half of [`ln_normal`]: `ln x` from the `(s, k)` of [`ln_reduce`].
+#[inline(always)]
+pub fn ln_finish(s: f64, k: f64) -> f64 {
     let z = s * s;
     // R(z) = Lg1 + Lg2·z + … + Lg7·z⁶ in Estrin's form.
     let z2 = z * z;

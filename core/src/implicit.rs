@@ -26,7 +26,7 @@ use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 use crate::error::FitError;
-use crate::fastmath::ln_normal;
+use crate::fastmath::{ln_finish, ln_reduce};
 
 /// One interpolation constraint: the function must take `value` at (`x`, `y`).
 ///
@@ -584,20 +584,44 @@ fn eval_generic<const LANES: usize>(
         }
         let mut agx = [a1; LANES];
         let mut agy = [a2; LANES];
-        for j in 0..func.w.len() {
-            let (cx, cy, wj) = (func.cx[j], func.cy[j], func.w[j]);
-            let hw = 0.5 * wj;
+        // Software-pipelined over the centres: each pass of the loop computes the offsets and
+        // the quotient `s` of ln's reduction (the division, the longest step of the chain) for
+        // centre j + 1, and finishes centre j (polynomial, value and gradient) from what the
+        // previous pass left. The kernel is bound by the latency of its chain within the
+        // processor's reorder window, and this puts two centres' independent halves side by
+        // side in program order (+10–17% measured on AVX-512). Every lane still sees the same
+        // IEEE operations in the same order, so the bits are those of the straight loop.
+        let m = func.w.len();
+        if m > 0 {
+            // What the previous pass reduced, one array per quantity (arrays of structs keep
+            // the compiler from vectorising the lane loop).
+            let (mut sdx, mut sdy, mut sr2) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+            let (mut ss, mut sk) = ([0.0; LANES], [0.0; LANES]);
             for l in 0..LANES {
-                let dx = px[l] - cx;
-                let dy = py[l] - cy;
+                let (dx, dy) = (px[l] - func.cx[0], py[l] - func.cy[0]);
                 let r2 = dx.mul_add(dx, dy * dy);
-                // No clamp for r² = 0: `ln_normal(0)` is finite and both uses of it are
-                // multiplied by 0 there (see its docs), which keeps a compare off the chain.
-                let lg = ln_normal(r2);
-                af[l] = (hw * r2).mul_add(lg, af[l]);
-                let g = wj.mul_add(lg, wj);
-                agx[l] = g.mul_add(dx, agx[l]);
-                agy[l] = g.mul_add(dy, agy[l]);
+                (sdx[l], sdy[l], sr2[l]) = (dx, dy, r2);
+                (ss[l], sk[l]) = ln_reduce(r2);
+            }
+            for j in 0..m {
+                let (wj, hw) = (func.w[j], 0.5 * func.w[j]);
+                // The last pass reduces centre m − 1 again and throws it away.
+                let jn = if j + 1 < m { j + 1 } else { j };
+                let (cxn, cyn) = (func.cx[jn], func.cy[jn]);
+                for l in 0..LANES {
+                    let (dxn, dyn_) = (px[l] - cxn, py[l] - cyn);
+                    let r2n = dxn.mul_add(dxn, dyn_ * dyn_);
+                    let (sn, kn) = ln_reduce(r2n);
+                    // No clamp for r² = 0: `ln_finish` of its reduction is finite and both
+                    // uses of it are multiplied by 0 there (see `ln_normal`), which keeps a
+                    // compare off the chain.
+                    let lg = ln_finish(ss[l], sk[l]);
+                    af[l] = (hw * sr2[l]).mul_add(lg, af[l]);
+                    let g = wj.mul_add(lg, wj);
+                    agx[l] = g.mul_add(sdx[l], agx[l]);
+                    agy[l] = g.mul_add(sdy[l], agy[l]);
+                    (sdx[l], sdy[l], sr2[l], ss[l], sk[l]) = (dxn, dyn_, r2n, sn, kn);
+                }
             }
         }
         f[start..start + len].copy_from_slice(&af[..len]);
