@@ -43,6 +43,89 @@ const MAX_KEY_BITS: u32 = 60;
 /// Radix of the sparse layout's sort: 2^11 buckets keep the histogram in L1.
 const RADIX_BITS: u32 = 11;
 
+/// (min x, min y, max x, max y) of nothing: the identity of [`merge_boxes`].
+const EMPTY_BOX: [f64; 4] = [
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+];
+
+fn merge_boxes(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+    [
+        a[0].min(b[0]),
+        a[1].min(b[1]),
+        a[2].max(b[2]),
+        a[3].max(b[3]),
+    ]
+}
+
+/// The box around the active robots with finite positions. Branch-free over lanes of eight
+/// accumulators (a left-out robot contributes the empty box), so the compiler vectorises it;
+/// min and max are exact, so the result is the same as any other order's.
+fn bounding_box(xs: &[f64], ys: &[f64], active: &[bool]) -> [f64; 4] {
+    const W: usize = 8;
+    let (mut lx, mut ly) = ([f64::INFINITY; W], [f64::INFINITY; W]);
+    let (mut hx, mut hy) = ([f64::NEG_INFINITY; W], [f64::NEG_INFINITY; W]);
+    let n = xs.len().min(ys.len()).min(active.len());
+    let whole = n - n % W;
+    let mut lane = |l: usize, i: usize| {
+        let (x, y) = (xs[i], ys[i]);
+        let ok = active[i] & x.is_finite() & y.is_finite();
+        let (x0, y0) = if ok {
+            (x, y)
+        } else {
+            (f64::INFINITY, f64::INFINITY)
+        };
+        let (x1, y1) = if ok {
+            (x, y)
+        } else {
+            (f64::NEG_INFINITY, f64::NEG_INFINITY)
+        };
+        // `a < b ? a : b` rather than `f64::min`: no NaN can reach here, and this form is
+        // the processor's own min instruction.
+        lx[l] = if x0 < lx[l] { x0 } else { lx[l] };
+        ly[l] = if y0 < ly[l] { y0 } else { ly[l] };
+        hx[l] = if x1 > hx[l] { x1 } else { hx[l] };
+        hy[l] = if y1 > hy[l] { y1 } else { hy[l] };
+    };
+    for base in (0..whole).step_by(W) {
+        for l in 0..W {
+            lane(l, base + l);
+        }
+    }
+    for i in whole..n {
+        lane(0, i);
+    }
+    (0..W)
+        .map(|l| [lx[l], ly[l], hx[l], hy[l]])
+        .fold(EMPTY_BOX, merge_boxes)
+}
+
+/// Each robot's cell `cy·nx + cx` in the dense layout, `u32::MAX` for a robot left out
+/// (inactive or not finite). The same arithmetic as [`UniformGrid::cell_index`], in a
+/// branch-free loop the compiler vectorises: the offsets are converted through `i32`, which
+/// the dense layout's cell counts fit (at most `MAX_CELLS_PER_ROBOT` per robot) and which
+/// has a packed conversion on every x86-64, where `usize` has none before AVX-512.
+fn dense_cells(
+    out: &mut [u32],
+    xs: &[f64],
+    ys: &[f64],
+    active: &[bool],
+    (min_x, min_y, cell, nx, ny): (f64, f64, f64, usize, usize),
+) {
+    let (mx, my) = ((nx - 1) as i32, (ny - 1) as i32);
+    let nx = nx as u32;
+    for (((o, &x), &y), &a) in out.iter_mut().zip(xs).zip(ys).zip(active) {
+        let ok = a & x.is_finite() & y.is_finite();
+        // Saturating conversions: negative offsets (none for robots in the box) and NaN
+        // (only for left-out robots, whose value is discarded) give 0.
+        let cx = (((x - min_x) / cell) as i32).clamp(0, mx) as u32;
+        let cy = (((y - min_y) / cell) as i32).clamp(0, my) as u32;
+        *o = if ok { cy * nx + cx } else { u32::MAX };
+    }
+}
+
 /// `out[i] = f(i)` for every i, in parallel chunks of `chunk` once there is more than one.
 fn fill_per_robot<T: Send>(out: &mut [T], chunk: usize, f: impl Fn(usize) -> T + Sync) {
     use rayon::prelude::*;
@@ -96,53 +179,22 @@ impl UniformGrid {
         use rayon::prelude::*;
         let n = xs.len();
         // The bounding box and each robot's cell are per-robot work: in parallel above
-        // PAR_MIN robots (min/max are exact, so the box is the same in any order). The
-        // counting sort that follows is serial and in index order: deterministic.
-        const PAR_MIN: usize = 8192;
-        let bbox = |r: std::ops::Range<usize>| {
-            let mut b = [
-                f64::INFINITY,
-                f64::INFINITY,
-                f64::NEG_INFINITY,
-                f64::NEG_INFINITY,
-            ];
-            for i in r {
-                if active[i] && xs[i].is_finite() && ys[i].is_finite() {
-                    b = [
-                        b[0].min(xs[i]),
-                        b[1].min(ys[i]),
-                        b[2].max(xs[i]),
-                        b[3].max(ys[i]),
-                    ];
-                }
-            }
-            b
-        };
-        let merge = |a: [f64; 4], b: [f64; 4]| {
-            [
-                a[0].min(b[0]),
-                a[1].min(b[1]),
-                a[2].max(b[2]),
-                a[3].max(b[3]),
-            ]
-        };
+        // PAR_MIN robots (min/max are exact, so the box is the same in any order). Below it
+        // the loops take tens of microseconds, less than waking a pool thread that went to
+        // sleep costs on a virtual machine (measured: 10,000 robots' box and cells took
+        // 0.4 ms in two parallel chunks, 0.1 ms serial). The counting sort that follows is
+        // serial and in index order: deterministic.
+        const PAR_MIN: usize = 1 << 16;
         let [mut minx, mut miny, mut maxx, mut maxy] = if n >= PAR_MIN {
             (0..n.div_ceil(PAR_MIN))
                 .into_par_iter()
-                .map(|c| bbox(c * PAR_MIN..((c + 1) * PAR_MIN).min(n)))
-                .reduce(
-                    || {
-                        [
-                            f64::INFINITY,
-                            f64::INFINITY,
-                            f64::NEG_INFINITY,
-                            f64::NEG_INFINITY,
-                        ]
-                    },
-                    merge,
-                )
+                .map(|c| {
+                    let r = c * PAR_MIN..((c + 1) * PAR_MIN).min(n);
+                    bounding_box(&xs[r.clone()], &ys[r.clone()], &active[r])
+                })
+                .reduce(|| EMPTY_BOX, merge_boxes)
         } else {
-            bbox(0..n)
+            bounding_box(xs, ys, active)
         };
         let mut cell = radius.max(1e-9);
         if minx > maxx {
@@ -169,11 +221,11 @@ impl UniformGrid {
         self.cell_start.resize(cells + 1, 0);
         // Each robot's cell (its key in the sparse layout), in parallel chunks; `MAX` marks a
         // robot left out.
-        let cell = |this: &Self, i: usize| {
-            (active[i] && xs[i].is_finite() && ys[i].is_finite())
-                .then(|| this.cell_index(xs[i], ys[i]))
-        };
         if self.sparse {
+            let cell = |this: &Self, i: usize| {
+                (active[i] && xs[i].is_finite() && ys[i].is_finite())
+                    .then(|| this.cell_index(xs[i], ys[i]))
+            };
             let mut key_of = std::mem::take(&mut self.sort_keys[0]);
             key_of.resize(n, u64::MAX);
             fill_per_robot(&mut key_of, PAR_MIN, |i| {
@@ -183,9 +235,18 @@ impl UniformGrid {
         } else {
             let mut cell_of = std::mem::take(&mut self.cell_of);
             cell_of.resize(n, u32::MAX);
-            fill_per_robot(&mut cell_of, PAR_MIN, |i| {
-                cell(self, i).map_or(u32::MAX, |c| c as u32)
-            });
+            let geometry = (self.min_x, self.min_y, self.cell, self.nx, self.ny);
+            if n >= PAR_MIN {
+                cell_of
+                    .par_chunks_mut(PAR_MIN)
+                    .enumerate()
+                    .for_each(|(c, out)| {
+                        let r = c * PAR_MIN..c * PAR_MIN + out.len();
+                        dense_cells(out, &xs[r.clone()], &ys[r.clone()], &active[r], geometry)
+                    });
+            } else {
+                dense_cells(&mut cell_of, xs, ys, active, geometry);
+            }
             self.cell_of = cell_of;
         }
         if self.sparse {
@@ -653,6 +714,53 @@ mod tests {
                 .filter(|&j| active[j] && (xs[j] - xs[i]).powi(2) + (ys[j] - ys[i]).powi(2) < 1.0)
                 .collect();
             assert_eq!(got, want, "robot {i}");
+        }
+    }
+
+    #[test]
+    fn vectorised_box_and_cells_match_the_per_robot_formulas() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        // Lengths on and off the eight-lane blocks; inactive robots, NaN and infinite
+        // coordinates (left out), and the extremes owned by a robot in the ragged tail.
+        for n in [0, 1, 7, 8, 9, 61, 1000] {
+            let mut xs: Vec<f64> = (0..n).map(|_| rng.random_range(-30.0..40.0)).collect();
+            let mut ys: Vec<f64> = (0..n).map(|_| rng.random_range(-5.0..5.0)).collect();
+            let mut active = vec![true; n];
+            for i in (0..n).step_by(5) {
+                active[i] = false;
+            }
+            if n > 8 {
+                (xs[1], ys[2], xs[3]) = (f64::NAN, f64::INFINITY, f64::NEG_INFINITY);
+                (xs[n - 1], ys[n - 1]) = (99.0, -99.0);
+            }
+            let left_out = |i: usize| !(active[i] && xs[i].is_finite() && ys[i].is_finite());
+            let mut want = EMPTY_BOX;
+            for i in (0..n).filter(|&i| !left_out(i)) {
+                want = merge_boxes(want, [xs[i], ys[i], xs[i], ys[i]]);
+            }
+            assert_eq!(bounding_box(&xs, &ys, &active), want, "n = {n}");
+            let mut g = UniformGrid::new(0.7);
+            g.rebuild(0.7, &xs, &ys, &active);
+            if n == 0 {
+                continue;
+            }
+            // The rebuild's geometry, dense or sparse: either way the cells number < 2^32.
+            let mut got = vec![0; n];
+            dense_cells(
+                &mut got,
+                &xs,
+                &ys,
+                &active,
+                (g.min_x, g.min_y, g.cell, g.nx, g.ny),
+            );
+            for i in 0..n {
+                let want = if left_out(i) {
+                    u32::MAX
+                } else {
+                    g.cell_index(xs[i], ys[i]) as u32
+                };
+                assert_eq!(got[i], want, "n = {n}, robot {i}");
+            }
         }
     }
 
