@@ -106,7 +106,8 @@ fn bounding_box(xs: &[f64], ys: &[f64], active: &[bool]) -> [f64; 4] {
 /// (inactive or not finite). The same arithmetic as [`UniformGrid::cell_index`], in a
 /// branch-free loop the compiler vectorises: the offsets are converted through `i32`, which
 /// the dense layout's cell counts fit (at most `MAX_CELLS_PER_ROBOT` per robot) and which
-/// has a packed conversion on every x86-64, where `usize` has none before AVX-512.
+/// has a packed conversion on every x86-64, where `usize` has none before AVX-512. (The
+/// property test below also runs it on a sparse layout's geometry, whose cells it fits.)
 fn dense_cells(
     out: &mut [u32],
     xs: &[f64],
@@ -114,14 +115,21 @@ fn dense_cells(
     active: &[bool],
     (min_x, min_y, cell, nx, ny): (f64, f64, f64, usize, usize),
 ) {
-    let (mx, my) = ((nx - 1) as i32, (ny - 1) as i32);
+    let (mx, my) = ((nx - 1) as f64, (ny - 1) as f64);
     let nx = nx as u32;
+    // trunc(t) clamped to [0, max], as `cell_coords` computes it: the clamp in f64 first (NaN
+    // fails both tests and becomes 0), so the conversion needs no saturation and is the
+    // packed truncating instruction every x86-64 has.
+    let index = |t: f64, max: f64| {
+        let t = if t > max { max } else { t };
+        let t = if t >= 0.0 { t } else { 0.0 };
+        // SAFETY: t is finite and in [0, max], and max < 2^31 (dense cell counts are).
+        unsafe { t.to_int_unchecked::<i32>() as u32 }
+    };
     for (((o, &x), &y), &a) in out.iter_mut().zip(xs).zip(ys).zip(active) {
         let ok = a & x.is_finite() & y.is_finite();
-        // Saturating conversions: negative offsets (none for robots in the box) and NaN
-        // (only for left-out robots, whose value is discarded) give 0.
-        let cx = (((x - min_x) / cell) as i32).clamp(0, mx) as u32;
-        let cy = (((y - min_y) / cell) as i32).clamp(0, my) as u32;
+        let cx = index((x - min_x) / cell, mx);
+        let cy = index((y - min_y) / cell, my);
         *o = if ok { cy * nx + cx } else { u32::MAX };
     }
 }
@@ -255,29 +263,35 @@ impl UniformGrid {
         }
         self.keys.clear();
         self.key_start.clear();
+        // On local slices: the loops index five arrays at random, and slices (one bounds
+        // check each, no header reloads) are what keeps that cheap.
+        let cell_start = &mut self.cell_start[..];
         for &c in &self.cell_of {
             if c != u32::MAX {
-                self.cell_start[c as usize + 1] += 1;
+                cell_start[c as usize + 1] += 1;
             }
         }
-        for c in 0..cells {
-            self.cell_start[c + 1] += self.cell_start[c];
+        // The running sum in a register: `start[c + 1] += start[c]` waits on a store to be
+        // forwarded at every cell.
+        let mut sum = 0;
+        for s in cell_start.iter_mut() {
+            sum += *s;
+            *s = sum;
         }
-        let total = self.cell_start[cells] as usize;
+        let total = cell_start[cells] as usize;
         self.items.resize(total, 0);
         self.sx.resize(total, 0.0);
         self.sy.resize(total, 0.0);
         // Fill in index order so each cell lists robots in ascending index: deterministic.
         self.cursor.clear();
         self.cursor.extend_from_slice(&self.cell_start);
-        for i in 0..n {
-            let c = self.cell_of[i];
+        let (cursor, items) = (&mut self.cursor[..], &mut self.items[..]);
+        let (sx, sy) = (&mut self.sx[..], &mut self.sy[..]);
+        for (i, ((&c, &x), &y)) in self.cell_of.iter().zip(xs).zip(ys).enumerate() {
             if c != u32::MAX {
-                let slot = &mut self.cursor[c as usize];
+                let slot = &mut cursor[c as usize];
                 let k = *slot as usize;
-                self.items[k] = i as u32;
-                self.sx[k] = xs[i];
-                self.sy[k] = ys[i];
+                (items[k], sx[k], sy[k]) = (i as u32, x, y);
                 *slot += 1;
             }
         }
