@@ -105,6 +105,35 @@ fn report(n: usize) {
         println!(
             "           yardstick: rapier alone, 10,000 bodies: {rapier_ms:.2} ms here (the targets were set where it took about 6.6 ms)"
         );
+        // What splitting the world into two regions, each its own rapier pipeline on its own
+        // core, could reach at best: two independent 5,000-body crowds stepped side by side
+        // (no bodies crossing between them, no halo), timed in rounds alternating with the
+        // one 10,000-body pipeline so both see the same machine.
+        let (mut a, _) = world(n / 2);
+        let (mut b, _) = world(n / 2);
+        let (mut one, mut two) = (Vec::new(), Vec::new());
+        for _ in 0..5 {
+            let t0 = Instant::now();
+            for _ in 0..24 {
+                w.rapier.step();
+            }
+            one.push(t0.elapsed().as_secs_f64() * 1e3 / 24.0);
+            let t0 = Instant::now();
+            for _ in 0..24 {
+                rayon::join(|| a.rapier.step(), || b.rapier.step());
+            }
+            two.push(t0.elapsed().as_secs_f64() * 1e3 / 24.0);
+        }
+        let median = |v: &mut Vec<f64>| {
+            v.sort_by(f64::total_cmp);
+            v[v.len() / 2]
+        };
+        let (one, two) = (median(&mut one), median(&mut two));
+        println!(
+            "           rapier alone, two 5,000-body crowds side by side on two threads: {two:.2} ms \
+             against {one:.2} ms for one of 10,000 ({:.2}x; what a two-region world could reach at best)",
+            one / two
+        );
     }
 }
 
