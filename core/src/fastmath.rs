@@ -19,7 +19,9 @@
 //! on the path from `r²` to `ln r²` costs time. Hence the polynomial in Estrin's form (three
 //! fused multiply-adds deep, not Horner's six), `m + 1` in place of `2 + f` (the same double,
 //! without waiting for `f`), the exponent's terms added while the polynomial runs, and no clamp
-//! in front: see [`ln_normal`] for what it returns at 0.
+//! in front: see [`ln_normal`] for what it returns at 0. For the same reason it comes in two
+//! halves, [`ln_reduce`] (up to the division) and [`ln_finish`]: the thin-plate kernel runs
+//! the first half for the next centre beside the second half for the current one.
 //!
 //! Inputs are meant to be positive, finite and normal, where the result is within two ulp of
 //! `f64::ln`.
