@@ -18,8 +18,9 @@ use rand_chacha::ChaCha8Rng;
 
 /// N robots on a square grid 1 m apart (footprints 0.45 × 0.40 m: no overlap at the start),
 /// random headings, each driving its own circle (rim speeds 0.2–0.5 m/s), so robots bump
-/// into their neighbours but the crowd keeps its density. Warmed up for 30 steps.
-fn world(n: usize) -> (PhysicsWorld, SensorFrame) {
+/// into their neighbours but the crowd keeps its density. Warmed up for 30 steps. With
+/// `whole`, the world never splits in two regions (`PhysicsWorld::set_split_min_robots`).
+fn world(n: usize, whole: bool) -> (PhysicsWorld, SensorFrame) {
     let side = (n as f64).sqrt().ceil() as usize;
     let half = 0.5 * side as f64 + 1.0;
     let config = WorldConfig {
@@ -38,6 +39,9 @@ fn world(n: usize) -> (PhysicsWorld, SensorFrame) {
         ..WorldConfig::default()
     };
     let mut world = PhysicsWorld::new(config).unwrap();
+    if whole {
+        world.set_split_min_robots(usize::MAX);
+    }
     let mut rng = ChaCha8Rng::seed_from_u64(42);
     for i in 0..n {
         let (gx, gy) = ((i % side) as f64, (i / side) as f64);
@@ -61,7 +65,7 @@ fn world(n: usize) -> (PhysicsWorld, SensorFrame) {
 }
 
 fn report(n: usize) {
-    let (mut w, mut frame) = world(n);
+    let (mut w, mut frame) = world(n, false);
     let steps = 120;
     let t0 = Instant::now();
     for _ in 0..steps {
@@ -74,28 +78,47 @@ fn report(n: usize) {
     }
     let sense_ms = t0.elapsed().as_secs_f64() * 1e3 / steps as f64;
     let total = step_ms + sense_ms;
-    // Baselines on the same crowd: rapier alone, and rapier with every body touched through
-    // `get_mut` (what setting wheel velocities costs in rapier's change tracking).
+    let split = w.cut().map(|(axis, at)| {
+        format!(
+            "; split in two regions at {} = {at:.1} m, {} ghosts",
+            ["x", "y"][axis],
+            w.ghost_count()
+        )
+    });
+    // Baselines on the same crowd kept in one region: its whole step, rapier alone, and
+    // rapier with every body touched through `get_mut` (what setting wheel velocities costs
+    // in rapier's change tracking).
+    let (mut w, _) = world(n, true);
     let t0 = Instant::now();
     for _ in 0..steps {
-        w.rapier.step();
+        w.step().unwrap();
+    }
+    let whole_ms = t0.elapsed().as_secs_f64() * 1e3 / steps as f64;
+    let t0 = Instant::now();
+    for _ in 0..steps {
+        w.regions_mut()[0].step();
     }
     let rapier_ms = t0.elapsed().as_secs_f64() * 1e3 / steps as f64;
     let handles: Vec<_> = w.robot_ids().map(|id| w.body_handle(id).unwrap()).collect();
     let t0 = Instant::now();
     for _ in 0..steps {
+        let r = &mut w.regions_mut()[0];
         for &h in &handles {
-            let _ = w.rapier.bodies.get_mut(h);
+            let _ = r.bodies.get_mut(h);
         }
-        w.rapier.step();
+        r.step();
     }
     let touched_ms = t0.elapsed().as_secs_f64() * 1e3 / steps as f64;
     let mean_neighbours = frame.neighbour_count.iter().map(|&c| c as f64).sum::<f64>() / n as f64;
     println!(
         "N = {n:>6}: step {step_ms:8.3} ms + sense {sense_ms:7.3} ms = {total:8.3} ms per step; \
-         real-time factor at 60 Hz {:7.1}; {mean_neighbours:.1} neighbours per robot",
-        (1000.0 / 60.0) / total
+         real-time factor at 60 Hz {:7.1}; {mean_neighbours:.1} neighbours per robot{}",
+        (1000.0 / 60.0) / total,
+        split.clone().unwrap_or_default()
     );
+    if split.is_some() {
+        println!("           the same crowd in one region: step {whole_ms:8.3} ms");
+    }
     println!(
         "           rapier step alone {rapier_ms:8.3} ms; with every body touched by get_mut {touched_ms:8.3} ms"
     );
@@ -108,19 +131,24 @@ fn report(n: usize) {
         // What splitting the world into two regions, each its own rapier pipeline on its own
         // core, could reach at best: two independent 5,000-body crowds stepped side by side
         // (no bodies crossing between them, no halo), timed in rounds alternating with the
-        // one 10,000-body pipeline so both see the same machine.
-        let (mut a, _) = world(n / 2);
-        let (mut b, _) = world(n / 2);
+        // one 10,000-body pipeline so both see the same machine. Not with rapier's `parallel`
+        // feature: each of its steps blocks a pool thread on its deferred BVH task, so two
+        // steps side by side on a two-thread pool wait for each other forever.
+        if cfg!(feature = "parallel") {
+            return;
+        }
+        let (mut a, _) = world(n / 2, true);
+        let (mut b, _) = world(n / 2, true);
         let (mut one, mut two) = (Vec::new(), Vec::new());
         for _ in 0..5 {
             let t0 = Instant::now();
             for _ in 0..24 {
-                w.rapier.step();
+                w.regions_mut()[0].step();
             }
             one.push(t0.elapsed().as_secs_f64() * 1e3 / 24.0);
             let t0 = Instant::now();
             for _ in 0..24 {
-                rayon::join(|| a.rapier.step(), || b.rapier.step());
+                rayon::join(|| a.regions_mut()[0].step(), || b.regions_mut()[0].step());
             }
             two.push(t0.elapsed().as_secs_f64() * 1e3 / 24.0);
         }
@@ -139,11 +167,14 @@ fn report(n: usize) {
 
 /// The coupled run of the shipped `grasp` scenario with `n` robots (start region and arena
 /// grown to keep its density): seconds of wall time per simulated second, and the split.
-fn report_coupled(n: usize) {
+fn report_coupled(n: usize, whole: bool) {
     let mut s = isoswarm_core::scenario::Scenario::builtin("grasp").unwrap();
     s.set_robot_count(n);
     let t0 = Instant::now();
     let (mut runner, _) = isoswarm_world::er1_runner(&s).unwrap();
+    if whole {
+        runner.plant.world.set_split_min_robots(usize::MAX);
+    }
     let setup_s = t0.elapsed().as_secs_f64();
     // Warm up past the first switch (its contour extraction is a one-off per phase).
     for _ in 0..10 {
@@ -162,8 +193,13 @@ fn report_coupled(n: usize) {
     let sim = steps as f64 * runner.settings.control_dt;
     let after = *runner.timings();
     let per = |a: f64, b: f64| 1e3 * (a - b) / sim;
+    let regions = match runner.plant.world.cut() {
+        Some(_) => ", two regions",
+        None if n >= isoswarm_world::SPLIT_MIN_ROBOTS => ", kept in one region",
+        None => "",
+    };
     println!(
-        "grasp with N = {n:>6}: real-time factor {:7.1} (physics 60 Hz, controller 10 Hz); per simulated \
+        "grasp with N = {n:>6}{regions}: real-time factor {:7.1} (physics 60 Hz, controller 10 Hz); per simulated \
          second: physics {:.1} ms, sensing {:.1} ms, controller {:.1} ms, metrics {:.1} ms; set-up {setup_s:.2} s",
         sim / wall,
         per(after.physics_s, before.physics_s),
@@ -178,22 +214,26 @@ fn bench(c: &mut Criterion) {
         report(n);
     }
     for n in [100, 1_000, 10_000] {
-        report_coupled(n);
+        report_coupled(n, false);
+        if n >= isoswarm_world::SPLIT_MIN_ROBOTS {
+            // The same run kept in one rapier world: what the split buys.
+            report_coupled(n, true);
+        }
     }
     let mut group = c.benchmark_group("world");
     group.sample_size(20);
     for n in [100, 1_000, 10_000] {
-        let (mut w, mut frame) = world(n);
+        let (mut w, mut frame) = world(n, false);
         group.bench_with_input(BenchmarkId::new("step_and_sense", n), &n, |b, _| {
             b.iter(|| {
                 w.step().unwrap();
                 w.sense(black_box(&mut frame));
             })
         });
-        let (mut w, _) = world(n);
+        let (mut w, _) = world(n, true);
         group.bench_with_input(BenchmarkId::new("rapier_step_only", n), &n, |b, _| {
             // The same bodies stepped by rapier alone, without wheel model, odometry or sensing.
-            b.iter(|| w.rapier.step())
+            b.iter(|| w.regions_mut()[0].step())
         });
     }
     group.finish();

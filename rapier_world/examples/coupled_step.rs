@@ -7,6 +7,8 @@
 //! one macro step each in turn, and prints both: on a shared, noisy machine the pairing keeps
 //! the comparison fair. `A_PAR_MIN=1000000000 B_PAR_MIN=0` compares the world step's per-robot
 //! work serial (A) and spread over rayon's pool (B); see `PhysicsWorld::set_parallel_min_slots`.
+//! `A_SPLIT=1000000000` keeps A in one rapier world while B splits in two regions; see
+//! `PhysicsWorld::set_split_min_robots`.
 
 use std::time::Instant;
 
@@ -17,7 +19,7 @@ fn runner(n: usize, prefix: &str) -> (Runner<Er1Plant>, bool) {
     let mut s = isoswarm_core::scenario::Scenario::builtin("grasp").unwrap();
     s.set_robot_count(n);
     let (mut runner, _) = isoswarm_world::er1_runner(&s).unwrap();
-    let ip = &mut runner.plant.world.rapier.integration_parameters;
+    let mut ip = *runner.plant.world.integration_parameters();
     let env = |k: &str| {
         std::env::var(format!("{prefix}{k}"))
             .ok()
@@ -42,6 +44,11 @@ fn runner(n: usize, prefix: &str) -> (Runner<Er1Plant>, bool) {
     }
     if let Some(v) = env("RECYCLE") {
         ip.contact_recycling = v != 0;
+        any = true;
+    }
+    runner.plant.world.set_integration_parameters(ip);
+    if let Some(v) = env("SPLIT") {
+        runner.plant.world.set_split_min_robots(v);
         any = true;
     }
     if let Some(v) = env("PAR_MIN") {

@@ -7,7 +7,8 @@ use isoswarm_core::grid::UniformGrid;
 use isoswarm_core::{SensorFrame, WheelSpeeds};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rapier2d::geometry::ColliderBuilder;
+use rapier2d::dynamics::IntegrationParameters;
+use rapier2d::geometry::{Collider, ColliderBuilder};
 use rapier2d::math::{Pose, Rotation, Vector};
 use rapier2d::parry::mass_properties::MassProperties;
 use rapier2d::pipeline::PhysicsWorld as RapierWorld;
@@ -102,11 +103,21 @@ impl Kinematics {
 /// [`SensorFrame`] uses the same index. Iteration is always in slot order.
 #[derive(Serialize, Deserialize)]
 pub struct PhysicsWorld {
-    /// The rapier state (bodies, colliders, broad phase, …), public so a renderer or a test can
-    /// look at it. Each robot's body and collider carry its slot index in `user_data`. Changing
-    /// robot bodies behind the world's back is allowed (the world re-reads them every step) but
-    /// bypasses its validation.
-    pub rapier: RapierWorld,
+    /// The rapier state (bodies, colliders, broad phase, …): one rapier world, or two once the
+    /// world is split in two regions (see [`Self::set_split_min_robots`]). Each robot's body and
+    /// collider carry its slot index in `user_data`.
+    regions: Vec<RapierWorld>,
+    /// Region (index into `regions`) holding each slot's body.
+    region: Vec<u8>,
+    /// Each slot's ghost in a split world: a copy of its body in the other region, kept while
+    /// the body is within [`Cut::band`] of the cut (`None` otherwise, and in a world of one
+    /// region).
+    ghosts: Vec<Option<RigidBodyHandle>>,
+    /// Where a split world is cut in two; `None` while it is one region.
+    cut: Option<Cut>,
+    /// Fewest robots for which the next step splits the world in two regions.
+    #[serde(skip, default = "default_split_min_robots")]
+    split_min_robots: usize,
     /// As TOML text in a snapshot: its obstacle list is an internally tagged enum, which a
     /// non-self-describing format like postcard cannot read back.
     #[serde(with = "config_as_toml")]
@@ -163,34 +174,17 @@ impl PhysicsWorld {
     pub fn new(config: WorldConfig) -> Result<Self, WorldError> {
         config.validate()?;
         let geom = derived(&config);
-        let mut rapier = RapierWorld::new();
-        // Top-down world: the floor is the plane of the simulation, so gravity only enters
-        // through the wheel loads, never as a force in the plane.
-        rapier.gravity = Vector::ZERO;
-        rapier.integration_parameters.dt = config.dt as f32;
-        // Robot-robot contacts as firm as robot-wall ones: a robot held by its tyres is, to a
-        // pusher, as immovable as a wall, and rapier's softer default for moving pairs lets a
-        // pusher with 36 N of traction sink ~7 mm into it (~2 mm at this stiffness).
-        rapier.integration_parameters.contact_softness =
-            SpringCoefficients::contact_static_defaults();
-        // No continuous collision detection: rapier's CCD acts on a body that moves more than
-        // about half its thinnest extent in one step. An ER1 tops out at 0.5 m/s rim speed
-        // (models/er1.toml), and no footprint point moves faster than 0.5 + 2.6 rad/s × 0.33 m
-        // ≈ 1.4 m/s, i.e. < 2.5 cm per 60 Hz step, against a 0.40 m wide footprint and 1 m
-        // walls; rapier's speculative contacts (2 cm prediction distance) catch the rest.
-        // CCD never triggered here, so switching it off changes no trajectory (bit for bit in
-        // the coupled grasp run), but its per-step fast-body checks cost ~8% of the physics.
-        rapier.integration_parameters.max_ccd_substeps = 0;
-        add_walls(&mut rapier, &config);
-        for o in &config.obstacles {
-            add_obstacle(&mut rapier, o);
-        }
+        let rapier = new_region(&config);
         let mut sense_rng = ChaCha8Rng::seed_from_u64(config.seed);
         sense_rng.set_stream(1);
         let mut odo_rng = ChaCha8Rng::seed_from_u64(config.seed);
         odo_rng.set_stream(2);
         Ok(Self {
-            rapier,
+            regions: vec![rapier],
+            region: Vec::new(),
+            ghosts: Vec::new(),
+            cut: None,
+            split_min_robots: default_split_min_robots(),
             config,
             geom,
             bodies: Vec::new(),
@@ -257,9 +251,299 @@ impl PhysicsWorld {
             .map(|i| RobotId(i as u32))
     }
 
-    /// The rapier body of a robot (quarantined robots keep theirs, disabled).
+    /// The handle of a robot's rapier body (quarantined robots keep theirs, disabled), in the
+    /// rapier world `regions()[region_of(id)]`.
     pub fn body_handle(&self, id: RobotId) -> Option<RigidBodyHandle> {
         self.bodies.get(id.index()).copied().flatten()
+    }
+
+    /// The region whose rapier world holds a robot's body (0 in a world of one region).
+    pub fn region_of(&self, id: RobotId) -> Option<usize> {
+        self.body_handle(id)
+            .map(|_| self.region[id.index()] as usize)
+    }
+
+    /// A robot's rapier body.
+    pub fn body(&self, id: RobotId) -> Option<&RigidBody> {
+        let h = self.body_handle(id)?;
+        self.regions[self.region[id.index()] as usize].bodies.get(h)
+    }
+
+    /// A robot's rapier body, to change behind the world's back: allowed (the world re-reads
+    /// its bodies every step, and a split world copies them into their ghosts before each
+    /// rapier step), but it bypasses the world's validation.
+    pub fn body_mut(&mut self, id: RobotId) -> Option<&mut RigidBody> {
+        let h = self.body_handle(id)?;
+        self.regions[self.region[id.index()] as usize]
+            .bodies
+            .get_mut(h)
+    }
+
+    /// A robot's chassis collider.
+    pub fn collider(&self, id: RobotId) -> Option<&Collider> {
+        let r = &self.regions[self.region_of(id)?];
+        let c = *self.body(id)?.colliders().first()?;
+        r.colliders.get(c)
+    }
+
+    /// The rapier worlds: one, or two once the world was split (see
+    /// [`Self::set_split_min_robots`]), for a renderer or a test to look at. A split world's
+    /// regions also hold ghosts, copies of the other region's bodies near the cut: a robot's
+    /// own body is [`Self::body`].
+    pub fn regions(&self) -> &[RapierWorld] {
+        &self.regions
+    }
+
+    /// The rapier worlds, to change behind the world's back (a benchmark stepping rapier
+    /// alone, say). Adding or removing robot bodies here breaks the world's bookkeeping.
+    pub fn regions_mut(&mut self) -> &mut [RapierWorld] {
+        &mut self.regions
+    }
+
+    /// rapier's integration parameters (the same in every region).
+    pub fn integration_parameters(&self) -> &IntegrationParameters {
+        &self.regions[0].integration_parameters
+    }
+
+    /// Changes rapier's integration parameters in every region, and in a region made later.
+    pub fn set_integration_parameters(&mut self, ip: IntegrationParameters) {
+        for r in &mut self.regions {
+            r.integration_parameters = ip;
+        }
+    }
+
+    /// Fewest robots for which the world, at its next step, splits into two regions (default
+    /// [`SPLIT_MIN_ROBOTS`]; `usize::MAX` never splits). A world splits once and stays split.
+    ///
+    /// Each region is a rapier world of its own, stepped on its own core: rapier steps serially
+    /// (its `parallel` feature gains nothing here, see the README), and its step is most of a
+    /// large world's. The cut is a line across the swarm's longer extent through its median
+    /// robot, so the halves hold about as many robots. Each region owns the bodies on its
+    /// side (a body changes owner once it is [`Cut::hysteresis`] past the cut) and holds
+    /// dynamic ghosts of the other side's bodies within [`Cut::band`] of the cut: far enough
+    /// for any owned body's contact partners, and theirs, to be there. A ghost takes its
+    /// owner's state before each rapier step, so a contact across the cut is solved in both
+    /// regions from the same state, each region keeping the result for its own body.
+    ///
+    /// The split depends on the robots only, never on the threads: a split world steps to the
+    /// same bits on any pool, serial or parallel. It is not the same trajectory as one region
+    /// (rapier's solver visits bodies in another order, and a ghost's contacts beyond the band
+    /// are not modelled), which is why small worlds, and every shipped scenario, stay whole.
+    pub fn set_split_min_robots(&mut self, robots: usize) {
+        self.split_min_robots = robots;
+    }
+
+    /// Where the world is cut: the axis (0 = x, 1 = y) and the coordinate; `None` while it is
+    /// one region.
+    pub fn cut(&self) -> Option<(usize, f64)> {
+        self.cut.map(|c| (c.axis as usize, c.at))
+    }
+
+    /// How many ghosts the regions hold (0 while the world is one region).
+    pub fn ghost_count(&self) -> usize {
+        self.ghosts.iter().filter(|g| g.is_some()).count()
+    }
+
+    /// The body and chassis collider of slot `slot` at `pose` with a velocity: everything but
+    /// the pose and velocity comes from the configuration, so a ghost is its owner's twin.
+    fn robot_body(
+        &self,
+        slot: usize,
+        pose: Pose,
+        linvel: Vector,
+        angvel: f32,
+    ) -> (RigidBody, Collider) {
+        let r = &self.config.robot;
+        let body = RigidBodyBuilder::dynamic()
+            .pose(pose)
+            .linvel(linvel)
+            .angvel(angvel)
+            // Every robot is driven every step; sleeping would only add wake-up bookkeeping.
+            .can_sleep(false)
+            .user_data(slot as u128)
+            .build();
+        // Mass properties are set, not computed from the box: the mass is not uniform (battery
+        // and motors on the axle), and the wheel model must use exactly the same m, I, com.
+        let local_com = Vector::new((r.center_of_mass_x - r.footprint_center_x) as f32, 0.0);
+        let collider = ColliderBuilder::cuboid(
+            0.5 * r.footprint_length as f32,
+            0.5 * r.footprint_width as f32,
+        )
+        .translation(Vector::new(r.footprint_center_x as f32, 0.0))
+        .mass_properties(MassProperties::new(
+            local_com,
+            r.mass() as f32,
+            r.inertia() as f32,
+        ))
+        .friction(r.chassis_friction as f32)
+        .restitution(0.0)
+        .user_data(slot as u128)
+        .build();
+        (body, collider)
+    }
+
+    /// Inserts into region `dst` a copy of slot `i`'s body as it is now; its handle.
+    fn insert_copy(&mut self, i: usize, dst: usize) -> RigidBodyHandle {
+        let h = self.bodies[i].expect("a body to copy");
+        let b = &self.regions[self.region[i] as usize].bodies[h];
+        let (pose, lv, w) = (*b.position(), b.linvel(), b.angvel());
+        let (body, collider) = self.robot_body(i, pose, lv, w);
+        self.regions[dst].insert(body, collider).0
+    }
+
+    /// Splits a whole world in two regions if it has grown to [`Self::set_split_min_robots`].
+    fn split_if_due(&mut self) {
+        if self.cut.is_some() || self.robot_count() < self.split_min_robots {
+            return;
+        }
+        // Simulated robots' axle centres (quarantined ones stay, disabled, in region 0).
+        let live: Vec<[f64; 2]> = (0..self.bodies.len())
+            .filter(|&i| self.bodies[i].is_some() && !self.is_quarantined[i])
+            .map(|i| [self.truth.x[i], self.truth.y[i]])
+            .filter(|p| p[0].is_finite() && p[1].is_finite())
+            .collect();
+        if live.len() < 2 {
+            return;
+        }
+        let extent = |k: usize| {
+            let (lo, hi) = live
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                    (lo.min(p[k]), hi.max(p[k]))
+                });
+            hi - lo
+        };
+        let axis = if extent(0) >= extent(1) { 0 } else { 1 };
+        let mut along: Vec<f64> = live.iter().map(|p| p[axis]).collect();
+        // The median; for an even count, halfway between the middle two, so that two robots
+        // (or two equal halves) end on either side.
+        let (mid, even) = (along.len() / 2, along.len().is_multiple_of(2));
+        let (below, &mut upper, _) = along.select_nth_unstable_by(mid, f64::total_cmp);
+        let at = if even {
+            let lower = below.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            0.5 * (lower + upper)
+        } else {
+            upper
+        };
+        // Farthest point of the footprint from the axle centre: how far a body reaches.
+        let r = &self.config.robot;
+        let reach =
+            (r.footprint_center_x.abs() + 0.5 * r.footprint_length).hypot(0.5 * r.footprint_width);
+        let hysteresis = 0.1;
+        self.cut = Some(Cut {
+            axis: axis as u8,
+            at,
+            hysteresis,
+            // An owned body reaches `hysteresis + reach` past the cut; a body touching it has
+            // its axle centre up to `reach` beyond that, and that body's own partners another
+            // `2 reach`; plus a margin for rapier's contact prediction distance.
+            band: hysteresis + 4.0 * reach + 0.1,
+        });
+        let mut second = new_region(&self.config);
+        second.integration_parameters = self.regions[0].integration_parameters;
+        self.regions.push(second);
+        // Bodies at or past the cut move to region 1, in slot order.
+        let cut = self.cut.expect("just set");
+        for i in 0..self.bodies.len() {
+            if let Some(h) = self.bodies[i]
+                && !self.is_quarantined[i]
+                && cut.side(self.truth.x[i], self.truth.y[i]) > at
+            {
+                let g = self.insert_copy(i, 1);
+                self.regions[0].remove_body(h);
+                self.bodies[i] = Some(g);
+                self.region[i] = 1;
+            }
+        }
+        for i in 0..self.bodies.len() {
+            self.place(i);
+        }
+    }
+
+    /// Slot `i` in a split world after its body moved: hands it to the other region once it is
+    /// past the hysteresis, and makes or drops its ghost as it enters or leaves the band.
+    fn place(&mut self, i: usize) {
+        let Some(cut) = self.cut else { return };
+        let Some(h) = self.bodies[i] else { return };
+        let r = self.region[i] as usize;
+        let pos = *self.regions[r].bodies[h].position();
+        let c = cut.side(pos.translation.x as f64, pos.translation.y as f64);
+        if self.is_quarantined[i] || !c.is_finite() {
+            if let Some(g) = self.ghosts[i].take() {
+                self.regions[1 - r].remove_body(g);
+            }
+            return;
+        }
+        let want = match r {
+            0 if c > cut.at + cut.hysteresis => 1,
+            1 if c < cut.at - cut.hysteresis => 0,
+            _ => r,
+        };
+        if want != r {
+            // The ghost becomes the body, with the owner's state (the ghost's own step result
+            // is discarded like every ghost's), and the old body becomes the ghost.
+            let g = match self.ghosts[i] {
+                Some(g) => g,
+                None => self.insert_copy(i, want),
+            };
+            let b = &self.regions[r].bodies[h];
+            let (lv, w) = (b.linvel(), b.angvel());
+            let nb = &mut self.regions[want].bodies[g];
+            nb.set_position(pos, true);
+            nb.set_linvel(lv, true);
+            nb.set_angvel(w, true);
+            self.bodies[i] = Some(g);
+            self.ghosts[i] = Some(h);
+            self.region[i] = want as u8;
+        }
+        let owner = want;
+        let near = (c - cut.at).abs() < cut.band;
+        match (near, self.ghosts[i]) {
+            (true, None) => self.ghosts[i] = Some(self.insert_copy(i, 1 - owner)),
+            (false, Some(g)) => {
+                self.regions[1 - owner].remove_body(g);
+                self.ghosts[i] = None;
+            }
+            _ => {}
+        }
+    }
+
+    /// Gives every ghost its owner's state, just before the regions step. A ghost whose owner
+    /// went non-finite is dropped instead (the owner is quarantined by this step).
+    fn sync_ghosts(&mut self) {
+        let (a, b) = self.regions.split_at_mut(1);
+        let (a, b) = (&mut a[0], &mut b[0]);
+        for i in 0..self.ghosts.len() {
+            let (Some(g), Some(h)) = (self.ghosts[i], self.bodies[i]) else {
+                continue;
+            };
+            let (from, to) = if self.region[i] == 0 {
+                (&a.bodies, &mut b.bodies)
+            } else {
+                (&b.bodies, &mut a.bodies)
+            };
+            let o = &from[h];
+            let (pos, lv, w) = (*o.position(), o.linvel(), o.angvel());
+            let finite = pos.translation.is_finite()
+                && pos.rotation.re.is_finite()
+                && pos.rotation.im.is_finite()
+                && lv.is_finite()
+                && w.is_finite();
+            if finite {
+                let gb = &mut to[g];
+                gb.set_position(pos, true);
+                gb.set_linvel(lv, true);
+                gb.set_angvel(w, true);
+            } else {
+                let dst = if self.region[i] == 0 {
+                    &mut *b
+                } else {
+                    &mut *a
+                };
+                dst.remove_body(g);
+                self.ghosts[i] = None;
+            }
+        }
     }
 
     /// Adds a robot at rest at `pose` and returns its id: the lowest free slot.
@@ -293,39 +577,24 @@ impl PhysicsWorld {
                 self.odo_scale.push([0.0; 2]);
                 self.scratch.push(StepScratch::default());
                 self.todo.push(Todo::Skip);
+                self.region.push(0);
+                self.ghosts.push(None);
                 n - 1
             }
         };
         let theta = wrap_angle(pose.theta);
         let pose = RobotPose { theta, ..pose };
-        let r = &self.config.robot;
-        let body = RigidBodyBuilder::dynamic()
-            .pose(Pose::new(
-                Vector::new(pose.x as f32, pose.y as f32),
-                theta as f32,
-            ))
-            // Every robot is driven every step; sleeping would only add wake-up bookkeeping.
-            .can_sleep(false)
-            .user_data(slot as u128)
-            .build();
-        // Mass properties are set, not computed from the box: the mass is not uniform (battery
-        // and motors on the axle), and the wheel model must use exactly the same m, I, com.
-        let local_com = Vector::new((r.center_of_mass_x - r.footprint_center_x) as f32, 0.0);
-        let collider = ColliderBuilder::cuboid(
-            0.5 * r.footprint_length as f32,
-            0.5 * r.footprint_width as f32,
-        )
-        .translation(Vector::new(r.footprint_center_x as f32, 0.0))
-        .mass_properties(MassProperties::new(
-            local_com,
-            r.mass() as f32,
-            r.inertia() as f32,
-        ))
-        .friction(r.chassis_friction as f32)
-        .restitution(0.0)
-        .user_data(slot as u128);
-        let (h, _) = self.rapier.insert(body, collider);
+        let at = Pose::new(Vector::new(pose.x as f32, pose.y as f32), theta as f32);
+        let (body, collider) = self.robot_body(slot, at, Vector::ZERO, 0.0);
+        let r = if self.cut.is_some_and(|c| c.side(pose.x, pose.y) > c.at) {
+            1
+        } else {
+            0
+        };
+        let (h, _) = self.regions[r].insert(body, collider);
         self.bodies[slot] = Some(h);
+        self.region[slot] = r as u8;
+        self.ghosts[slot] = None;
         self.is_quarantined[slot] = false;
         self.commands[slot] = WheelSpeeds::default();
         self.pushes[slot] = [0.0; 2];
@@ -337,6 +606,7 @@ impl PhysicsWorld {
             s * gaussian(&mut self.odo_rng),
             s * gaussian(&mut self.odo_rng),
         ];
+        self.place(slot);
         Ok(RobotId(slot as u32))
     }
 
@@ -349,7 +619,10 @@ impl PhysicsWorld {
             .copied()
             .flatten()
             .ok_or(WorldError::UnknownRobot(id))?;
-        self.rapier.remove_body(h);
+        self.regions[self.region[i] as usize].remove_body(h);
+        if let Some(g) = self.ghosts[i].take() {
+            self.regions[1 - self.region[i] as usize].remove_body(g);
+        }
         self.bodies[i] = None;
         self.is_quarantined[i] = false;
         self.commands[i] = WheelSpeeds::default();
@@ -481,6 +754,7 @@ impl PhysicsWorld {
     /// the quarantine list) is done by serial passes in between. The results are the same
     /// bits for any number of threads, serial or parallel.
     pub fn step(&mut self) -> Result<(), WorldError> {
+        self.split_if_due();
         let dt = self.config.dt;
         let n = self.bodies.len();
         let parallel = n >= self.parallel_min_slots && rayon::current_num_threads() > 1;
@@ -494,7 +768,11 @@ impl PhysicsWorld {
                 StepInputs {
                     bodies: &self.bodies,
                     is_quarantined: &self.is_quarantined,
-                    rapier: &self.rapier.bodies,
+                    rapier: [
+                        &self.regions[0].bodies,
+                        &self.regions[self.regions.len() - 1].bodies,
+                    ],
+                    region: &self.region,
                     commands: &self.commands,
                     odo_scale: &self.odo_scale,
                     geom: self.geom,
@@ -531,26 +809,44 @@ impl PhysicsWorld {
         // walks: islands, change flags, non-finite checks).
         for (i, t) in self.todo.iter().enumerate() {
             if let Todo::Velocity { linvel, angvel } = *t
-                && let Some(body) = self.bodies[i].and_then(|h| self.rapier.bodies.get_mut(h))
+                && let Some(body) = self.bodies[i]
+                    .and_then(|h| self.regions[self.region[i] as usize].bodies.get_mut(h))
             {
                 body.set_linvel(linvel, true);
                 body.set_angvel(angvel, true);
             }
         }
 
-        self.rapier.step();
+        if self.cut.is_some() {
+            self.sync_ghosts();
+            let (a, b) = self.regions.split_at_mut(1);
+            // Not side by side with rapier's `parallel` feature: its step blocks a pool thread
+            // on a task of its own, so two steps on a two-thread pool would wait for each other.
+            if cfg!(feature = "parallel") {
+                a[0].step();
+                b[0].step();
+            } else {
+                rayon::join(|| a[0].step(), || b[0].step());
+            }
+        } else {
+            self.regions[0].step();
+        }
         self.time += dt;
 
         let mut newly: Vec<RobotId> = Vec::new(); // allocates only if something is quarantined
-        for &h in self.rapier.quarantine().bodies() {
-            if let Some(b) = self.rapier.bodies.get(h) {
-                let slot = b.user_data as usize;
-                if slot < self.bodies.len()
-                    && self.bodies[slot] == Some(h)
-                    && !self.is_quarantined[slot]
-                {
-                    self.is_quarantined[slot] = true;
-                    newly.push(RobotId(slot as u32));
+        for (r, region) in self.regions.iter().enumerate() {
+            for &h in region.quarantine().bodies() {
+                if let Some(b) = region.bodies.get(h) {
+                    let slot = b.user_data as usize;
+                    // A ghost's slot is owned elsewhere: only an owner reports.
+                    if slot < self.bodies.len()
+                        && self.bodies[slot] == Some(h)
+                        && self.region[slot] as usize == r
+                        && !self.is_quarantined[slot]
+                    {
+                        self.is_quarantined[slot] = true;
+                        newly.push(RobotId(slot as u32));
+                    }
                 }
             }
         }
@@ -610,7 +906,9 @@ impl PhysicsWorld {
                     linvel,
                     angvel,
                 } => {
-                    if let Some(body) = self.bodies[i].and_then(|h| self.rapier.bodies.get_mut(h)) {
+                    if let Some(body) = self.bodies[i]
+                        .and_then(|h| self.regions[self.region[i] as usize].bodies.get_mut(h))
+                    {
                         body.set_position(pose, true);
                         body.set_linvel(linvel, true);
                         body.set_angvel(angvel, true);
@@ -651,20 +949,29 @@ impl PhysicsWorld {
             }
         }
 
-        if newly.is_empty() {
-            return Ok(());
-        }
         newly.sort_unstable();
         newly.dedup();
         for &id in &newly {
             let i = id.index();
             self.commands[i] = WheelSpeeds::default();
-            if let Some(b) = self.bodies[i].and_then(|h| self.rapier.bodies.get_mut(h)) {
+            if let Some(b) =
+                self.bodies[i].and_then(|h| self.regions[self.region[i] as usize].bodies.get_mut(h))
+            {
                 b.set_enabled(false);
             }
             self.quarantined.push(id);
         }
-        Err(WorldError::Quarantined { robots: newly })
+        // A split world: bodies that crossed change hands, ghosts follow the band.
+        if self.cut.is_some() {
+            for i in 0..self.bodies.len() {
+                self.place(i);
+            }
+        }
+        if newly.is_empty() {
+            Ok(())
+        } else {
+            Err(WorldError::Quarantined { robots: newly })
+        }
     }
 
     /// Fewest robot slots for which [`Self::step`] spreads its per-robot work over rayon's
@@ -849,18 +1156,38 @@ impl PhysicsWorld {
             ("odometry", w.estimate.x.len()),
             ("wheel speeds", w.wheel_ground_speeds.len()),
             ("odometry scale errors", w.odo_scale.len()),
+            ("regions", w.region.len()),
+            ("ghosts", w.ghosts.len()),
         ];
         if let Some((what, len)) = per_slot.iter().find(|(_, len)| *len != n) {
             return Err(bad(format!(
                 "it has {len} {what} for {n} robot slots (corrupt)"
             )));
         }
+        let regions = if w.cut.is_some() { 2 } else { 1 };
+        if w.regions.len() != regions {
+            return Err(bad(format!(
+                "it has {} rapier worlds for {regions} regions (corrupt)",
+                w.regions.len()
+            )));
+        }
         for (i, h) in w.bodies.iter().enumerate() {
+            let r = w.region[i] as usize;
+            let in_region = |r: usize, h: RigidBodyHandle| {
+                w.regions.get(r).is_some_and(|w| w.bodies.get(h).is_some())
+            };
             if let Some(h) = h
-                && w.rapier.bodies.get(*h).is_none()
+                && !in_region(r, *h)
             {
                 return Err(bad(format!(
                     "slot {i} names a body that is not in it (corrupt)"
+                )));
+            }
+            if let Some(g) = w.ghosts[i]
+                && (h.is_none() || !in_region(1 - r.min(1), g))
+            {
+                return Err(bad(format!(
+                    "slot {i} names a ghost that is not in it (corrupt)"
                 )));
             }
         }
@@ -891,9 +1218,11 @@ impl PhysicsWorld {
                 }
             )));
         }
-        let parallel_min_slots = self.parallel_min_slots;
+        let (parallel_min_slots, split_min_robots) =
+            (self.parallel_min_slots, self.split_min_robots);
         *self = w;
         self.parallel_min_slots = parallel_min_slots;
+        self.split_min_robots = split_min_robots;
         Ok(())
     }
 }
@@ -991,6 +1320,34 @@ impl HeadingCache {
         }
         self.heading
     }
+}
+
+/// Where a split world is cut in two regions (see [`PhysicsWorld::set_split_min_robots`]).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+struct Cut {
+    /// 0: the cut is the line x = `at`; 1: y = `at`.
+    axis: u8,
+    /// The coordinate of the cut (m): the median robot's when the world split.
+    at: f64,
+    /// How far past the cut a body goes before the other region takes it over (m): a body
+    /// on the line does not change hands every step.
+    hysteresis: f64,
+    /// How far from the cut a body has a ghost in the other region (m).
+    band: f64,
+}
+
+impl Cut {
+    /// A point's coordinate across the cut.
+    fn side(&self, x: f64, y: f64) -> f64 {
+        if self.axis == 0 { x } else { y }
+    }
+}
+
+/// Default of [`PhysicsWorld::set_split_min_robots`].
+pub const SPLIT_MIN_ROBOTS: usize = 4096;
+
+fn default_split_min_robots() -> usize {
+    SPLIT_MIN_ROBOTS
 }
 
 /// Robots per chunk of the step's parallel per-robot work: a few hundred microseconds of work
@@ -1102,7 +1459,9 @@ impl Kinematics {
 struct StepInputs<'a> {
     bodies: &'a [Option<RigidBodyHandle>],
     is_quarantined: &'a [bool],
-    rapier: &'a RigidBodySet,
+    /// The body sets of regions 0 and 1 (the same set twice in a world of one region).
+    rapier: [&'a RigidBodySet; 2],
+    region: &'a [u8],
     commands: &'a [WheelSpeeds],
     odo_scale: &'a [[f64; 2]],
     geom: WheelGeometry,
@@ -1118,7 +1477,7 @@ impl StepInputs<'_> {
         if self.is_quarantined[i] {
             return None;
         }
-        self.rapier.get(h)
+        self.rapier[self.region[i] as usize].get(h)
     }
 
     /// Slot `i` before rapier's solve: the pending push and the floor impulses, from the body
@@ -1326,6 +1685,33 @@ pub(crate) fn wrap_angle(a: f64) -> f64 {
         r -= t;
     }
     r
+}
+
+/// A rapier world for one region: the integration parameters, walls and obstacles of the
+/// whole world (every region holds all of them; they are static and cheap).
+fn new_region(config: &WorldConfig) -> RapierWorld {
+    let mut rapier = RapierWorld::new();
+    // Top-down world: the floor is the plane of the simulation, so gravity only enters
+    // through the wheel loads, never as a force in the plane.
+    rapier.gravity = Vector::ZERO;
+    rapier.integration_parameters.dt = config.dt as f32;
+    // Robot-robot contacts as firm as robot-wall ones: a robot held by its tyres is, to a
+    // pusher, as immovable as a wall, and rapier's softer default for moving pairs lets a
+    // pusher with 36 N of traction sink ~7 mm into it (~2 mm at this stiffness).
+    rapier.integration_parameters.contact_softness = SpringCoefficients::contact_static_defaults();
+    // No continuous collision detection: rapier's CCD acts on a body that moves more than
+    // about half its thinnest extent in one step. An ER1 tops out at 0.5 m/s rim speed
+    // (models/er1.toml), and no footprint point moves faster than 0.5 + 2.6 rad/s × 0.33 m
+    // ≈ 1.4 m/s, i.e. < 2.5 cm per 60 Hz step, against a 0.40 m wide footprint and 1 m
+    // walls; rapier's speculative contacts (2 cm prediction distance) catch the rest.
+    // CCD never triggered here, so switching it off changes no trajectory (bit for bit in
+    // the coupled grasp run), but its per-step fast-body checks cost ~8% of the physics.
+    rapier.integration_parameters.max_ccd_substeps = 0;
+    add_walls(&mut rapier, config);
+    for o in &config.obstacles {
+        add_obstacle(&mut rapier, o);
+    }
+    rapier
 }
 
 /// Four thick static walls around the arena, overlapping at the corners so nothing slips out

@@ -22,8 +22,10 @@ fn non_finite_bodies_are_quarantined_and_reported() {
     }
     world.step().unwrap();
     // Corrupt robot a behind the world's back, as a solver blow-up would.
-    let h = world.body_handle(a).unwrap();
-    world.rapier.bodies[h].set_linvel(Vector::new(f32::NAN, 0.0), true);
+    world
+        .body_mut(a)
+        .unwrap()
+        .set_linvel(Vector::new(f32::NAN, 0.0), true);
     match world.step() {
         Err(WorldError::Quarantined { robots }) => assert_eq!(robots, [a]),
         other => panic!("expected a quarantine report, got {other:?}"),

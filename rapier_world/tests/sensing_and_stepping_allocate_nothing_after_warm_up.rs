@@ -83,10 +83,11 @@ fn sensing_and_stepping_allocate_nothing_after_warm_up() {
         // to set velocities: rapier's change tracking hands its modified-bodies list to the
         // step with `mem::take`, so that list is regrown (about log2 N allocations) each step.
         rapier_allocs += count(|| {
+            let r = &mut world.regions_mut()[0];
             for &h in &handles {
-                let _ = world.rapier.bodies.get_mut(h);
+                let _ = r.bodies.get_mut(h);
             }
-            world.rapier.step()
+            r.step()
         })
         .1;
     }

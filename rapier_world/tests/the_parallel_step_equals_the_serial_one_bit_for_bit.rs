@@ -2,7 +2,9 @@
 //! for any number of threads: ground truth, odometry (with and without encoder noise), wheel
 //! ground speeds, every rapier body, the quarantine reports. The crowd is dense enough that
 //! robots collide from the start (the tyres' reaction to contacts moves bodies after rapier's
-//! solve), some are pushed, free slots are left in the middle, and one goes non-finite.
+//! solve), some are pushed, free slots are left in the middle, and one goes non-finite. The same
+//! holds for the world split in two regions, each its own rapier world (stepped side by side
+//! on a pool of two or more threads).
 
 mod common;
 
@@ -63,8 +65,7 @@ fn world(noise: f64) -> PhysicsWorld {
 fn record(w: &PhysicsWorld, out: &mut Vec<u64>) {
     common::push_kinematics_bits(w, out);
     for i in 0..w.slot_count() {
-        if let Some(h) = w.body_handle(RobotId(i as u32)) {
-            let b = &w.rapier.bodies[h];
+        if let Some(b) = w.body(RobotId(i as u32)) {
             let p = b.position();
             let v = b.linvel();
             out.extend(
@@ -84,9 +85,11 @@ fn record(w: &PhysicsWorld, out: &mut Vec<u64>) {
 }
 
 /// Steps a fresh world 90 times and returns its record and the quarantine reports.
-fn run(noise: f64, parallel_min_slots: usize) -> (Vec<u64>, Vec<Vec<RobotId>>) {
+fn run(noise: f64, parallel_min_slots: usize, split: bool) -> (Vec<u64>, Vec<Vec<RobotId>>) {
     let mut w = world(noise);
     w.set_parallel_min_slots(parallel_min_slots);
+    // Split in two regions at the first step, or kept whole.
+    w.set_split_min_robots(if split { 1000 } else { usize::MAX });
     let mut out = Vec::new();
     let mut reports = Vec::new();
     for k in 0..90 {
@@ -97,8 +100,9 @@ fn run(noise: f64, parallel_min_slots: usize) -> (Vec<u64>, Vec<Vec<RobotId>>) {
         }
         if k == 40 {
             // A solver blow-up behind the world's back, in the second chunk.
-            let h = w.body_handle(RobotId(700)).unwrap();
-            w.rapier.bodies[h].set_linvel(Vector::new(f32::NAN, 0.0), true);
+            w.body_mut(RobotId(700))
+                .unwrap()
+                .set_linvel(Vector::new(f32::NAN, 0.0), true);
         }
         match w.step() {
             Ok(()) => {}
@@ -106,6 +110,8 @@ fn run(noise: f64, parallel_min_slots: usize) -> (Vec<u64>, Vec<Vec<RobotId>>) {
             Err(e) => panic!("{e}"),
         }
         record(&w, &mut out);
+        assert_eq!(w.cut().is_some(), split);
+        out.push(w.ghost_count() as u64);
     }
     (out, reports)
 }
@@ -120,23 +126,23 @@ fn on_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
 
 #[test]
 fn the_parallel_step_equals_the_serial_one_bit_for_bit() {
-    for noise in [0.0, 0.004] {
-        let serial = run(noise, usize::MAX);
+    for (noise, split) in [(0.0, false), (0.004, false), (0.004, true)] {
+        let serial = run(noise, usize::MAX, split);
         assert!(
             serial.1.iter().flatten().any(|&id| id == RobotId(700)),
             "the corrupted robot was quarantined: {:?}",
             serial.1
         );
         for threads in [1, 2, 3] {
-            let parallel = on_threads(threads, || run(noise, 0));
+            let parallel = on_threads(threads, || run(noise, 0, split));
             assert_eq!(
                 parallel.1, serial.1,
-                "quarantine reports, noise {noise}, {threads} threads"
+                "quarantine reports, noise {noise}, split {split}, {threads} threads"
             );
             let first = parallel.0.iter().zip(&serial.0).position(|(a, b)| a != b);
             assert!(
                 parallel.0.len() == serial.0.len() && first.is_none(),
-                "noise {noise}, {threads} threads: first difference at word {first:?} of {}",
+                "noise {noise}, split {split}, {threads} threads: first difference at word {first:?} of {}",
                 serial.0.len()
             );
         }

@@ -63,9 +63,7 @@ pub fn gap(world: &PhysicsWorld, a: RobotId, b: RobotId) -> f64 {
 }
 
 fn collider_of(world: &PhysicsWorld, id: RobotId) -> &rapier2d::geometry::Collider {
-    let h = world.body_handle(id).unwrap();
-    let ch = world.rapier.bodies[h].colliders()[0];
-    &world.rapier.colliders[ch]
+    world.collider(id).unwrap()
 }
 
 /// Appends the bits of every robot's ground truth, odometry estimate and wheel ground speeds:
