@@ -318,7 +318,8 @@ impl PhysicsWorld {
     /// Each region is a rapier world of its own, stepped on its own core: rapier steps serially
     /// (its `parallel` feature gains nothing here, see the README), and its step is most of a
     /// large world's. The cut is a line across the swarm's longer extent through its median
-    /// robot, so the halves hold about as many robots. Each region owns the bodies on its
+    /// robot, so the halves hold about as many robots; it moves back to the median when one
+    /// region comes to own more than 3/5 of them (and 16 more than the other). Each region owns the bodies on its
     /// side (a body changes owner once it is [`Cut::hysteresis`] past the cut) and holds
     /// dynamic ghosts of the other side's bodies within [`Cut::band`] of the cut: far enough
     /// for any owned body's contact partners, and theirs, to be there. A ghost takes its
@@ -391,19 +392,17 @@ impl PhysicsWorld {
         self.regions[dst].insert(body, collider).0
     }
 
-    /// Splits a whole world in two regions if it has grown to [`Self::set_split_min_robots`].
-    fn split_if_due(&mut self) {
-        if self.cut.is_some() || self.robot_count() < self.split_min_robots {
-            return;
-        }
-        // Simulated robots' axle centres (quarantined ones stay, disabled, in region 0).
+    /// Where to cut the world now: across the simulated robots' longer extent, through their
+    /// median; `None` with fewer than two.
+    fn choose_cut(&self) -> Option<Cut> {
+        // Simulated robots' axle centres (quarantined ones stay, disabled, where they are).
         let live: Vec<[f64; 2]> = (0..self.bodies.len())
             .filter(|&i| self.bodies[i].is_some() && !self.is_quarantined[i])
             .map(|i| [self.truth.x[i], self.truth.y[i]])
             .filter(|p| p[0].is_finite() && p[1].is_finite())
             .collect();
         if live.len() < 2 {
-            return;
+            return None;
         }
         let extent = |k: usize| {
             let (lo, hi) = live
@@ -430,7 +429,7 @@ impl PhysicsWorld {
         let reach =
             (r.footprint_center_x.abs() + 0.5 * r.footprint_length).hypot(0.5 * r.footprint_width);
         let hysteresis = 0.1;
-        self.cut = Some(Cut {
+        Some(Cut {
             axis: axis as u8,
             at,
             hysteresis,
@@ -438,12 +437,23 @@ impl PhysicsWorld {
             // its axle centre up to `reach` beyond that, and that body's own partners another
             // `2 reach`; plus a margin for rapier's contact prediction distance.
             band: hysteresis + 4.0 * reach + 0.1,
-        });
+        })
+    }
+
+    /// Splits a whole world in two regions if it has grown to [`Self::set_split_min_robots`].
+    fn split_if_due(&mut self) {
+        if self.cut.is_some() || self.robot_count() < self.split_min_robots {
+            return;
+        }
+        let Some(cut) = self.choose_cut() else {
+            return;
+        };
+        let at = cut.at;
+        self.cut = Some(cut);
         let mut second = new_region(&self.config);
         second.integration_parameters = self.regions[0].integration_parameters;
         self.regions.push(second);
-        // Bodies at or past the cut move to region 1, in slot order.
-        let cut = self.cut.expect("just set");
+        // Bodies past the cut move to region 1, in slot order.
         for i in 0..self.bodies.len() {
             if let Some(h) = self.bodies[i]
                 && !self.is_quarantined[i]
@@ -457,6 +467,37 @@ impl PhysicsWorld {
         }
         for i in 0..self.bodies.len() {
             self.place(i);
+        }
+    }
+
+    /// Simulated robots (not quarantined) owned by each region; `[n, 0]` in one region.
+    pub fn robots_per_region(&self) -> [usize; 2] {
+        let mut owned = [0; 2];
+        for i in 0..self.bodies.len() {
+            if self.bodies[i].is_some() && !self.is_quarantined[i] {
+                owned[self.region[i] as usize] += 1;
+            }
+        }
+        owned
+    }
+
+    /// Moves the cut to the swarm's median again once one region owns more than 3/5 of the
+    /// robots, and 16 more than the other (the swarm gathered on one side, or robots left one side): the two cores stay
+    /// evenly loaded. Bodies on the wrong side of the new cut change hands like any crossing
+    /// body, through a ghost.
+    fn rebalance(&mut self) {
+        let owned = self.robots_per_region();
+        let total = owned[0] + owned[1];
+        let (more, fewer) = (owned[0].max(owned[1]), owned[0].min(owned[1]));
+        // Not for a handful: a few robots more on one side cost nothing worth a new cut.
+        if more * 5 <= total * 3 || more - fewer < 16 {
+            return;
+        }
+        if let Some(cut) = self.choose_cut() {
+            self.cut = Some(cut);
+            for i in 0..self.bodies.len() {
+                self.place(i);
+            }
         }
     }
 
@@ -966,6 +1007,7 @@ impl PhysicsWorld {
             for i in 0..self.bodies.len() {
                 self.place(i);
             }
+            self.rebalance();
         }
         if newly.is_empty() {
             Ok(())

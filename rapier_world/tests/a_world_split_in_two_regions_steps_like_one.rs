@@ -2,7 +2,8 @@
 //! `PhysicsWorld::set_split_min_robots`) steps like one: a robot crossing the cut keeps its
 //! trajectory, two robots driven head-on across the cut meet and stay apart as they do in one
 //! region, a dense crowd interpenetrates no more than in one region, every robot's body and
-//! ghost are where the bookkeeping says, and a snapshot of a split world continues bit for bit.
+//! ghost are where the bookkeeping says, a snapshot of a split world continues bit for bit, and
+//! the cut moves when one side empties.
 mod common;
 
 use isoswarm_core::WheelSpeeds;
@@ -285,6 +286,49 @@ fn a_split_world_snapshot_continues_bit_for_bit_and_robots_leave_cleanly() {
     let id = w.add_robot(p).unwrap_or_else(|e| panic!("{e}"));
     let c = if axis == 0 { p.x } else { p.y };
     assert_eq!(w.region_of(id), Some(usize::from(c > at)));
+    let bodies: usize = w.regions().iter().map(|r| r.bodies.len()).sum();
+    assert_eq!(bodies, w.robot_count() + w.ghost_count());
+}
+
+#[test]
+fn the_cut_moves_back_to_the_median_when_one_side_empties() {
+    let mut w = common::world_in(10.0);
+    w.set_split_min_robots(2);
+    // Two columns of 20 robots, at x = -3 and x = +3, 0.8 m apart.
+    let ids: Vec<RobotId> = (0..40)
+        .map(|i| {
+            let x = if i < 20 { -3.0 } else { 3.0 };
+            w.add_robot(RobotPose::new(x, -7.6 + 0.8 * (i % 20) as f64, 0.0))
+                .unwrap()
+        })
+        .collect();
+    w.step().unwrap();
+    let (axis, at) = w.cut().unwrap();
+    assert!(
+        axis == 1 && at.abs() < 1e-3,
+        "across y (the columns are longer than wide) at 0: {axis}, {at}"
+    );
+    assert_eq!(w.robots_per_region(), [20, 20]);
+    // The upper half of both columns leaves: region 1 (y > 0) is empty.
+    for &id in &ids {
+        if w.true_pose(id).unwrap().y > 0.0 {
+            w.remove_robot(id).unwrap();
+        }
+    }
+    assert_eq!(w.robots_per_region(), [20, 0]);
+    w.step().unwrap();
+    let (axis, at) = w.cut().unwrap();
+    assert_eq!(w.robots_per_region(), [10, 10], "cut at {axis}, {at}");
+    assert!(at < -0.5, "the cut moved into the remaining robots: {at}");
+    for id in w.robot_ids() {
+        let p = w.true_pose(id).unwrap();
+        let c = if axis == 0 { p.x } else { p.y };
+        assert_eq!(
+            w.region_of(id),
+            Some(usize::from(c > at)),
+            "{id:?} at {p:?}"
+        );
+    }
     let bodies: usize = w.regions().iter().map(|r| r.bodies.len()).sum();
     assert_eq!(bodies, w.robot_count() + w.ghost_count());
 }
