@@ -507,8 +507,9 @@ impl PhysicsWorld {
         let Some(cut) = self.cut else { return };
         let Some(h) = self.bodies[i] else { return };
         let r = self.region[i] as usize;
-        let pos = *self.regions[r].bodies[h].position();
-        let c = cut.side(pos.translation.x as f64, pos.translation.y as f64);
+        // Ground truth: the body's axle centre after the step, read from a compact array (the
+        // body itself is read only when it changes hands).
+        let c = cut.side(self.truth.x[i], self.truth.y[i]);
         if self.is_quarantined[i] || !c.is_finite() {
             if let Some(g) = self.ghosts[i].take() {
                 self.regions[1 - r].remove_body(g);
@@ -528,7 +529,7 @@ impl PhysicsWorld {
                 None => self.insert_copy(i, want),
             };
             let b = &self.regions[r].bodies[h];
-            let (lv, w) = (b.linvel(), b.angvel());
+            let (pos, lv, w) = (*b.position(), b.linvel(), b.angvel());
             let nb = &mut self.regions[want].bodies[g];
             nb.set_position(pos, true);
             nb.set_linvel(lv, true);
@@ -845,16 +846,30 @@ impl PhysicsWorld {
                 run(0, &mut self.scratch, &mut self.todo, &mut self.pushes);
             }
         }
-        // Serial, in slot order: only bodies whose velocity really changes are written
-        // (`get_mut` puts a body on rapier's list of user-modified bodies, which its next step
-        // walks: islands, change flags, non-finite checks).
-        for (i, t) in self.todo.iter().enumerate() {
-            if let Todo::Velocity { linvel, angvel } = *t
-                && let Some(body) = self.bodies[i]
-                    .and_then(|h| self.regions[self.region[i] as usize].bodies.get_mut(h))
-            {
-                body.set_linvel(linvel, true);
-                body.set_angvel(angvel, true);
+        // Serial within each region, in slot order: only bodies whose velocity really changes
+        // are written (`get_mut` puts a body on rapier's list of user-modified bodies, which
+        // its next step walks: islands, change flags, non-finite checks). A split world's two
+        // regions are written side by side.
+        let (todo, bodies, region) = (&self.todo, &self.bodies, &self.region);
+        let write = |r: usize, rapier: &mut RapierWorld| {
+            for (i, t) in todo.iter().enumerate() {
+                if let Todo::Velocity { linvel, angvel } = *t
+                    && region[i] as usize == r
+                    && let Some(body) = bodies[i].and_then(|h| rapier.bodies.get_mut(h))
+                {
+                    body.set_linvel(linvel, true);
+                    body.set_angvel(angvel, true);
+                }
+            }
+        };
+        match self.regions.as_mut_slice() {
+            [a, b] if parallel => {
+                rayon::join(|| write(0, a), || write(1, b));
+            }
+            regions => {
+                for (r, rapier) in regions.iter_mut().enumerate() {
+                    write(r, rapier);
+                }
             }
         }
 
