@@ -166,47 +166,69 @@ fn report(n: usize) {
 }
 
 /// The coupled run of the shipped `grasp` scenario with `n` robots (start region and arena
-/// grown to keep its density): seconds of wall time per simulated second, and the split.
-fn report_coupled(n: usize, whole: bool) {
+/// grown to keep its density): seconds of wall time per simulated second, and the split. From
+/// `SPLIT_MIN_ROBOTS` robots on, the same run kept in one rapier world is stepped too, macro
+/// step by macro step in turn with the split one, so both see the same machine (this VM's speed
+/// drifts by tens of percent within a minute): what the two regions buy.
+fn report_coupled(n: usize) {
     let mut s = isoswarm_core::scenario::Scenario::builtin("grasp").unwrap();
     s.set_robot_count(n);
-    let t0 = Instant::now();
-    let (mut runner, _) = isoswarm_world::er1_runner(&s).unwrap();
-    if whole {
-        runner.plant.world.set_split_min_robots(usize::MAX);
-    }
-    let setup_s = t0.elapsed().as_secs_f64();
-    // Warm up past the first switch (its contour extraction is a one-off per phase).
-    for _ in 0..10 {
-        runner.step().unwrap();
-    }
-    let before = *runner.timings();
-    let steps = if n >= 10_000 { 20 } else { 50 };
-    // Stepped on a pool thread, as `isoswarm run` steps it (see `sim::on_pool`).
-    let t0 = Instant::now();
-    isoswarm_core::sim::on_pool(|| {
-        for _ in 0..steps {
+    let variants: &[bool] = if n >= isoswarm_world::SPLIT_MIN_ROBOTS {
+        &[false, true]
+    } else {
+        &[false]
+    };
+    let mut runs = Vec::new();
+    for &whole in variants {
+        let t0 = Instant::now();
+        let (mut runner, _) = isoswarm_world::er1_runner(&s).unwrap();
+        if whole {
+            runner.plant.world.set_split_min_robots(usize::MAX);
+        }
+        let setup_s = t0.elapsed().as_secs_f64();
+        // Warm up past the first switch (its contour extraction is a one-off per phase).
+        for _ in 0..10 {
             runner.step().unwrap();
         }
+        let before = *runner.timings();
+        runs.push((runner, before, setup_s, 0.0));
+    }
+    let steps = if n >= 10_000 { 30 } else { 50 };
+    // Stepped on a pool thread, as `isoswarm run` steps it (see `sim::on_pool`).
+    isoswarm_core::sim::on_pool(|| {
+        for _ in 0..steps {
+            for (runner, _, _, wall) in runs.iter_mut() {
+                let t0 = Instant::now();
+                runner.step().unwrap();
+                *wall += t0.elapsed().as_secs_f64();
+            }
+        }
     });
-    let wall = t0.elapsed().as_secs_f64();
-    let sim = steps as f64 * runner.settings.control_dt;
-    let after = *runner.timings();
-    let per = |a: f64, b: f64| 1e3 * (a - b) / sim;
-    let regions = match runner.plant.world.cut() {
-        Some(_) => ", two regions",
-        None if n >= isoswarm_world::SPLIT_MIN_ROBOTS => ", kept in one region",
-        None => "",
-    };
-    println!(
-        "grasp with N = {n:>6}{regions}: real-time factor {:7.1} (physics 60 Hz, controller 10 Hz); per simulated \
-         second: physics {:.1} ms, sensing {:.1} ms, controller {:.1} ms, metrics {:.1} ms; set-up {setup_s:.2} s",
-        sim / wall,
-        per(after.physics_s, before.physics_s),
-        per(after.sense_s, before.sense_s),
-        per(after.control_s, before.control_s),
-        per(after.metrics_s, before.metrics_s),
-    );
+    for (runner, before, setup_s, wall) in &runs {
+        let sim = steps as f64 * runner.settings.control_dt;
+        let after = *runner.timings();
+        let per = |a: f64, b: f64| 1e3 * (a - b) / sim;
+        let world = &runner.plant.world;
+        let regions = match world.cut() {
+            Some(_) => format!(
+                ", two regions ({:?} robots, {} ghosts)",
+                world.robots_per_region(),
+                world.ghost_count()
+            ),
+            None if n >= isoswarm_world::SPLIT_MIN_ROBOTS => ", kept in one region".into(),
+            None => String::new(),
+        };
+        println!(
+            "grasp with N = {n:>6}{regions}: real-time factor {:7.1} (physics 60 Hz, controller 10 Hz); \
+             per simulated second: physics {:.1} ms, sensing {:.1} ms, controller {:.1} ms, metrics {:.1} ms; \
+             set-up {setup_s:.2} s",
+            sim / wall,
+            per(after.physics_s, before.physics_s),
+            per(after.sense_s, before.sense_s),
+            per(after.control_s, before.control_s),
+            per(after.metrics_s, before.metrics_s),
+        );
+    }
 }
 
 fn bench(c: &mut Criterion) {
@@ -214,11 +236,7 @@ fn bench(c: &mut Criterion) {
         report(n);
     }
     for n in [100, 1_000, 10_000] {
-        report_coupled(n, false);
-        if n >= isoswarm_world::SPLIT_MIN_ROBOTS {
-            // The same run kept in one rapier world: what the split buys.
-            report_coupled(n, true);
-        }
+        report_coupled(n);
     }
     let mut group = c.benchmark_group("world");
     group.sample_size(20);
