@@ -73,6 +73,14 @@
 //! use rapier's firmer wall-contact softness, since a robot held by its tyres is, to a pusher,
 //! as immovable as a wall.
 //!
+//! ## Large worlds: two regions
+//!
+//! rapier steps serially, and its step is most of a large world's. From
+//! [`SPLIT_MIN_ROBOTS`] robots on, a world therefore splits itself in two regions, each its own
+//! rapier world stepped on its own core, with dynamic ghosts of the bodies near the cut. See
+//! [`PhysicsWorld::set_split_min_robots`] for how contacts across the cut are solved and why
+//! the result does not depend on the threads.
+//!
 //! ## Sensing and odometry
 //!
 //! [`PhysicsWorld::sense`] finds neighbours within range R with a uniform grid over the true
