@@ -316,15 +316,15 @@ impl PhysicsWorld {
     /// [`SPLIT_MIN_ROBOTS`]; `usize::MAX` never splits). A world splits once and stays split.
     ///
     /// Each region is a rapier world of its own, stepped on its own core: rapier steps serially
-    /// (its `parallel` feature gains nothing here, see the README), and its step is most of a
-    /// large world's. The cut is a line across the swarm's longer extent through its median
-    /// robot, so the halves hold about as many robots; it moves back to the median when one
-    /// region comes to own more than 3/5 of them (and 16 more than the other). Each region owns the bodies on its
-    /// side (a body changes owner once it is [`Cut::hysteresis`] past the cut) and holds
-    /// dynamic ghosts of the other side's bodies within [`Cut::band`] of the cut: far enough
-    /// for any owned body's contact partners, and theirs, to be there. A ghost takes its
-    /// owner's state before each rapier step, so a contact across the cut is solved in both
-    /// regions from the same state, each region keeping the result for its own body.
+    /// (its `parallel` feature gains nothing here, see the README), and its step is most of a large
+    /// world's. The cut is a line across the swarm's longer extent through its median robot, so the
+    /// halves hold about as many robots; it moves back to the median when one region comes to own
+    /// more than 3/5 of them (and 16 more than the other). Each region owns the bodies on its side
+    /// (a body changes owner once it is 0.1 m past the cut) and holds dynamic ghosts of the other
+    /// side's bodies within a band of the cut (about 1.5 m for an ER1): far enough for any owned
+    /// body's contact partners, and theirs, to be there. A ghost takes its owner's state before
+    /// each rapier step, so a contact across the cut is solved in both regions from the same state,
+    /// each region keeping the result for its own body.
     ///
     /// The split depends on the robots only, never on the threads: a split world steps to the
     /// same bits on any pool, serial or parallel. It is not the same trajectory as one region
