@@ -93,7 +93,8 @@
 //!
 //! All randomness comes from two ChaCha8 streams seeded by [`WorldConfig::seed`]; robot order is
 //! slot order everywhere. The step and sensing loops reuse their buffers and allocate nothing
-//! once every slot has been seen.
+//! once every slot has been seen (in a split world, a ghost made or dropped as a body enters or
+//! leaves the band is a rapier insert or removal, which may allocate).
 //!
 //! [rapier2d]: https://rapier.rs
 #![warn(missing_docs)]

@@ -442,7 +442,11 @@ impl PhysicsWorld {
 
     /// Splits a whole world in two regions if it has grown to [`Self::set_split_min_robots`].
     fn split_if_due(&mut self) {
-        if self.cut.is_some() || self.robot_count() < self.split_min_robots {
+        // Slots first: a cheap bound on the robots, which need a pass to count.
+        if self.cut.is_some()
+            || self.bodies.len() < self.split_min_robots
+            || self.robot_count() < self.split_min_robots
+        {
             return;
         }
         let Some(cut) = self.choose_cut() else {
