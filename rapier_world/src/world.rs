@@ -487,10 +487,9 @@ impl PhysicsWorld {
 
     /// Moves the cut to the swarm's median again once one region owns more than 3/5 of the
     /// robots, and 16 more than the other (the swarm gathered on one side, or robots left one side): the two cores stay
-    /// evenly loaded. Bodies on the wrong side of the new cut change hands like any crossing
+    /// evenly loaded. `owned` is [`Self::robots_per_region`]. Bodies on the wrong side of the new cut change hands like any crossing
     /// body, through a ghost.
-    fn rebalance(&mut self) {
-        let owned = self.robots_per_region();
+    fn rebalance(&mut self, owned: [usize; 2]) {
         let total = owned[0] + owned[1];
         let (more, fewer) = (owned[0].max(owned[1]), owned[0].min(owned[1]));
         // Not for a handful: a few robots more on one side cost nothing worth a new cut.
@@ -543,10 +542,12 @@ impl PhysicsWorld {
             self.region[i] = want as u8;
         }
         let owner = want;
-        let near = (c - cut.at).abs() < cut.band;
-        match (near, self.ghosts[i]) {
-            (true, None) => self.ghosts[i] = Some(self.insert_copy(i, 1 - owner)),
-            (false, Some(g)) => {
+        // A ghost is made inside the band and dropped a little beyond it, so a body moving
+        // along the band's edge does not cost a rapier insert and removal every few steps.
+        let off = (c - cut.at).abs();
+        match (off < cut.band, off < cut.band + GHOST_KEEP, self.ghosts[i]) {
+            (true, _, None) => self.ghosts[i] = Some(self.insert_copy(i, 1 - owner)),
+            (_, false, Some(g)) => {
                 self.regions[1 - owner].remove_body(g);
                 self.ghosts[i] = None;
             }
@@ -1022,11 +1023,31 @@ impl PhysicsWorld {
             self.quarantined.push(id);
         }
         // A split world: bodies that crossed change hands, ghosts follow the band.
-        if self.cut.is_some() {
+        if let Some(cut) = self.cut {
+            // Most robots are far from the cut and stay put: a branch-light scan over compact
+            // arrays picks the few that `place` must look at.
+            let lo = cut.at - cut.hysteresis;
+            let hi = cut.at + cut.hysteresis;
+            // Robots each region owns after the scan, counted on the way (see `rebalance`).
+            let mut owned = [0; 2];
             for i in 0..self.bodies.len() {
-                self.place(i);
+                let c = cut.side(self.truth.x[i], self.truth.y[i]);
+                let off = (c - cut.at).abs();
+                let crossed = if self.region[i] == 0 { c > hi } else { c < lo };
+                let ghost_ok = if self.ghosts[i].is_some() {
+                    off < cut.band + GHOST_KEEP
+                } else {
+                    off >= cut.band
+                };
+                // NaN fails every comparison: `ghost_ok` false, so `place` sees it.
+                if self.bodies[i].is_some() && (crossed || !ghost_ok || self.is_quarantined[i]) {
+                    self.place(i);
+                }
+                owned[self.region[i] as usize] +=
+                    usize::from(self.bodies[i].is_some() && !self.is_quarantined[i]);
             }
-            self.rebalance();
+            debug_assert_eq!(owned, self.robots_per_region());
+            self.rebalance(owned);
         }
         if newly.is_empty() {
             Ok(())
@@ -1393,7 +1414,8 @@ struct Cut {
     /// How far past the cut a body goes before the other region takes it over (m): a body
     /// on the line does not change hands every step.
     hysteresis: f64,
-    /// How far from the cut a body has a ghost in the other region (m).
+    /// How far from the cut a body gets a ghost in the other region (m); the ghost is dropped
+    /// [`GHOST_KEEP`] beyond.
     band: f64,
 }
 
@@ -1403,6 +1425,9 @@ impl Cut {
         if self.axis == 0 { x } else { y }
     }
 }
+
+/// How far past its band a ghost is kept before it is dropped (m).
+const GHOST_KEEP: f64 = 0.25;
 
 /// Default of [`PhysicsWorld::set_split_min_robots`].
 pub const SPLIT_MIN_ROBOTS: usize = 4096;
