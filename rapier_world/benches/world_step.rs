@@ -24,12 +24,7 @@ fn world(n: usize, whole: bool) -> (PhysicsWorld, SensorFrame) {
     let side = (n as f64).sqrt().ceil() as usize;
     let half = 0.5 * side as f64 + 1.0;
     let config = WorldConfig {
-        arena: Arena {
-            min_x: -half,
-            min_y: -half,
-            max_x: half,
-            max_y: half,
-        },
+        arena: Arena::square(half),
         sensing: SensingParams {
             range: 2.0,
             max_neighbours: 8,

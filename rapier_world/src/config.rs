@@ -32,6 +32,21 @@ impl Default for Arena {
 }
 
 impl Arena {
+    /// A square arena of half-size `half` (m) centred on the origin.
+    ///
+    /// ```
+    /// let a = isoswarm_world::Arena::square(5.0);
+    /// assert!(a.contains(-5.0, 4.9) && !a.contains(5.1, 0.0));
+    /// ```
+    pub fn square(half: f64) -> Self {
+        Self {
+            min_x: -half,
+            min_y: -half,
+            max_x: half,
+            max_y: half,
+        }
+    }
+
     /// Whether the point lies inside the arena (edges included).
     pub fn contains(&self, x: f64, y: f64) -> bool {
         x >= self.min_x && x <= self.max_x && y >= self.min_y && y <= self.max_y

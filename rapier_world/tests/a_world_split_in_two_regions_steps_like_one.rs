@@ -8,8 +8,6 @@ mod common;
 
 use isoswarm_core::WheelSpeeds;
 use isoswarm_world::{Arena, PhysicsWorld, RobotId, RobotPose, WorldConfig};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 
 fn speeds(left: f64, right: f64) -> WheelSpeeds {
     WheelSpeeds { left, right }
@@ -121,32 +119,14 @@ fn robots_driven_head_on_across_the_cut_meet_and_stay_apart_as_in_one_region() {
 /// 1,300 robots 0.6 m apart with random headings, driving: many contacts from the start.
 fn crowd(split: bool) -> PhysicsWorld {
     let n = 1300;
-    let side = (n as f64).sqrt().ceil() as usize;
-    let half = 0.3 * side as f64 + 1.0;
     let config = WorldConfig {
-        arena: Arena {
-            min_x: -half,
-            min_y: -half,
-            max_x: half,
-            max_y: half,
-        },
+        arena: Arena::square(common::crowd_half(n)),
         seed: 3,
         ..WorldConfig::default()
     };
     let mut w = PhysicsWorld::new(config).unwrap();
     w.set_split_min_robots(if split { 1000 } else { usize::MAX });
-    let mut rng = ChaCha8Rng::seed_from_u64(9);
-    for i in 0..n {
-        let (gx, gy) = ((i % side) as f64, (i / side) as f64);
-        let pose = RobotPose::new(
-            -half + 1.0 + 0.6 * gx,
-            -half + 1.0 + 0.6 * gy,
-            rng.random_range(-3.1..3.1),
-        );
-        let id = w.add_robot(pose).unwrap();
-        let cmd = speeds(rng.random_range(-0.3..0.5), rng.random_range(-0.3..0.5));
-        w.set_wheel_speeds(id, cmd).unwrap();
-    }
+    common::add_crowd(&mut w, n, 9);
     w
 }
 

@@ -8,27 +8,15 @@
 
 mod common;
 
-use isoswarm_core::WheelSpeeds;
-use isoswarm_world::{
-    Arena, OdometryParams, PhysicsWorld, RobotId, RobotPose, WorldConfig, WorldError,
-};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use isoswarm_world::{Arena, OdometryParams, PhysicsWorld, RobotId, WorldConfig, WorldError};
 use rapier2d::math::Vector;
 
 /// More than two chunks of the parallel pass (512 robots each), the last one partial.
 const ROBOTS: usize = 1300;
 
 fn world(noise: f64) -> PhysicsWorld {
-    let side = (ROBOTS as f64).sqrt().ceil() as usize;
-    let half = 0.3 * side as f64 + 1.0;
     let config = WorldConfig {
-        arena: Arena {
-            min_x: -half,
-            min_y: -half,
-            max_x: half,
-            max_y: half,
-        },
+        arena: Arena::square(common::crowd_half(ROBOTS)),
         odometry: OdometryParams {
             enabled: true,
             encoder_noise_std: noise,
@@ -38,22 +26,7 @@ fn world(noise: f64) -> PhysicsWorld {
         ..WorldConfig::default()
     };
     let mut w = PhysicsWorld::new(config).unwrap();
-    let mut rng = ChaCha8Rng::seed_from_u64(5);
-    for i in 0..ROBOTS {
-        // 0.6 m apart with random headings: 0.45 × 0.40 m footprints overlap here and there.
-        let (gx, gy) = ((i % side) as f64, (i / side) as f64);
-        let pose = RobotPose::new(
-            -half + 1.0 + 0.6 * gx,
-            -half + 1.0 + 0.6 * gy,
-            rng.random_range(-3.1..3.1),
-        );
-        let id = w.add_robot(pose).unwrap();
-        let cmd = WheelSpeeds {
-            left: rng.random_range(-0.3..0.5),
-            right: rng.random_range(-0.3..0.5),
-        };
-        w.set_wheel_speeds(id, cmd).unwrap();
-    }
+    common::add_crowd(&mut w, ROBOTS, 5);
     // Free slots inside the chunks.
     for i in [3, 600, 1100] {
         w.remove_robot(RobotId(i)).unwrap();

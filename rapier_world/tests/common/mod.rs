@@ -3,16 +3,47 @@
 
 use isoswarm_core::WheelSpeeds;
 use isoswarm_world::{Arena, PhysicsWorld, RobotId, RobotPose, WorldConfig};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// The half-size (m) of the square arena that holds `n` robots on a 0.6 m grid with 1 m to
+/// spare on every side.
+pub fn crowd_half(n: usize) -> f64 {
+    0.3 * crowd_side(n) as f64 + 1.0
+}
+
+fn crowd_side(n: usize) -> usize {
+    (n as f64).sqrt().ceil() as usize
+}
+
+/// Adds `n` robots 0.6 m apart in rows from the arena's lower left corner (the arena being
+/// `Arena::square(crowd_half(n))`), each with a random heading and random wheel speeds in
+/// −0.3..0.5 m/s drawn from `seed`. 0.45 × 0.40 m footprints overlap here and there, so the
+/// crowd has contacts from its first step.
+pub fn add_crowd(w: &mut PhysicsWorld, n: usize, seed: u64) {
+    let side = crowd_side(n);
+    let half = crowd_half(n);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    for i in 0..n {
+        let (gx, gy) = ((i % side) as f64, (i / side) as f64);
+        let pose = RobotPose::new(
+            -half + 1.0 + 0.6 * gx,
+            -half + 1.0 + 0.6 * gy,
+            rng.random_range(-3.1..3.1),
+        );
+        let id = w.add_robot(pose).unwrap();
+        let cmd = WheelSpeeds {
+            left: rng.random_range(-0.3..0.5),
+            right: rng.random_range(-0.3..0.5),
+        };
+        w.set_wheel_speeds(id, cmd).unwrap();
+    }
+}
 
 /// A world in an arena of half-size `half` (m) with default everything else.
 pub fn world_in(half: f64) -> PhysicsWorld {
     let config = WorldConfig {
-        arena: Arena {
-            min_x: -half,
-            min_y: -half,
-            max_x: half,
-            max_y: half,
-        },
+        arena: Arena::square(half),
         ..WorldConfig::default()
     };
     PhysicsWorld::new(config).unwrap()
