@@ -5,7 +5,11 @@
 //! `cargo bench -p isoswarm-world --bench world_step` (add `--features parallel` for rapier's
 //! multi-threaded pipeline). Besides criterion's figures it prints ms per step and the
 //! real-time factor at 60 Hz for each N, measured over 120 steps after warm-up, and for the
-//! coupled run the real-time factor and where the time goes.
+//! coupled run the real-time factor and where the time goes. Between the coupled run's macro
+//! steps it also times a step of the yardstick (rapier alone on the 10,000-robot crowd) and
+//! prints the real-time factor scaled to where the yardstick reads 6.6 ms, the machine the
+//! targets were set on: this VM's speed drifts by ±50% within minutes, so a yardstick read at
+//! another moment would not scale the run fairly.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -82,28 +86,32 @@ fn report(n: usize) {
     });
     // Baselines on the same crowd kept in one region: its whole step, rapier alone, and
     // rapier with every body touched through `get_mut` (what setting wheel velocities costs
-    // in rapier's change tracking).
+    // in rapier's change tracking). Rapier alone is timed on the crowd as it starts (see
+    // `RapierAlone`).
     let (mut w, _) = world(n, true);
     let t0 = Instant::now();
     for _ in 0..steps {
         w.step().unwrap();
     }
     let whole_ms = t0.elapsed().as_secs_f64() * 1e3 / steps as f64;
-    let t0 = Instant::now();
-    for _ in 0..steps {
-        w.regions_mut()[0].step();
-    }
-    let rapier_ms = t0.elapsed().as_secs_f64() * 1e3 / steps as f64;
-    let handles: Vec<_> = w.robot_ids().map(|id| w.body_handle(id).unwrap()).collect();
-    let t0 = Instant::now();
-    for _ in 0..steps {
-        let r = &mut w.regions_mut()[0];
-        for &h in &handles {
-            let _ = r.bodies.get_mut(h);
-        }
-        r.step();
-    }
-    let touched_ms = t0.elapsed().as_secs_f64() * 1e3 / steps as f64;
+    let mut alone = RapierAlone::new(n);
+    let rapier_ms = (0..steps).map(|_| alone.step_ms()).sum::<f64>() / steps as f64;
+    let handles: Vec<_> = alone
+        .world
+        .robot_ids()
+        .map(|id| alone.world.body_handle(id).unwrap())
+        .collect();
+    let touched_ms = (0..steps)
+        .map(|_| {
+            let t0 = Instant::now();
+            let r = &mut alone.world.regions_mut()[0];
+            for &h in &handles {
+                let _ = r.bodies.get_mut(h);
+            }
+            t0.elapsed().as_secs_f64() * 1e3 + alone.step_ms()
+        })
+        .sum::<f64>()
+        / steps as f64;
     let mean_neighbours = frame.neighbour_count.iter().map(|&c| c as f64).sum::<f64>() / n as f64;
     println!(
         "N = {n:>6}: step {step_ms:8.3} ms + sense {sense_ms:7.3} ms = {total:8.3} ms per step; \
@@ -132,18 +140,13 @@ fn report(n: usize) {
         if cfg!(feature = "parallel") {
             return;
         }
-        let (mut a, _) = world(n / 2, true);
-        let (mut b, _) = world(n / 2, true);
+        let (mut a, mut b) = (RapierAlone::new(n / 2), RapierAlone::new(n / 2));
         let (mut one, mut two) = (Vec::new(), Vec::new());
         for _ in 0..5 {
+            one.push((0..24).map(|_| alone.step_ms()).sum::<f64>() / 24.0);
             let t0 = Instant::now();
             for _ in 0..24 {
-                w.regions_mut()[0].step();
-            }
-            one.push(t0.elapsed().as_secs_f64() * 1e3 / 24.0);
-            let t0 = Instant::now();
-            for _ in 0..24 {
-                rayon::join(|| a.regions_mut()[0].step(), || b.regions_mut()[0].step());
+                rayon::join(|| a.step_ms(), || b.step_ms());
             }
             two.push(t0.elapsed().as_secs_f64() * 1e3 / 24.0);
         }
@@ -165,7 +168,7 @@ fn report(n: usize) {
 /// `SPLIT_MIN_ROBOTS` robots on, the same run kept in one rapier world is stepped too, macro
 /// step by macro step in turn with the split one, so both see the same machine (this VM's speed
 /// drifts by tens of percent within a minute): what the two regions buy.
-fn report_coupled(n: usize) {
+fn report_coupled(n: usize, yardstick: &mut RapierAlone) {
     let mut s = isoswarm_core::scenario::Scenario::builtin("grasp").unwrap();
     s.set_robot_count(n);
     let variants: &[bool] = if n >= isoswarm_world::SPLIT_MIN_ROBOTS {
@@ -189,6 +192,9 @@ fn report_coupled(n: usize) {
         runs.push((runner, before, setup_s, 0.0));
     }
     let steps = if n >= 10_000 { 30 } else { 50 };
+    // The yardstick is read between the macro steps (not timed as part of them), so it sees
+    // the machine the run saw, whatever the VM's speed did meanwhile.
+    let mut rapier_ms = Vec::with_capacity(steps);
     // Stepped on a pool thread, as `isoswarm run` steps it (see `sim::on_pool`).
     isoswarm_core::sim::on_pool(|| {
         for _ in 0..steps {
@@ -197,8 +203,10 @@ fn report_coupled(n: usize) {
                 runner.step().unwrap();
                 *wall += t0.elapsed().as_secs_f64();
             }
+            rapier_ms.push(yardstick.step_ms());
         }
     });
+    let rapier_ms = rapier_ms.iter().sum::<f64>() / steps as f64;
     for (runner, before, setup_s, wall) in &runs {
         let sim = steps as f64 * runner.settings.control_dt;
         let after = *runner.timings();
@@ -213,16 +221,55 @@ fn report_coupled(n: usize) {
             None if n >= isoswarm_world::SPLIT_MIN_ROBOTS => ", kept in one region".into(),
             None => String::new(),
         };
+        let rtf = sim / wall;
         println!(
-            "grasp with N = {n:>6}{regions}: real-time factor {:7.1} (physics 60 Hz, controller 10 Hz); \
+            "grasp with N = {n:>6}{regions}: real-time factor {rtf:7.1} (physics 60 Hz, controller 10 Hz); \
              per simulated second: physics {:.1} ms, sensing {:.1} ms, controller {:.1} ms, metrics {:.1} ms; \
-             set-up {setup_s:.2} s",
-            sim / wall,
+             set-up {setup_s:.2} s; yardstick meanwhile {rapier_ms:.2} ms, so {:.1} where it reads {TARGET_YARDSTICK_MS} ms",
             per(after.physics_s, before.physics_s),
             per(after.sense_s, before.sense_s),
             per(after.control_s, before.control_s),
             per(after.metrics_s, before.metrics_s),
+            rtf * rapier_ms / TARGET_YARDSTICK_MS,
         );
+    }
+}
+
+/// Rapier alone on the bench's 10,000-robot crowd kept in one region, the issue's yardstick
+/// (ms a step; 6.6 where the targets were set).
+const TARGET_YARDSTICK_MS: f64 = 6.6;
+
+/// Rapier alone stepping the bench's crowd of N robots kept in one region, read a step at a
+/// time; with 10,000 robots, the issue's yardstick. Rolled back to the crowd as it starts (after
+/// the warm-up) every 20 steps: rapier alone applies no floor friction, so the crowd would
+/// coast and pile up into another state, each step dearer than the last (2.4× dearer after 120
+/// steps, measured).
+struct RapierAlone {
+    world: PhysicsWorld,
+    start: Vec<u8>,
+    since_start: usize,
+}
+
+impl RapierAlone {
+    fn new(n: usize) -> Self {
+        let (world, _) = world(n, true);
+        let start = world.snapshot();
+        Self {
+            world,
+            start,
+            since_start: 0,
+        }
+    }
+
+    fn step_ms(&mut self) -> f64 {
+        if self.since_start == 20 {
+            self.world.restore(&self.start).unwrap();
+            self.since_start = 0;
+        }
+        self.since_start += 1;
+        let t0 = Instant::now();
+        self.world.regions_mut()[0].step();
+        t0.elapsed().as_secs_f64() * 1e3
     }
 }
 
@@ -230,8 +277,9 @@ fn bench(c: &mut Criterion) {
     for n in [100, 1_000, 10_000] {
         report(n);
     }
+    let mut yardstick = RapierAlone::new(10_000);
     for n in [100, 1_000, 10_000] {
-        report_coupled(n);
+        report_coupled(n, &mut yardstick);
     }
     let mut group = c.benchmark_group("world");
     group.sample_size(20);
@@ -243,10 +291,10 @@ fn bench(c: &mut Criterion) {
                 w.sense(black_box(&mut frame));
             })
         });
-        let (mut w, _) = world(n, true);
+        let mut alone = RapierAlone::new(n);
         group.bench_with_input(BenchmarkId::new("rapier_step_only", n), &n, |b, _| {
             // The same bodies stepped by rapier alone, without wheel model, odometry or sensing.
-            b.iter(|| w.regions_mut()[0].step())
+            b.iter(|| alone.step_ms())
         });
     }
     group.finish();

@@ -95,13 +95,19 @@ fn main() {
     let mut runners = runners;
     let before: Vec<_> = runners.iter().map(|r| *r.timings()).collect();
     let mut wall = vec![0.0; runners.len()];
+    // Physics B/A of each macro step pair: its median shrugs off a burst of the VM's noise
+    // that lands on one side only, where the ratio of the sums does not.
+    let mut ratios = Vec::with_capacity(steps);
     let mut body = || {
         for _ in 0..steps {
+            let mut physics = [0.0; 2];
             for (k, r) in runners.iter_mut().enumerate() {
-                let t0 = Instant::now();
+                let (t0, p0) = (Instant::now(), r.timings().physics_s);
                 r.step().unwrap();
                 wall[k] += t0.elapsed().as_secs_f64();
+                physics[k] = r.timings().physics_s - p0;
             }
+            ratios.push(physics[1] / physics[0]);
         }
     };
     // IN_POOL=1: the loop on a pool thread, as `isoswarm run` steps it (see `on_pool`).
@@ -135,9 +141,15 @@ fn main() {
                 .chain(ta.y.iter().zip(&tb.y))
                 .map(|(p, q)| (p - q).abs())
                 .fold(0.0, f64::max);
+        ratios.sort_by(f64::total_cmp);
+        let q = |f: f64| ratios[((ratios.len() - 1) as f64 * f).round() as usize];
         println!(
-            "physics B/A = {:.3}; largest position difference B − A {diff:.3e} m",
-            pb / pa
+            "physics B/A = {:.3} (per macro step: median {:.3}, quartiles {:.3}–{:.3}); \
+             largest position difference B − A {diff:.3e} m",
+            pb / pa,
+            q(0.5),
+            q(0.25),
+            q(0.75),
         );
     }
 }

@@ -1429,19 +1429,25 @@ impl Cut {
 /// How far past its band a ghost is kept before it is dropped (m).
 const GHOST_KEEP: f64 = 0.25;
 
-/// Default of [`PhysicsWorld::set_split_min_robots`].
-pub const SPLIT_MIN_ROBOTS: usize = 4096;
+/// Default of [`PhysicsWorld::set_split_min_robots`]. Measured in lockstep A/B runs of the
+/// coupled `grasp` run (`examples/coupled_step.rs`, split and parallel against neither): the
+/// physics took 0.66–0.85 of the time from 800 to 2,000 robots, 0.80–0.92 at 600, and
+/// about 1.0 (or worse) at 300–450, where rapier's step is too short for the fork-joins.
+pub const SPLIT_MIN_ROBOTS: usize = 768;
 
 fn default_split_min_robots() -> usize {
     SPLIT_MIN_ROBOTS
 }
 
-/// Robots per chunk of the step's parallel per-robot work: a few hundred microseconds of work
-/// each at 10,000 robots (~20 chunks to balance over the pool), one chunk for a small swarm.
-const STEP_CHUNK: usize = 512;
+/// Robots per chunk of the step's parallel per-robot work: about a hundred microseconds of
+/// work each at 10,000 robots (~40 chunks to balance over the pool), and three or four chunks
+/// from [`PARALLEL_MIN_SLOTS`], so neither core waits long for the other's last chunk.
+const STEP_CHUNK: usize = 256;
 
-/// Default of [`PhysicsWorld::set_parallel_min_slots`].
-pub const PARALLEL_MIN_SLOTS: usize = 1024;
+/// Default of [`PhysicsWorld::set_parallel_min_slots`]: the same as [`SPLIT_MIN_ROBOTS`],
+/// since the two pay together (see there). Alone, the parallel passes took 0.93 of the serial
+/// ones' time at 1,000 robots and lost at 600.
+pub const PARALLEL_MIN_SLOTS: usize = 768;
 
 fn default_parallel_min_slots() -> usize {
     PARALLEL_MIN_SLOTS

@@ -11,7 +11,7 @@ mod common;
 use isoswarm_world::{Arena, OdometryParams, PhysicsWorld, RobotId, WorldConfig, WorldError};
 use rapier2d::math::Vector;
 
-/// More than two chunks of the parallel pass (512 robots each), the last one partial.
+/// Six chunks of the parallel pass (256 robots each), the last one partial.
 const ROBOTS: usize = 1300;
 
 fn world(noise: f64) -> PhysicsWorld {
@@ -72,7 +72,7 @@ fn run(noise: f64, parallel_min_slots: usize, split: bool) -> (Vec<u64>, Vec<Vec
             }
         }
         if k == 40 {
-            // A solver blow-up behind the world's back, in the second chunk.
+            // A solver blow-up behind the world's back, in the third chunk.
             w.body_mut(RobotId(700))
                 .unwrap()
                 .set_linvel(Vector::new(f32::NAN, 0.0), true);
