@@ -136,12 +136,33 @@ fn solve(
     let long_max = geom.traction_limit * dt;
     let circle = geom.friction_limit * dt;
     // The closed form first: it needs none of the effective masses below, and it is what
-    // nearly every robot in a crowd takes every step.
-    if warm.is_none()
-        && let Some(acc) = exact_unsaturated(vel, t, n, geom, cmd, long_max, circle)
-    {
+    // nearly every robot in a crowd takes every step (and most robots a contact shoved).
+    if let Some(acc) = exact_unsaturated(vel, t, n, geom, cmd, long_max, circle, warm) {
         return acc;
     }
+    // Then the closed form with one or both motors at their cap: a robot accelerating after a
+    // command change, or pushing back against a shove.
+    if let Some(acc) = exact_motor_capped(vel, t, n, geom, cmd, long_max, circle, warm) {
+        return acc;
+    }
+    iterate(vel, (s, c), geom, cmd, dt, warm, SWEEPS)
+}
+
+/// Projected Gauss–Seidel over the four patch constraints, from the impulses `warm` (none:
+/// zero), for at most `sweeps` sweeps; stops early once a sweep changes nothing.
+fn iterate(
+    vel: &mut BodyVelocity,
+    (s, c): (f64, f64),
+    geom: &WheelGeometry,
+    cmd: WheelSpeeds,
+    dt: f64,
+    warm: Option<PatchImpulses>,
+    sweeps: usize,
+) -> PatchImpulses {
+    let t = [c, s];
+    let n = [-s, c];
+    let long_max = geom.traction_limit * dt;
+    let circle = geom.friction_limit * dt;
     let inv_m = 1.0 / geom.mass;
     let inv_i = 1.0 / geom.inertia;
     // Patch offsets from the centre of mass, world frame: body (−com_x, ±half_track) rotated.
@@ -161,7 +182,7 @@ fn solve(
         }
     }
     let mut acc: PatchImpulses = warm.unwrap_or_default();
-    for _ in 0..SWEEPS {
+    for _ in 0..sweeps {
         let mut change: f64 = 0.0;
         for w in 0..2 {
             let old = acc[w];
@@ -205,6 +226,14 @@ fn solve(
 /// longitudinal ones making the torque). If that split is inside every cap, it is what the
 /// Gauss–Seidel iteration would converge to, computed exactly and at a tenth of the cost;
 /// otherwise `None`, and the iteration handles the saturated case.
+///
+/// With `warm` (the floor impulses this step already applied, before a contact changed the
+/// velocity) the split is of the further impulse, and the caps apply to the totals: the
+/// iteration from `warm` reaches the same velocity whenever those totals fit, since a rolling
+/// robot's velocity is unique. (Its split between the patches may differ: the two sideways
+/// impulses act on the body alike, so only their sum is fixed, and the least-norm split is
+/// the one taken here.)
+#[allow(clippy::too_many_arguments)]
 fn exact_unsaturated(
     vel: &mut BodyVelocity,
     t: [f64; 2],
@@ -213,6 +242,7 @@ fn exact_unsaturated(
     cmd: WheelSpeeds,
     long_max: f64,
     circle: f64,
+    warm: Option<PatchImpulses>,
 ) -> Option<PatchImpulses> {
     let h = geom.half_track;
     let cx = geom.com_x;
@@ -232,14 +262,124 @@ fn exact_unsaturated(
     let diff = (dl + cx * py) / h;
     let (a_l, a_r) = (0.5 * (px - diff), 0.5 * (px + diff));
     let b = 0.5 * py;
-    let fits = |a: f64| a.abs() <= long_max && a * a + b * b <= circle * circle;
-    if !(fits(a_l) && fits(a_r)) {
+    let total = match warm {
+        None => [[a_l, b], [a_r, b]],
+        Some(w) => [[w[0][0] + a_l, w[0][1] + b], [w[1][0] + a_r, w[1][1] + b]],
+    };
+    let fits = |[a, b]: [f64; 2]| a.abs() <= long_max && a * a + b * b <= circle * circle;
+    if !(fits(total[0]) && fits(total[1])) {
         return None;
     }
     vel.vx += (px * t[0] + py * n[0]) / geom.mass;
     vel.vy += (px * t[1] + py * n[1]) / geom.mass;
     vel.omega = w_target;
-    Some([[a_l, b], [a_r, b]])
+    Some(total)
+}
+
+/// The exact solve when one or both motors are at their cap (`±long_max` for the step's total
+/// longitudinal impulse of that wheel) and the tyres still grip sideways. In the robot frame
+/// the unknowns are the further longitudinal impulses `a_l`, `a_r` and the total sideways one
+/// `B` (the two sideways impulses act on the body alike); the constraints are the two patches'
+/// rim speeds and no sideways speed, `K x = rhs` with `K` the constraints' effective inverse
+/// mass (symmetric, positive definite). With box bounds on `a_l` and `a_r` this is a small
+/// convex problem whose velocity is unique: each of the eight patterns of capped motors (the
+/// unsaturated one is [`exact_unsaturated`]) is solved, and the one meeting its optimality
+/// conditions is the answer: free impulses inside their bounds, a capped motor short of (or
+/// past, when braking) its rim speed. If its impulses, `B` split equally, leave a wheel outside
+/// the friction circle, `None`: the iteration handles a tyre that slides.
+#[allow(clippy::too_many_arguments)]
+fn exact_motor_capped(
+    vel: &mut BodyVelocity,
+    t: [f64; 2],
+    n: [f64; 2],
+    geom: &WheelGeometry,
+    cmd: WheelSpeeds,
+    long_max: f64,
+    circle: f64,
+    warm: Option<PatchImpulses>,
+) -> Option<PatchImpulses> {
+    let (im, ii) = (1.0 / geom.mass, 1.0 / geom.inertia);
+    let (h, cx) = (geom.half_track, geom.com_x);
+    let ux = dot([vel.vx, vel.vy], t);
+    let uy = dot([vel.vx, vel.vy], n);
+    let w = vel.omega;
+    // Rows: left rim speed, right rim speed, sideways speed of the patches (the same at
+    // both: they sit on the axle, across the heading). Patches at (−cx, ±h) from the centre
+    // of mass, so a patch's rim speed is ux ∓ h ω and its sideways speed uy − cx ω.
+    let (hh, hc) = (h * h * ii, h * cx * ii);
+    let k = [
+        [im + hh, im - hh, hc],
+        [im - hh, im + hh, -hc],
+        [hc, -hc, im + cx * cx * ii],
+    ];
+    let rhs = [cmd.left - ux + h * w, cmd.right - ux - h * w, cx * w - uy];
+    let w0 = warm.unwrap_or_default();
+    // Bounds of the further longitudinal impulses: the totals stay within the motor's cap.
+    let lo = [-long_max - w0[0][0], -long_max - w0[1][0]];
+    let hi = [long_max - w0[0][0], long_max - w0[1][0]];
+    // 0: free, 1: at its lower bound, 2: at its upper bound; (0, 0) is not tried here.
+    for pattern in 1..9 {
+        let cap = [pattern % 3, pattern / 3];
+        let mut x = [0.0; 3];
+        for wheel in 0..2 {
+            x[wheel] = match cap[wheel] {
+                1 => lo[wheel],
+                2 => hi[wheel],
+                _ => 0.0,
+            };
+        }
+        // The free unknowns' equations, with the capped impulses moved to the right.
+        let r = |row: usize, x: &[f64; 3]| {
+            rhs[row]
+                - (0..2)
+                    .filter(|&j| cap[j] != 0)
+                    .map(|j| k[row][j] * x[j])
+                    .sum::<f64>()
+        };
+        match cap {
+            [0, _] => {
+                // Unknowns a_l and B.
+                let (b0, b2) = (r(0, &x), r(2, &x));
+                let det = k[0][0] * k[2][2] - k[0][2] * k[2][0];
+                x[0] = (b0 * k[2][2] - k[0][2] * b2) / det;
+                x[2] = (k[0][0] * b2 - k[2][0] * b0) / det;
+            }
+            [_, 0] => {
+                // Unknowns a_r and B.
+                let (b1, b2) = (r(1, &x), r(2, &x));
+                let det = k[1][1] * k[2][2] - k[1][2] * k[2][1];
+                x[1] = (b1 * k[2][2] - k[1][2] * b2) / det;
+                x[2] = (k[1][1] * b2 - k[2][1] * b1) / det;
+            }
+            _ => x[2] = r(2, &x) / k[2][2],
+        }
+        let optimal = (0..2).all(|j| {
+            let residual = (0..3).map(|c| k[j][c] * x[c]).sum::<f64>() - rhs[j];
+            match cap[j] {
+                0 => x[j] >= lo[j] && x[j] <= hi[j],
+                // Braking as hard as it may and still faster than commanded, or driving as
+                // hard as it may and still slower.
+                1 => residual >= 0.0,
+                _ => residual <= 0.0,
+            }
+        });
+        if !optimal {
+            continue;
+        }
+        let total = [
+            [w0[0][0] + x[0], w0[0][1] + 0.5 * x[2]],
+            [w0[1][0] + x[1], w0[1][1] + 0.5 * x[2]],
+        ];
+        if total.iter().any(|&[a, b]| a * a + b * b > circle * circle) {
+            return None;
+        }
+        let s = x[0] + x[1];
+        vel.vx += (s * t[0] + x[2] * n[0]) * im;
+        vel.vy += (s * t[1] + x[2] * n[1]) * im;
+        vel.omega += (h * (x[1] - x[0]) - cx * x[2]) * ii;
+        return Some(total);
+    }
+    None
 }
 
 /// Longitudinal ground speed of each wheel patch (m/s) for a body with velocity `vel` and
@@ -341,7 +481,8 @@ mod tests {
                 &g,
                 cmd,
                 g.traction_limit * dt,
-                g.friction_limit * dt
+                g.friction_limit * dt,
+                None,
             )
             .is_some()
         );
@@ -367,6 +508,217 @@ mod tests {
                 && (fast.vy - slow.vy).abs() < 1e-9
                 && (fast.omega - slow.omega).abs() < 1e-9,
             "{fast:?} vs {slow:?}"
+        );
+    }
+
+    /// The iteration alone (no closed form) from `start` and the impulses `warm`, run until a
+    /// sweep changes nothing: the velocity and the accumulated impulses.
+    fn converged(
+        start: BodyVelocity,
+        theta: f64,
+        g: &WheelGeometry,
+        cmd: WheelSpeeds,
+        dt: f64,
+        warm: Option<PatchImpulses>,
+    ) -> (BodyVelocity, PatchImpulses) {
+        let mut v = start;
+        let acc = iterate(&mut v, theta.sin_cos(), g, cmd, dt, warm, 100_000);
+        (v, acc)
+    }
+
+    #[test]
+    fn after_a_shove_the_closed_form_agrees_with_the_iteration_from_the_impulses_applied() {
+        let g = geom();
+        let dt = 1.0 / 60.0;
+        let theta: f64 = -2.1;
+        let (s, c) = theta.sin_cos();
+        let cmd = WheelSpeeds {
+            left: 0.31,
+            right: 0.27,
+        };
+        // Rolling as commanded, then a contact shoved the robot sideways and slowed it.
+        let shoved = BodyVelocity {
+            vx: 0.25 * c + 0.03 * s,
+            vy: 0.25 * s - 0.03 * c,
+            omega: -0.15,
+        };
+        // What the tyres had already spent this step, from the solve before the contact.
+        let warm = [[0.05, -0.02], [0.04, 0.03]];
+        let mut fast = shoved;
+        let total = exact_unsaturated(
+            &mut fast,
+            [c, s],
+            [-s, c],
+            &g,
+            cmd,
+            g.traction_limit * dt,
+            g.friction_limit * dt,
+            Some(warm),
+        )
+        .expect("within the caps: the closed form applies");
+        let (slow, slow_acc) = converged(shoved, theta, &g, cmd, dt, Some(warm));
+        assert!(
+            (fast.vx - slow.vx).abs() < 1e-9
+                && (fast.vy - slow.vy).abs() < 1e-9
+                && (fast.omega - slow.omega).abs() < 1e-9,
+            "{fast:?} vs {slow:?}"
+        );
+        // It rolls as commanded: the patches' ground speeds are the rim speeds.
+        let speeds = patch_ground_speeds(&fast, theta, &g);
+        assert!((speeds[0] - cmd.left).abs() < 1e-9 && (speeds[1] - cmd.right).abs() < 1e-9);
+        // The totals fit the caps; the longitudinal ones are unique and match the iteration's,
+        // and only the sum of the sideways ones is (the two act on the body alike).
+        for w in 0..2 {
+            assert!(total[w][0].abs() <= g.traction_limit * dt);
+            assert!(total[w][0].hypot(total[w][1]) <= g.friction_limit * dt);
+            assert!(
+                (total[w][0] - slow_acc[w][0]).abs() < 1e-9,
+                "{total:?} vs {slow_acc:?}"
+            );
+        }
+        let lateral = |a: PatchImpulses| a[0][1] + a[1][1];
+        assert!((lateral(total) - lateral(slow_acc)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn after_a_shove_past_what_the_tyres_have_left_the_iteration_takes_over() {
+        let g = geom();
+        let dt = 1.0 / 60.0;
+        let (long_max, circle) = (g.traction_limit * dt, g.friction_limit * dt);
+        let cmd = WheelSpeeds {
+            left: 0.0,
+            right: 0.0,
+        };
+        // Standing still, shoved sideways at 0.3 m/s: holding it takes 11.5 × 0.3 = 3.45 N s,
+        // more than both tyres' 2 × 32 / 60 ≈ 1.07 N s of grip for the step.
+        let shoved = BodyVelocity {
+            vx: 0.0,
+            vy: 0.3,
+            omega: 0.0,
+        };
+        let mut v = shoved;
+        assert!(
+            exact_unsaturated(
+                &mut v,
+                [1.0, 0.0],
+                [0.0, 1.0],
+                &g,
+                cmd,
+                long_max,
+                circle,
+                Some([[0.0; 2]; 2])
+            )
+            .is_none()
+        );
+        assert_eq!(v, shoved, "the closed form left the velocity alone");
+        // Spent grip counts too: the same shove at a tenth, once the tyres spent nearly all
+        // their grip before the contact.
+        let small = BodyVelocity { vy: 0.03, ..shoved };
+        let spent = [[0.0, -0.95 * circle], [0.0, -0.95 * circle]];
+        let mut v = small;
+        assert!(
+            exact_unsaturated(
+                &mut v,
+                [1.0, 0.0],
+                [0.0, 1.0],
+                &g,
+                cmd,
+                long_max,
+                circle,
+                Some(spent)
+            )
+            .is_none()
+        );
+        let mut v = small;
+        let total = solve(&mut v, (0.0, 1.0), &g, cmd, dt, Some(spent));
+        for w in total {
+            assert!(w[0].hypot(w[1]) <= circle * (1.0 + 1e-12), "{total:?}");
+        }
+        assert!(v.vy > 0.0, "the robot slides on: {v:?}");
+    }
+
+    /// Over many random states, commands and impulses already applied: wherever a closed form
+    /// applies, it ends at the velocity the iteration converges to, and the closed form for
+    /// capped motors applies in a good share of them; whatever path the solve takes, the
+    /// impulses stay within the motor's cap and the friction circle. (Where a tyre slides, the
+    /// solve's eight sweeps stop short of full convergence, up to ~1e-4 m/s here: that is the
+    /// iteration's own accuracy, not checked against its limit.)
+    #[test]
+    fn every_closed_form_ends_where_the_iteration_converges() {
+        use rand::{Rng, SeedableRng};
+        let g = geom();
+        let dt = 1.0 / 60.0;
+        let (long_max, circle) = (g.traction_limit * dt, g.friction_limit * dt);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(17);
+        let (mut unsaturated, mut capped) = (0, 0);
+        let cases = 4000;
+        for case in 0..cases {
+            let theta: f64 = rng.random_range(-3.1..3.1);
+            let (s, c) = theta.sin_cos();
+            let (fwd, side) = (rng.random_range(-0.6..0.6), rng.random_range(-0.08..0.08));
+            let start = BodyVelocity {
+                vx: fwd * c - side * s,
+                vy: fwd * s + side * c,
+                omega: rng.random_range(-2.5..2.5),
+            };
+            // Half the commands are close to how the robot rolls now, half anywhere.
+            let [l, r] = patch_ground_speeds(&start, theta, &g);
+            let near = case % 4 < 2;
+            let mut pick = |now: f64| {
+                if near {
+                    (now + rng.random_range(-0.03..0.03)).clamp(-0.5, 0.5)
+                } else {
+                    rng.random_range(-0.5..0.5)
+                }
+            };
+            let cmd = WheelSpeeds {
+                left: pick(l),
+                right: pick(r),
+            };
+            // Half the cases continue after a contact, with impulses inside the caps.
+            let warm = (case % 2 == 1).then(|| {
+                let mut w = [[0.0; 2]; 2];
+                for wheel in &mut w {
+                    wheel[0] = rng.random_range(-1.0..1.0) * long_max;
+                    wheel[1] = rng.random_range(-0.5..0.5) * circle;
+                }
+                w
+            });
+            let mut v = start;
+            let total = solve(&mut v, (s, c), &g, cmd, dt, warm);
+            for [a, b] in total {
+                assert!(
+                    a.abs() <= long_max * (1.0 + 1e-12),
+                    "case {case}: {total:?}"
+                );
+                assert!(
+                    a.hypot(b) <= circle * (1.0 + 1e-9),
+                    "case {case}: {total:?}"
+                );
+            }
+            let (slow, _) = converged(start, theta, &g, cmd, dt, warm);
+            let off = |v: BodyVelocity| {
+                (v.vx - slow.vx)
+                    .abs()
+                    .max((v.vy - slow.vy).abs())
+                    .max((v.omega - slow.omega).abs())
+            };
+            let (ts, ns) = ([c, s], [-s, c]);
+            let mut v = start;
+            if exact_unsaturated(&mut v, ts, ns, &g, cmd, long_max, circle, warm).is_some() {
+                unsaturated += 1;
+                assert!(off(v) < 1e-7, "case {case}, unsaturated: {v:?} vs {slow:?}");
+                continue;
+            }
+            let mut v = start;
+            if exact_motor_capped(&mut v, ts, ns, &g, cmd, long_max, circle, warm).is_some() {
+                capped += 1;
+                assert!(off(v) < 1e-7, "case {case}, capped: {v:?} vs {slow:?}");
+            }
+        }
+        assert!(
+            unsaturated > cases / 10 && capped > cases / 5,
+            "of {cases} cases, {unsaturated} took the unsaturated closed form and {capped} the capped one"
         );
     }
 
