@@ -951,15 +951,17 @@ pub fn function_schema() -> serde_json::Value {
 // Hand-written JSON for the per-step messages (no allocation beyond the reused buffer)
 
 fn jnum(buf: &mut Vec<u8>, v: f64) {
-    // Debug formatting is the shortest round-trip form and uses exponents for tiny or huge
-    // values, which JSON accepts; scene geometry never carries non-finite values.
+    // ryu writes the shortest form that reads back to the same number, with an exponent for
+    // tiny or huge values, which JSON accepts; scene geometry never carries non-finite
+    // values. (`{v:?}` writes the same numbers, at several times the cost: the formatting of
+    // the robots' scene was a tenth of a 1,000-robot run's processor time.)
     let v = if v.is_finite() { v } else { 0.0 };
-    let _ = write!(buf, "{v:?}");
+    buf.extend_from_slice(ryu::Buffer::new().format_finite(v).as_bytes());
 }
 
 fn jnum_or_null(buf: &mut Vec<u8>, v: f64) {
     if v.is_finite() {
-        let _ = write!(buf, "{v:?}");
+        buf.extend_from_slice(ryu::Buffer::new().format_finite(v).as_bytes());
     } else {
         buf.extend_from_slice(b"null");
     }
@@ -1154,7 +1156,7 @@ impl SceneText {
 /// poses are on `/truth/poses`.
 fn jnum32(buf: &mut Vec<u8>, v: f64) {
     let v = if v.is_finite() { v as f32 } else { 0.0 };
-    let _ = write!(buf, "{v:?}");
+    buf.extend_from_slice(ryu::Buffer::new().format_finite(v).as_bytes());
 }
 
 /// `{"pose":{"position":{"x":…,"y":…` + `z_close` + the orientation of heading `yaw`.
@@ -1216,6 +1218,9 @@ impl Recorder {
             .compression(Some(mcap::Compression::Zstd))
             .chunk_size(Some(options.chunk_size.max(1024)))
             .compression_threads(0)
+            // zstd level 1 rather than the default 3: measured on a 1,000-robot grasp run
+            // (20 s, 29 MB), logging took 1.09 s against 1.47–1.59 s, for a file 7% larger.
+            .compression_level(1)
             .library(format!(
                 "isoswarm-core/{} {}",
                 env!("CARGO_PKG_VERSION"),
