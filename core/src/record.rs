@@ -81,7 +81,10 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::OnceLock;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+use std::thread::JoinHandle;
 
+use mcap::McapError;
 use mcap::records::{MessageHeader, Metadata};
 use prost::Message as _;
 use prost_types::field_descriptor_proto::{Label, Type};
@@ -1073,9 +1076,100 @@ struct ChannelIds {
     metrics: u16,
 }
 
+type McapWriter = mcap::Writer<BufWriter<File>>;
+
+/// One message on its way to the writer thread.
+struct Outgoing {
+    header: MessageHeader,
+    data: Vec<u8>,
+    context: &'static str,
+}
+
+/// What the writer thread ends with: its writer, or the first write that failed (the topic
+/// and the error; nothing after it was written).
+type WriterEnd = Result<McapWriter, (&'static str, McapError)>;
+
+/// The MCAP writer on a thread of its own. Chunk compression (zstd) is most of a trace's cost,
+/// and on this thread it runs beside the simulation instead of inside its loop; the messages,
+/// their order and so the file are the same bytes as when written in place. The queue is
+/// bounded, so a writer that falls behind holds the simulation back rather than filling the
+/// memory, and buffers travel back for reuse, so a warmed-up recording allocates nothing.
+struct Sink {
+    tx: Option<SyncSender<Outgoing>>,
+    recycled: Receiver<Vec<u8>>,
+    thread: Option<JoinHandle<WriterEnd>>,
+    /// The write that failed, once the thread reported it: the topic, and the I/O error's
+    /// kind and text.
+    failed: Option<(&'static str, std::io::ErrorKind, String)>,
+}
+
+/// Messages queued for the writer thread at most (a few macro steps' worth).
+const SINK_QUEUE: usize = 32;
+
+impl Sink {
+    fn spawn(mut writer: McapWriter) -> std::io::Result<Self> {
+        let (tx, rx) = sync_channel::<Outgoing>(SINK_QUEUE);
+        let (back, recycled) = sync_channel::<Vec<u8>>(SINK_QUEUE + 2);
+        let thread = std::thread::Builder::new()
+            .name("isoswarm-trace".into())
+            .spawn(move || {
+                for m in rx {
+                    if let Err(e) = writer.write_to_known_channel(&m.header, &m.data) {
+                        // Dropping the receiver tells the simulation at its next message.
+                        return Err((m.context, e));
+                    }
+                    let _ = back.try_send(m.data);
+                }
+                Ok(writer)
+            })?;
+        Ok(Self {
+            tx: Some(tx),
+            recycled,
+            thread: Some(thread),
+            failed: None,
+        })
+    }
+
+    /// Waits for the writer thread to write everything queued, and takes its writer back; or
+    /// the write that failed, again for every later call (a run that met an error while
+    /// logging still calls `finish`, which must report the same failure).
+    fn join(&mut self) -> WriterEnd {
+        self.tx = None;
+        let Some(thread) = self.thread.take() else {
+            let (context, kind, text) = self.failed.clone().unwrap_or((
+                "the trace",
+                std::io::ErrorKind::Other,
+                "the trace is already closed".into(),
+            ));
+            return Err((context, McapError::Io(std::io::Error::new(kind, text))));
+        };
+        let end = thread.join().unwrap_or_else(|payload| {
+            // The thread only runs the mcap writer; should it panic, say so, with its words.
+            let why = payload
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_default();
+            Err((
+                "the trace",
+                McapError::Io(std::io::Error::other(format!(
+                    "the trace writer stopped: {why}"
+                ))),
+            ))
+        });
+        if let Err((context, e)) = &end {
+            self.failed = Some(match e {
+                McapError::Io(io) => (*context, io.kind(), io.to_string()),
+                other => (*context, std::io::ErrorKind::Other, other.to_string()),
+            });
+        }
+        end
+    }
+}
+
 /// Writes one run to an MCAP file. See the [module docs](self) for the layout.
 pub struct Recorder {
-    writer: mcap::Writer<BufWriter<File>>,
+    sink: Sink,
     path: PathBuf,
     ids: ChannelIds,
     sequence: BTreeMap<u16, u32>,
@@ -1373,8 +1467,12 @@ impl Recorder {
             grid,
             metrics,
         ] = ids;
+        let sink = Sink::spawn(writer).map_err(|source| RecordError::Io {
+            path: shown.clone(),
+            source,
+        })?;
         Ok(Self {
-            writer,
+            sink,
             path,
             ids: ChannelIds {
                 inputs: inputs_id,
@@ -1408,6 +1506,8 @@ impl Recorder {
     }
 
     /// Writes `self.buf` (or `data`) on channel `id` at `ns`.
+    /// Queues the message in `self.buf` for the writer thread, leaving a cleared buffer in its
+    /// place. A write that failed on the thread is reported here, at the next message.
     fn emit(&mut self, id: u16, ns: u64, context: &'static str) -> Result<(), RecordError> {
         let seq = self.sequence.entry(id).or_insert(0);
         let header = MessageHeader {
@@ -1417,13 +1517,35 @@ impl Recorder {
             publish_time: ns,
         };
         *seq = seq.wrapping_add(1);
-        self.writer
-            .write_to_known_channel(&header, &self.buf)
-            .map_err(|source| RecordError::Mcap {
-                path: self.path.display().to_string(),
-                context: format!("writing {context}"),
-                source,
+        let mut spare = self
+            .sink
+            .recycled
+            .try_recv()
+            .unwrap_or_else(|_| Vec::with_capacity(self.buf.len()));
+        spare.clear();
+        let data = std::mem::replace(&mut self.buf, spare);
+        let sent = self.sink.tx.as_ref().map(|tx| {
+            tx.send(Outgoing {
+                header,
+                data,
+                context,
             })
+        });
+        if let Some(Ok(())) = sent {
+            return Ok(());
+        }
+        let (failed, source) = match self.sink.join() {
+            Err(e) => e,
+            Ok(_) => (
+                context,
+                McapError::Io(std::io::Error::other("the trace was already closed")),
+            ),
+        };
+        Err(RecordError::Mcap {
+            path: self.path.display().to_string(),
+            context: format!("writing {failed}"),
+            source,
+        })
     }
 
     /// Logs the controller's parameters at `t` (s) if they differ from the last logged ones
@@ -1715,7 +1837,15 @@ impl Recorder {
     /// Writes the summary and index and closes the file, reporting any error.
     pub fn finish(mut self) -> Result<RecordingSummary, RecordError> {
         let shown = self.path.display().to_string();
-        let summary = self.writer.finish().map_err(|source| RecordError::Mcap {
+        let mut writer = self
+            .sink
+            .join()
+            .map_err(|(failed, source)| RecordError::Mcap {
+                path: shown.clone(),
+                context: format!("writing {failed}"),
+                source,
+            })?;
+        let summary = writer.finish().map_err(|source| RecordError::Mcap {
             path: shown.clone(),
             context: "finishing the file".into(),
             source,
@@ -1724,8 +1854,7 @@ impl Recorder {
             path: shown.clone(),
             source,
         };
-        let file = self
-            .writer
+        let file = writer
             .into_inner()
             .into_inner()
             .map_err(|e| io(e.into_error()))?;
