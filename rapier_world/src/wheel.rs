@@ -131,38 +131,27 @@ fn solve(
     dt: f64,
     warm: Option<PatchImpulses>,
 ) -> PatchImpulses {
-    let t = [c, s]; // wheel rolling direction
-    let n = [-s, c]; // wheel axis (lateral) direction
-    let long_max = geom.traction_limit * dt;
-    let circle = geom.friction_limit * dt;
-    // The closed form first: it needs none of the effective masses below, and it is what
-    // nearly every robot in a crowd takes every step (and most robots a contact shoved).
-    if let Some(acc) = exact_unsaturated(vel, t, n, geom, cmd, long_max, circle, warm) {
+    // The closed form first: it needs none of the effective masses of the iteration, and it
+    // is what nearly every robot in a crowd takes every step (and most robots a contact
+    // shoved).
+    let p = Patches::new((s, c), geom, cmd, dt, warm);
+    if let Some(acc) = exact_unsaturated(vel, &p) {
         return acc;
     }
     // Then the closed form with one or both motors at their cap: a robot accelerating after a
     // command change, or pushing back against a shove.
-    if let Some(acc) = exact_motor_capped(vel, t, n, geom, cmd, long_max, circle, warm) {
+    if let Some(acc) = exact_motor_capped(vel, &p) {
         return acc;
     }
-    iterate(vel, (s, c), geom, cmd, dt, warm, SWEEPS)
+    iterate(vel, &p, SWEEPS)
 }
 
 /// Projected Gauss–Seidel over the four patch constraints, from the impulses `warm` (none:
 /// zero), for at most `sweeps` sweeps; stops early once a sweep changes nothing.
-fn iterate(
-    vel: &mut BodyVelocity,
-    (s, c): (f64, f64),
-    geom: &WheelGeometry,
-    cmd: WheelSpeeds,
-    dt: f64,
-    warm: Option<PatchImpulses>,
-    sweeps: usize,
-) -> PatchImpulses {
-    let t = [c, s];
-    let n = [-s, c];
-    let long_max = geom.traction_limit * dt;
-    let circle = geom.friction_limit * dt;
+fn iterate(vel: &mut BodyVelocity, p: &Patches<'_>, sweeps: usize) -> PatchImpulses {
+    let (t, n, geom, cmd) = (p.t, p.n, p.geom, p.cmd);
+    let (long_max, circle, warm) = (p.long_max, p.circle, p.warm);
+    let (c, s) = (t[0], t[1]);
     let inv_m = 1.0 / geom.mass;
     let inv_i = 1.0 / geom.inertia;
     // Patch offsets from the centre of mass, world frame: body (−com_x, ±half_track) rotated.
@@ -219,6 +208,43 @@ fn iterate(
     acc
 }
 
+/// One robot's floor problem in a step, as the closed forms take it.
+#[derive(Debug, Clone, Copy)]
+struct Patches<'a> {
+    /// Rolling direction of the wheels, `(cos θ, sin θ)`.
+    t: [f64; 2],
+    /// Wheel axis (sideways), `(−sin θ, cos θ)`.
+    n: [f64; 2],
+    geom: &'a WheelGeometry,
+    cmd: WheelSpeeds,
+    /// Cap on a wheel's longitudinal impulse over the step (N s).
+    long_max: f64,
+    /// Friction circle of a wheel's impulse over the step (N s).
+    circle: f64,
+    /// Floor impulses this step already applied (a solve continued after a contact).
+    warm: Option<PatchImpulses>,
+}
+
+impl<'a> Patches<'a> {
+    fn new(
+        (s, c): (f64, f64),
+        geom: &'a WheelGeometry,
+        cmd: WheelSpeeds,
+        dt: f64,
+        warm: Option<PatchImpulses>,
+    ) -> Self {
+        Self {
+            t: [c, s],
+            n: [-s, c],
+            geom,
+            cmd,
+            long_max: geom.traction_limit * dt,
+            circle: geom.friction_limit * dt,
+            warm,
+        }
+    }
+}
+
 /// The fast path, taken by every robot whose tyres grip: the velocity a rolling robot must have
 /// is known in closed form (axle centre at the mean rim speed along the heading, no sideways
 /// speed, yaw rate `(v_r − v_l) / track`), and so is the least-norm split of the impulse that
@@ -233,17 +259,9 @@ fn iterate(
 /// robot's velocity is unique. (Its split between the patches may differ: the two sideways
 /// impulses act on the body alike, so only their sum is fixed, and the least-norm split is
 /// the one taken here.)
-#[allow(clippy::too_many_arguments)]
-fn exact_unsaturated(
-    vel: &mut BodyVelocity,
-    t: [f64; 2],
-    n: [f64; 2],
-    geom: &WheelGeometry,
-    cmd: WheelSpeeds,
-    long_max: f64,
-    circle: f64,
-    warm: Option<PatchImpulses>,
-) -> Option<PatchImpulses> {
+fn exact_unsaturated(vel: &mut BodyVelocity, p: &Patches<'_>) -> Option<PatchImpulses> {
+    let (t, n, geom, cmd) = (p.t, p.n, p.geom, p.cmd);
+    let (long_max, circle, warm) = (p.long_max, p.circle, p.warm);
     let h = geom.half_track;
     let cx = geom.com_x;
     // Current centre-of-mass velocity in the body frame.
@@ -287,17 +305,9 @@ fn exact_unsaturated(
 /// conditions is the answer: free impulses inside their bounds, a capped motor short of (or
 /// past, when braking) its rim speed. If its impulses, `B` split equally, leave a wheel outside
 /// the friction circle, `None`: the iteration handles a tyre that slides.
-#[allow(clippy::too_many_arguments)]
-fn exact_motor_capped(
-    vel: &mut BodyVelocity,
-    t: [f64; 2],
-    n: [f64; 2],
-    geom: &WheelGeometry,
-    cmd: WheelSpeeds,
-    long_max: f64,
-    circle: f64,
-    warm: Option<PatchImpulses>,
-) -> Option<PatchImpulses> {
+fn exact_motor_capped(vel: &mut BodyVelocity, p: &Patches<'_>) -> Option<PatchImpulses> {
+    let (t, n, geom, cmd) = (p.t, p.n, p.geom, p.cmd);
+    let (long_max, circle, warm) = (p.long_max, p.circle, p.warm);
     let (im, ii) = (1.0 / geom.mass, 1.0 / geom.inertia);
     let (h, cx) = (geom.half_track, geom.com_x);
     let ux = dot([vel.vx, vel.vy], t);
@@ -473,19 +483,7 @@ mod tests {
             right: 0.25,
         };
         let mut fast = start;
-        assert!(
-            exact_unsaturated(
-                &mut fast,
-                [c, s],
-                [-s, c],
-                &g,
-                cmd,
-                g.traction_limit * dt,
-                g.friction_limit * dt,
-                None,
-            )
-            .is_some()
-        );
+        assert!(exact_unsaturated(&mut fast, &Patches::new((s, c), &g, cmd, dt, None)).is_some());
         // The iteration alone, from the same start.
         let mut slow = start;
         let mut acc: PatchImpulses = [[0.0; 2]; 2];
@@ -522,7 +520,11 @@ mod tests {
         warm: Option<PatchImpulses>,
     ) -> (BodyVelocity, PatchImpulses) {
         let mut v = start;
-        let acc = iterate(&mut v, theta.sin_cos(), g, cmd, dt, warm, 100_000);
+        let acc = iterate(
+            &mut v,
+            &Patches::new(theta.sin_cos(), g, cmd, dt, warm),
+            100_000,
+        );
         (v, acc)
     }
 
@@ -545,17 +547,8 @@ mod tests {
         // What the tyres had already spent this step, from the solve before the contact.
         let warm = [[0.05, -0.02], [0.04, 0.03]];
         let mut fast = shoved;
-        let total = exact_unsaturated(
-            &mut fast,
-            [c, s],
-            [-s, c],
-            &g,
-            cmd,
-            g.traction_limit * dt,
-            g.friction_limit * dt,
-            Some(warm),
-        )
-        .expect("within the caps: the closed form applies");
+        let total = exact_unsaturated(&mut fast, &Patches::new((s, c), &g, cmd, dt, Some(warm)))
+            .expect("within the caps: the closed form applies");
         let (slow, slow_acc) = converged(shoved, theta, &g, cmd, dt, Some(warm));
         assert!(
             (fast.vx - slow.vx).abs() < 1e-9
@@ -584,7 +577,7 @@ mod tests {
     fn after_a_shove_past_what_the_tyres_have_left_the_iteration_takes_over() {
         let g = geom();
         let dt = 1.0 / 60.0;
-        let (long_max, circle) = (g.traction_limit * dt, g.friction_limit * dt);
+        let circle = g.friction_limit * dt;
         let cmd = WheelSpeeds {
             left: 0.0,
             right: 0.0,
@@ -600,13 +593,7 @@ mod tests {
         assert!(
             exact_unsaturated(
                 &mut v,
-                [1.0, 0.0],
-                [0.0, 1.0],
-                &g,
-                cmd,
-                long_max,
-                circle,
-                Some([[0.0; 2]; 2])
+                &Patches::new((0.0, 1.0), &g, cmd, dt, Some([[0.0; 2]; 2]))
             )
             .is_none()
         );
@@ -617,17 +604,8 @@ mod tests {
         let spent = [[0.0, -0.95 * circle], [0.0, -0.95 * circle]];
         let mut v = small;
         assert!(
-            exact_unsaturated(
-                &mut v,
-                [1.0, 0.0],
-                [0.0, 1.0],
-                &g,
-                cmd,
-                long_max,
-                circle,
-                Some(spent)
-            )
-            .is_none()
+            exact_unsaturated(&mut v, &Patches::new((0.0, 1.0), &g, cmd, dt, Some(spent)))
+                .is_none()
         );
         let mut v = small;
         let total = solve(&mut v, (0.0, 1.0), &g, cmd, dt, Some(spent));
@@ -703,15 +681,15 @@ mod tests {
                     .max((v.vy - slow.vy).abs())
                     .max((v.omega - slow.omega).abs())
             };
-            let (ts, ns) = ([c, s], [-s, c]);
+            let problem = Patches::new((s, c), &g, cmd, dt, warm);
             let mut v = start;
-            if exact_unsaturated(&mut v, ts, ns, &g, cmd, long_max, circle, warm).is_some() {
+            if exact_unsaturated(&mut v, &problem).is_some() {
                 unsaturated += 1;
                 assert!(off(v) < 1e-7, "case {case}, unsaturated: {v:?} vs {slow:?}");
                 continue;
             }
             let mut v = start;
-            if exact_motor_capped(&mut v, ts, ns, &g, cmd, long_max, circle, warm).is_some() {
+            if exact_motor_capped(&mut v, &problem).is_some() {
                 capped += 1;
                 assert!(off(v) < 1e-7, "case {case}, capped: {v:?} vs {slow:?}");
             }
