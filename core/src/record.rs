@@ -1168,6 +1168,11 @@ impl Sink {
 }
 
 /// Writes one run to an MCAP file. See the [module docs](self) for the layout.
+///
+/// The file is written, and its chunks compressed, on a thread of its own (`isoswarm-trace`),
+/// so a log call only encodes its message and queues it. A write that fails there is reported
+/// by the next log call, naming the message it failed on, and again by [`Self::finish`], which
+/// waits for everything queued to be written.
 pub struct Recorder {
     sink: Sink,
     path: PathBuf,
