@@ -958,16 +958,20 @@ fn jnum(buf: &mut Vec<u8>, v: f64) {
     // tiny or huge values, which JSON accepts; scene geometry never carries non-finite
     // values. (`{v:?}` writes the same numbers, at several times the cost: the formatting of
     // the robots' scene was a tenth of a 1,000-robot run's processor time.)
-    let v = if v.is_finite() { v } else { 0.0 };
-    buf.extend_from_slice(ryu::Buffer::new().format_finite(v).as_bytes());
+    jfinite(buf, if v.is_finite() { v } else { 0.0 });
 }
 
 fn jnum_or_null(buf: &mut Vec<u8>, v: f64) {
     if v.is_finite() {
-        buf.extend_from_slice(ryu::Buffer::new().format_finite(v).as_bytes());
+        jfinite(buf, v);
     } else {
         buf.extend_from_slice(b"null");
     }
+}
+
+/// A finite number in its shortest round-trip form.
+fn jfinite(buf: &mut Vec<u8>, v: impl ryu::Float) {
+    buf.extend_from_slice(ryu::Buffer::new().format_finite(v).as_bytes());
 }
 
 fn jtime(buf: &mut Vec<u8>, ns: u64) {
@@ -1165,6 +1169,15 @@ impl Sink {
         }
         end
     }
+
+    /// [`Self::join`], its failure as the error naming the file and the message it failed on.
+    fn writer_back(&mut self, path: &Path) -> Result<McapWriter, RecordError> {
+        self.join().map_err(|(failed, source)| RecordError::Mcap {
+            path: path.display().to_string(),
+            context: format!("writing {failed}"),
+            source,
+        })
+    }
 }
 
 /// Writes one run to an MCAP file. See the [module docs](self) for the layout.
@@ -1254,8 +1267,7 @@ impl SceneText {
 /// ample for drawing (1e-5 m at 100 m), half the text, and quicker to format; the exact
 /// poses are on `/truth/poses`.
 fn jnum32(buf: &mut Vec<u8>, v: f64) {
-    let v = if v.is_finite() { v as f32 } else { 0.0 };
-    buf.extend_from_slice(ryu::Buffer::new().format_finite(v).as_bytes());
+    jfinite(buf, if v.is_finite() { v as f32 } else { 0.0 });
 }
 
 /// `{"pose":{"position":{"x":…,"y":…` + `z_close` + the orientation of heading `yaw`.
@@ -1510,7 +1522,6 @@ impl Recorder {
         &self.path
     }
 
-    /// Writes `self.buf` (or `data`) on channel `id` at `ns`.
     /// Queues the message in `self.buf` for the writer thread, leaving a cleared buffer in its
     /// place. A write that failed on the thread is reported here, at the next message.
     fn emit(&mut self, id: u16, ns: u64, context: &'static str) -> Result<(), RecordError> {
@@ -1539,18 +1550,15 @@ impl Recorder {
         if let Some(Ok(())) = sent {
             return Ok(());
         }
-        let (failed, source) = match self.sink.join() {
-            Err(e) => e,
-            Ok(_) => (
-                context,
-                McapError::Io(std::io::Error::other("the trace was already closed")),
-            ),
-        };
-        Err(RecordError::Mcap {
-            path: self.path.display().to_string(),
-            context: format!("writing {failed}"),
-            source,
-        })
+        // The thread has stopped, so on a failed write: that is the error to report.
+        match self.sink.writer_back(&self.path) {
+            Err(e) => Err(e),
+            Ok(_) => Err(RecordError::Mcap {
+                path: self.path.display().to_string(),
+                context: format!("writing {context}"),
+                source: McapError::Io(std::io::Error::other("the trace was already closed")),
+            }),
+        }
     }
 
     /// Logs the controller's parameters at `t` (s) if they differ from the last logged ones
@@ -1842,14 +1850,7 @@ impl Recorder {
     /// Writes the summary and index and closes the file, reporting any error.
     pub fn finish(mut self) -> Result<RecordingSummary, RecordError> {
         let shown = self.path.display().to_string();
-        let mut writer = self
-            .sink
-            .join()
-            .map_err(|(failed, source)| RecordError::Mcap {
-                path: shown.clone(),
-                context: format!("writing {failed}"),
-                source,
-            })?;
+        let mut writer = self.sink.writer_back(&self.path)?;
         let summary = writer.finish().map_err(|source| RecordError::Mcap {
             path: shown.clone(),
             context: "finishing the file".into(),

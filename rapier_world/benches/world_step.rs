@@ -12,7 +12,7 @@
 //! another moment would not scale the run fairly.
 
 use std::hint::black_box;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use isoswarm_core::{SensorFrame, WheelSpeeds};
@@ -103,12 +103,14 @@ fn report(n: usize) {
         .collect();
     let touched_ms = (0..steps)
         .map(|_| {
+            alone.rewind_if_due();
             let t0 = Instant::now();
             let r = &mut alone.world.regions_mut()[0];
             for &h in &handles {
                 let _ = r.bodies.get_mut(h);
             }
-            t0.elapsed().as_secs_f64() * 1e3 + alone.step_ms()
+            alone.step();
+            t0.elapsed().as_secs_f64() * 1e3
         })
         .sum::<f64>()
         / steps as f64;
@@ -144,11 +146,15 @@ fn report(n: usize) {
         let (mut one, mut two) = (Vec::new(), Vec::new());
         for _ in 0..5 {
             one.push((0..24).map(|_| alone.step_ms()).sum::<f64>() / 24.0);
-            let t0 = Instant::now();
+            let mut ms = 0.0;
             for _ in 0..24 {
-                rayon::join(|| a.step_ms(), || b.step_ms());
+                a.rewind_if_due();
+                b.rewind_if_due();
+                let t0 = Instant::now();
+                rayon::join(|| a.step(), || b.step());
+                ms += t0.elapsed().as_secs_f64() * 1e3;
             }
-            two.push(t0.elapsed().as_secs_f64() * 1e3 / 24.0);
+            two.push(ms / 24.0);
         }
         let median = |v: &mut Vec<f64>| {
             v.sort_by(f64::total_cmp);
@@ -261,14 +267,25 @@ impl RapierAlone {
         }
     }
 
-    fn step_ms(&mut self) -> f64 {
+    /// Rolls the crowd back to its start once it has taken 20 steps since (not to be timed).
+    fn rewind_if_due(&mut self) {
         if self.since_start == 20 {
             self.world.restore(&self.start).unwrap();
             self.since_start = 0;
         }
+    }
+
+    /// One rapier step, untimed; call [`Self::rewind_if_due`] first.
+    fn step(&mut self) {
         self.since_start += 1;
-        let t0 = Instant::now();
         self.world.regions_mut()[0].step();
+    }
+
+    /// Rewinds if due, then times one step (ms).
+    fn step_ms(&mut self) -> f64 {
+        self.rewind_if_due();
+        let t0 = Instant::now();
+        self.step();
         t0.elapsed().as_secs_f64() * 1e3
     }
 }
@@ -294,7 +311,12 @@ fn bench(c: &mut Criterion) {
         let mut alone = RapierAlone::new(n);
         group.bench_with_input(BenchmarkId::new("rapier_step_only", n), &n, |b, _| {
             // The same bodies stepped by rapier alone, without wheel model, odometry or sensing.
-            b.iter(|| alone.step_ms())
+            // Timed step by step, so the roll-backs stay out of the figure.
+            b.iter_custom(|iters| {
+                (0..iters)
+                    .map(|_| Duration::from_secs_f64(alone.step_ms() * 1e-3))
+                    .sum()
+            })
         });
     }
     group.finish();
