@@ -9,7 +9,10 @@
 //! steps it also times a step of the yardstick (rapier alone on the 10,000-robot crowd) and
 //! prints the real-time factor scaled to where the yardstick reads 6.6 ms, the machine the
 //! targets were set on: this VM's speed drifts by ±50% within minutes, so a yardstick read at
-//! another moment would not scale the run fairly.
+//! another moment would not scale the run fairly. Every fifth macro step it also times rapier
+//! alone on a copy of the run's own state, regions side by side, and prints the real-time
+//! factor no wheel model or scheduling could beat: with nothing but that rapier step, and
+//! with it plus the run's own sensing, controller and metrics.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -201,19 +204,24 @@ fn report_coupled(n: usize, yardstick: &mut RapierAlone) {
     // The yardstick is read between the macro steps (not timed as part of them), so it sees
     // the machine the run saw, whatever the VM's speed did meanwhile.
     let mut rapier_ms = Vec::with_capacity(steps);
+    let mut floor_ms = Vec::new();
     // Stepped on a pool thread, as `isoswarm run` steps it (see `sim::on_pool`).
     isoswarm_core::sim::on_pool(|| {
-        for _ in 0..steps {
+        for k in 0..steps {
             for (runner, _, _, wall) in runs.iter_mut() {
                 let t0 = Instant::now();
                 runner.step().unwrap();
                 *wall += t0.elapsed().as_secs_f64();
             }
             rapier_ms.push(yardstick.step_ms());
+            if k % 5 == 0 {
+                floor_ms.push(rapier_floor_ms(&runs[0].0.plant.world));
+            }
         }
     });
     let rapier_ms = rapier_ms.iter().sum::<f64>() / steps as f64;
-    for (runner, before, setup_s, wall) in &runs {
+    let floor_ms = floor_ms.iter().sum::<f64>() / floor_ms.len() as f64;
+    for (i, (runner, before, setup_s, wall)) in runs.iter().enumerate() {
         let sim = steps as f64 * runner.settings.control_dt;
         let after = *runner.timings();
         let per = |a: f64, b: f64| 1e3 * (a - b) / sim;
@@ -238,7 +246,47 @@ fn report_coupled(n: usize, yardstick: &mut RapierAlone) {
             per(after.metrics_s, before.metrics_s),
             rtf * rapier_ms / TARGET_YARDSTICK_MS,
         );
+        if i == 0 {
+            // What no wheel model, odometry or scheduling could beat: rapier alone on this
+            // run's own states, plus this run's sensing, controller and metrics.
+            let floor = 60.0 * floor_ms;
+            let others = per(after.sense_s, before.sense_s)
+                + per(after.control_s, before.control_s)
+                + per(after.metrics_s, before.metrics_s);
+            println!(
+                "           rapier alone on this run's states, {}: {floor_ms:.3} ms a step, {floor:.1} ms per simulated second; \
+                 so at most {:.1} with nothing but rapier, {:.1} with this run's sensing, controller and metrics",
+                if world.cut().is_some() {
+                    "regions side by side"
+                } else {
+                    "one region"
+                },
+                1e3 / floor,
+                1e3 / (floor + others),
+            );
+        }
     }
+}
+
+/// Rapier alone stepping a copy of `world` (its regions side by side when split, as the world
+/// steps them), without wheel model, odometry, ghosts or any pass of the world's own: the
+/// fastest a physics step of that state could be. The fastest of three steps from the state,
+/// so the figure errs low (three steps of coasting change the contacts little).
+fn rapier_floor_ms(world: &PhysicsWorld) -> f64 {
+    let mut copy = PhysicsWorld::from_snapshot(&world.snapshot()).unwrap();
+    let mut best = f64::INFINITY;
+    for _ in 0..3 {
+        let t0 = Instant::now();
+        match copy.regions_mut() {
+            // Not side by side under rapier's `parallel` feature (see the two-crowd probe).
+            [a, b] if !cfg!(feature = "parallel") => {
+                rayon::join(|| a.step(), || b.step());
+            }
+            regions => regions.iter_mut().for_each(|r| r.step()),
+        }
+        best = best.min(t0.elapsed().as_secs_f64() * 1e3);
+    }
+    best
 }
 
 /// Rapier alone on the bench's 10,000-robot crowd kept in one region, the issue's yardstick
