@@ -213,7 +213,8 @@ impl ImplicitFunction {
     ///
     /// The system is solved in coordinates normalised to the constraints' bounding box (which
     /// keeps the condition number independent of units), with a fully pivoted LU
-    /// factorisation; its condition number comes from the singular values.
+    /// factorisation; its condition number is the ratio of the largest to the smallest eigenvalue
+    /// magnitude (the system is symmetric, so these are its singular values).
     ///
     /// Fails, naming the constraint indices involved, on: fewer than three points or all points
     /// collinear, a non-finite coordinate or value, two (near-)coincident points, no off-curve
@@ -277,10 +278,13 @@ impl ImplicitFunction {
         let rhs =
             DVector::from_iterator(n, constraints.iter().map(|c| c.value / l).chain([0.0; 3]));
 
-        let sv = a.clone().singular_values();
-        let smax = sv.max();
-        let smin = sv.min();
-        let condition = if smin > 0.0 {
+        // The matrix is symmetric, so its singular values are the magnitudes of its
+        // eigenvalues: the symmetric eigensolver gets them at a fraction of an SVD's cost
+        // (the shape builder fits each shape twenty times or more while refining).
+        let ev = a.symmetric_eigenvalues();
+        let smax = ev.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let smin = ev.iter().fold(f64::INFINITY, |m, v| m.min(v.abs()));
+        let condition = if smin > 0.0 && ev.iter().all(|v| v.is_finite()) {
             smax / smin
         } else {
             f64::INFINITY

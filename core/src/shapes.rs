@@ -1127,12 +1127,15 @@ fn contains(outlines: &[Vec<[f64; 2]>], x: f64, y: f64) -> bool {
 
 /// Distance to the nearest outline segment, negative inside.
 fn signed_distance(outlines: &[Vec<[f64; 2]>], x: f64, y: f64) -> f64 {
-    let mut best = f64::INFINITY;
+    // The nearest segment by squared distance, with one square root at the end: the shape
+    // builder calls this for every generated constraint at every refinement step over outlines
+    // of thousands of 1 cm segments, and a `hypot` per segment was most of its time.
+    let mut best2 = f64::INFINITY;
     for o in outlines {
-        let m = o.len();
-        for i in 0..m {
-            let a = o[i];
-            let b = o[(i + 1) % m];
+        let Some(&last) = o.last() else { continue };
+        // Each vertex with the next one, the closing segment (last → first) included.
+        let mut a = last;
+        for &b in o {
             let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
             let (px, py) = (x - a[0], y - a[1]);
             let l2 = ex * ex + ey * ey;
@@ -1141,9 +1144,12 @@ fn signed_distance(outlines: &[Vec<[f64; 2]>], x: f64, y: f64) -> f64 {
             } else {
                 0.0
             };
-            best = best.min((px - t * ex).hypot(py - t * ey));
+            let (dx, dy) = (px - t * ex, py - t * ey);
+            best2 = best2.min(dx * dx + dy * dy);
+            a = b;
         }
     }
+    let best = best2.sqrt();
     if contains(outlines, x, y) {
         -best
     } else {

@@ -578,24 +578,41 @@ pub type ResolvedSchedule = (Vec<LibraryEntry>, Vec<Phase>, Vec<Shape>);
 /// The shapes of a scenario's schedule, loaded once each: the controller's library, the
 /// resolved phases, and the shapes themselves (for drawing).
 pub fn resolve_schedule(s: &Scenario) -> Result<ResolvedSchedule, ScenarioError> {
-    let mut library: Vec<LibraryEntry> = Vec::new();
-    let mut shapes: Vec<Shape> = Vec::new();
-    let mut phases = Vec::new();
-    for (start, end, e) in s.phases() {
+    use rayon::prelude::*;
+    let entries = s.phases();
+    // Each distinct shape once, in order of first use, with the entry that names it first.
+    let mut first_use: Vec<&crate::scenario::ScheduleEntry> = Vec::new();
+    for (_, _, e) in &entries {
+        if !first_use
+            .iter()
+            .any(|f| f.shape.get_ref() == e.shape.get_ref())
+        {
+            first_use.push(e);
+        }
+    }
+    // Built side by side: refining a letter's constraints takes a few tenths of a second, the
+    // largest part of a run's set-up. The first failure in schedule order is the one reported.
+    let built: Vec<Result<Shape, _>> = first_use
+        .par_iter()
+        .map(|e| Shape::load(e.shape.get_ref()))
+        .collect();
+    let mut library: Vec<LibraryEntry> = Vec::with_capacity(built.len());
+    let mut shapes: Vec<Shape> = Vec::with_capacity(built.len());
+    for (e, shape) in first_use.iter().zip(built) {
+        let shape = shape.map_err(|err| s.error_at(Some(e.shape.span()), err.to_string()))?;
+        library.push(LibraryEntry {
+            name: e.shape.get_ref().clone(),
+            function: shape.function.clone(),
+        });
+        shapes.push(shape);
+    }
+    let mut phases = Vec::with_capacity(entries.len());
+    for (start, end, e) in entries {
         let name = e.shape.get_ref();
-        let index = match library.iter().position(|l| &l.name == name) {
-            Some(i) => i,
-            None => {
-                let shape = Shape::load(name)
-                    .map_err(|err| s.error_at(Some(e.shape.span()), err.to_string()))?;
-                library.push(LibraryEntry {
-                    name: name.clone(),
-                    function: shape.function.clone(),
-                });
-                shapes.push(shape);
-                library.len() - 1
-            }
-        };
+        let index = library
+            .iter()
+            .position(|l| &l.name == name)
+            .expect("every scheduled shape was built above");
         phases.push(Phase {
             name: name.clone(),
             index: index as i64,
