@@ -21,7 +21,9 @@ use crate::implicit::{ImplicitFunction, Similarity};
 use crate::params::{ControllerParams, RobotKind};
 
 /// Robots per parallel work item of the control loop; fewer robots than this run serially.
-const CONTROL_CHUNK: usize = 1024;
+/// Small enough that 1,000 robots (the coupled world's mid-size case) use both cores: at 1,024
+/// they ran on one (a rayon task costs a few µs, 256 robots of field and law about 100).
+const CONTROL_CHUNK: usize = 256;
 
 /// Runs `body` over `0..n` in index chunks, on the rayon pool when there is more than one
 /// chunk. `body` must only write its own chunk, so the result is independent of threads.

@@ -34,6 +34,9 @@ pub fn contour_resolution(b: &Bounds) -> f64 {
 /// Robots whose distance estimate is below this many δ get the exact contour distance.
 pub const NEAR_FACTOR: f64 = 10.0;
 
+/// Robots per parallel work item of the per-step distance to the contour; fewer run serially.
+const METRICS_CHUNK: usize = 256;
+
 /// Spacing of the curve samples used for coverage (m).
 pub const COVERAGE_SPACING: f64 = 0.05;
 
@@ -534,13 +537,32 @@ impl<P: Plant> Runner<P> {
         // square of the distance: robots the first-order estimate puts far beyond δ keep the
         // estimate (it decides nothing there but the mean distance).
         let far = NEAR_FACTOR * self.settings.delta;
-        for i in 0..n {
-            self.tgn[i] = self.tgx[i].hypot(self.tgy[i]);
-            let est = distance_estimate(self.tf[i], self.tgn[i]);
-            (self.dist[i], self.piece[i]) = match &self.contour {
-                Some(c) if !c.is_empty() && est <= far => c.distance(truth.x[i], truth.y[i]),
-                _ => (est, usize::MAX),
-            };
+        let contour = self.contour.as_ref().filter(|c| !c.is_empty());
+        let (tf, tgx, tgy) = (&self.tf, &self.tgx, &self.tgy);
+        let per_robot = |start: usize, tgn: &mut [f64], dist: &mut [f64], piece: &mut [usize]| {
+            for (k, ((gn, d), p)) in tgn.iter_mut().zip(dist).zip(piece).enumerate() {
+                let i = start + k;
+                *gn = tgx[i].hypot(tgy[i]);
+                let est = distance_estimate(tf[i], *gn);
+                (*d, *p) = match contour {
+                    Some(c) if est <= far => c.distance(truth.x[i], truth.y[i]),
+                    _ => (est, usize::MAX),
+                };
+            }
+        };
+        // Each robot's distance is its own: chunks on the pool give the serial loop's bits.
+        if n > METRICS_CHUNK {
+            use rayon::prelude::*;
+            (
+                self.tgn.par_chunks_mut(METRICS_CHUNK),
+                self.dist.par_chunks_mut(METRICS_CHUNK),
+                self.piece.par_chunks_mut(METRICS_CHUNK),
+            )
+                .into_par_iter()
+                .enumerate()
+                .for_each(|(c, (g, d, p))| per_robot(c * METRICS_CHUNK, g, d, p));
+        } else {
+            per_robot(0, &mut self.tgn, &mut self.dist, &mut self.piece);
         }
         step_metrics(
             self.steps as f64 * self.settings.control_dt,

@@ -229,7 +229,7 @@ fn outputs(c: &SwarmController) -> Out {
 
 #[test]
 fn the_parallel_step_equals_one_serial_loop_bit_for_bit() {
-    // 3,000 robots (three parallel chunks): scattered over the circle's disc and beyond, every
+    // 3,000 robots (twelve parallel chunks): scattered over the circle's disc and beyond, every
     // 97th one on the plateau at the centre, a few inactive, random neighbours, some moving.
     let f = circle(4.0);
     let n = 3000;
