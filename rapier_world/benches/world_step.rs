@@ -9,7 +9,9 @@
 //! steps it also times a step of the yardstick (rapier alone on the 10,000-robot crowd) and
 //! prints the real-time factor scaled to where the yardstick reads 6.6 ms, the machine the
 //! targets were set on: this VM's speed drifts by ±50% within minutes, so a yardstick read at
-//! another moment would not scale the run fairly. Every fifth macro step it also times rapier
+//! another moment would not scale the run fairly. It also reads the scalar field loop that
+//! issue 2's targets were set by (about 160 M terms/s there), and prints the run scaled by that
+//! too: the two yardsticks disagree about these VMs. Every fifth macro step it also times rapier
 //! alone on a copy of the run's own state, regions side by side, and prints the real-time
 //! factor no wheel model or scheduling could beat: with nothing but that rapier step, and
 //! with it plus the run's own sensing, controller and metrics.
@@ -177,7 +179,7 @@ fn report(n: usize) {
 /// `SPLIT_MIN_ROBOTS` robots on, the same run kept in one rapier world is stepped too, macro
 /// step by macro step in turn with the split one, so both see the same machine (this VM's speed
 /// drifts by tens of percent within a minute): what the two regions buy.
-fn report_coupled(n: usize, yardstick: &mut RapierAlone) {
+fn report_coupled(n: usize, yardstick: &mut RapierAlone, scalar: &ScalarYardstick) {
     let mut s = isoswarm_core::scenario::Scenario::builtin("grasp").unwrap();
     s.set_robot_count(n);
     let variants: &[bool] = if n >= isoswarm_world::SPLIT_MIN_ROBOTS {
@@ -205,6 +207,7 @@ fn report_coupled(n: usize, yardstick: &mut RapierAlone) {
     // the machine the run saw, whatever the VM's speed did meanwhile.
     let mut rapier_ms = Vec::with_capacity(steps);
     let mut floor_ms = Vec::new();
+    let mut scalar_rate = Vec::with_capacity(steps);
     // Stepped on a pool thread, as `isoswarm run` steps it (see `sim::on_pool`).
     isoswarm_core::sim::on_pool(|| {
         for k in 0..steps {
@@ -214,6 +217,7 @@ fn report_coupled(n: usize, yardstick: &mut RapierAlone) {
                 *wall += t0.elapsed().as_secs_f64();
             }
             rapier_ms.push(yardstick.step_ms());
+            scalar_rate.push(scalar.rate());
             if k % 5 == 0 {
                 floor_ms.push(rapier_floor_ms(&runs[0].0.plant.world));
             }
@@ -221,6 +225,7 @@ fn report_coupled(n: usize, yardstick: &mut RapierAlone) {
     });
     let rapier_ms = rapier_ms.iter().sum::<f64>() / steps as f64;
     let floor_ms = floor_ms.iter().sum::<f64>() / floor_ms.len() as f64;
+    let scalar_rate = scalar_rate.iter().sum::<f64>() / steps as f64;
     for (i, (runner, before, setup_s, wall)) in runs.iter().enumerate() {
         let sim = steps as f64 * runner.settings.control_dt;
         let after = *runner.timings();
@@ -245,6 +250,11 @@ fn report_coupled(n: usize, yardstick: &mut RapierAlone) {
             per(after.control_s, before.control_s),
             per(after.metrics_s, before.metrics_s),
             rtf * rapier_ms / TARGET_YARDSTICK_MS,
+        );
+        println!(
+            "           scalar yardstick meanwhile {scalar_rate:.0} M terms/s, so {:.1} where it reads \
+             {TARGET_SCALAR_RATE:.0} M terms/s",
+            rtf * TARGET_SCALAR_RATE / scalar_rate,
         );
         if i == 0 {
             // What no wheel model, odometry or scheduling could beat: rapier alone on this
@@ -338,13 +348,53 @@ impl RapierAlone {
     }
 }
 
+/// The other machine yardstick, the one issue 2's targets were set by: the plain scalar loop
+/// of the thin-plate field (`ImplicitFunction::reference_rate`), about 160 M terms/s where the
+/// targets were set. Read between the coupled run's macro steps like the rapier one.
+const TARGET_SCALAR_RATE: f64 = 160.0;
+
+/// The scalar reference loop over 10,000 positions of a shipped letter (100 centres; the
+/// point-mass bench's function has 93, and the rate is per term).
+struct ScalarYardstick {
+    function: isoswarm_core::implicit::ImplicitFunction,
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+}
+
+impl ScalarYardstick {
+    fn new() -> Self {
+        let shape = isoswarm_core::shapes::Shape::builtin("G").unwrap();
+        let b = shape.bounds();
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let (xs, ys) = (0..10_000)
+            .map(|_| {
+                (
+                    rng.random_range(b.min_x - 1.0..b.max_x + 1.0),
+                    rng.random_range(b.min_y - 1.0..b.max_y + 1.0),
+                )
+            })
+            .unzip();
+        Self {
+            function: shape.function,
+            xs,
+            ys,
+        }
+    }
+
+    /// One run of the loop (M terms/s).
+    fn rate(&self) -> f64 {
+        self.function.reference_rate(&self.xs, &self.ys, 1) / 1e6
+    }
+}
+
 fn bench(c: &mut Criterion) {
     for n in [100, 1_000, 10_000] {
         report(n);
     }
     let mut yardstick = RapierAlone::new(10_000);
+    let scalar = ScalarYardstick::new();
     for n in [100, 1_000, 10_000] {
-        report_coupled(n, &mut yardstick);
+        report_coupled(n, &mut yardstick, &scalar);
     }
     let mut group = c.benchmark_group("world");
     group.sample_size(20);
