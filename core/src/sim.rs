@@ -602,15 +602,16 @@ pub type ResolvedSchedule = (Vec<LibraryEntry>, Vec<Phase>, Vec<Shape>);
 pub fn resolve_schedule(s: &Scenario) -> Result<ResolvedSchedule, ScenarioError> {
     use rayon::prelude::*;
     let entries = s.phases();
-    // Each distinct shape once, in order of first use, with the entry that names it first.
+    // Each distinct shape once, in order of first use, with the entry that names it first;
+    // and for each entry, the index of its shape in that list.
     let mut first_use: Vec<&crate::scenario::ScheduleEntry> = Vec::new();
+    let mut index_of = Vec::with_capacity(entries.len());
     for (_, _, e) in &entries {
-        if !first_use
-            .iter()
-            .any(|f| f.shape.get_ref() == e.shape.get_ref())
-        {
+        let same = |f: &&crate::scenario::ScheduleEntry| f.shape.get_ref() == e.shape.get_ref();
+        index_of.push(first_use.iter().position(same).unwrap_or_else(|| {
             first_use.push(e);
-        }
+            first_use.len() - 1
+        }));
     }
     // Built side by side: refining a letter's constraints takes a few tenths of a second, the
     // largest part of a run's set-up. The first failure in schedule order is the one reported.
@@ -629,14 +630,9 @@ pub fn resolve_schedule(s: &Scenario) -> Result<ResolvedSchedule, ScenarioError>
         shapes.push(shape);
     }
     let mut phases = Vec::with_capacity(entries.len());
-    for (start, end, e) in entries {
-        let name = e.shape.get_ref();
-        let index = library
-            .iter()
-            .position(|l| &l.name == name)
-            .expect("every scheduled shape was built above");
+    for ((start, end, e), index) in entries.into_iter().zip(index_of) {
         phases.push(Phase {
-            name: name.clone(),
+            name: e.shape.get_ref().clone(),
             index: index as i64,
             transform: e.transform,
             start,
