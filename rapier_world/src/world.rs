@@ -557,6 +557,267 @@ impl PhysicsWorld {
 
     /// Gives every ghost its owner's state, just before the regions step. A ghost whose owner
     /// went non-finite is dropped instead (the owner is quarantined by this step).
+    /// The step's work before rapier's solve, in chunks of slots (on the pool if `parallel`):
+    /// each robot's floor impulses from its own body; then the new velocities written into
+    /// rapier.
+    fn before_solve_by_chunks(&mut self, parallel: bool) {
+        // Before rapier's solve: floor impulses from each robot's own body, in parallel.
+        {
+            let ctx = step_inputs!(self);
+            let sets = body_sets(&self.regions);
+            let run = |start: usize, s: &mut [StepScratch], t: &mut [Todo], p: &mut [[f64; 2]]| {
+                for (k, ((s, t), p)) in s.iter_mut().zip(t).zip(p).enumerate() {
+                    let i = start + k;
+                    *t = match ctx.body_in(i, sets) {
+                        Some(body) => ctx.before_solve(i, body, s, p),
+                        None => Todo::Skip,
+                    };
+                }
+            };
+            if parallel {
+                (
+                    self.scratch.par_chunks_mut(STEP_CHUNK),
+                    self.todo.par_chunks_mut(STEP_CHUNK),
+                    self.pushes.par_chunks_mut(STEP_CHUNK),
+                )
+                    .into_par_iter()
+                    .enumerate()
+                    .for_each(|(c, (s, t, p))| run(c * STEP_CHUNK, s, t, p));
+            } else {
+                run(0, &mut self.scratch, &mut self.todo, &mut self.pushes);
+            }
+        }
+        // Serial within each region, in slot order: only bodies whose velocity really changes
+        // are written (`get_mut` puts a body on rapier's list of user-modified bodies, which
+        // its next step walks: islands, change flags, non-finite checks). A split world's two
+        // regions are written side by side.
+        let (todo, bodies, region) = (&self.todo, &self.bodies, &self.region);
+        let write = |r: usize, rapier: &mut RapierWorld| {
+            for (i, t) in todo.iter().enumerate() {
+                if let Todo::Velocity { linvel, angvel } = *t
+                    && region[i] as usize == r
+                    && let Some(body) = bodies[i].and_then(|h| rapier.bodies.get_mut(h))
+                {
+                    body.set_linvel(linvel, true);
+                    body.set_angvel(angvel, true);
+                }
+            }
+        };
+        match self.regions.as_mut_slice() {
+            [a, b] if parallel => {
+                rayon::join(|| write(0, a), || write(1, b));
+            }
+            regions => {
+                for (r, rapier) in regions.iter_mut().enumerate() {
+                    write(r, rapier);
+                }
+            }
+        }
+    }
+
+    /// The step's rapier solve and the work after it, in chunks of slots (on the pool if
+    /// `parallel`): the ghosts synced and rapier stepped (a split world's regions side by side);
+    /// the robots rapier quarantined recorded (into `newly`); then each robot's tyres' reaction
+    /// to contacts, ground truth and, without encoder noise, odometry.
+    fn solve_by_chunks(&mut self, parallel: bool, noisy: bool, newly: &mut Vec<RobotId>) {
+        if self.cut.is_some() {
+            self.sync_ghosts();
+            let (a, b) = self.regions.split_at_mut(1);
+            // Not side by side with rapier's `parallel` feature: its step blocks a pool thread
+            // on a task of its own, so two steps on a two-thread pool would wait for each other.
+            if cfg!(feature = "parallel") {
+                a[0].step();
+                b[0].step();
+            } else {
+                rayon::join(|| a[0].step(), || b[0].step());
+            }
+        } else {
+            self.regions[0].step();
+        }
+
+        for (r, region) in self.regions.iter().enumerate() {
+            for &h in region.quarantine().bodies() {
+                if let Some(b) = region.bodies.get(h) {
+                    let slot = b.user_data as usize;
+                    // A ghost's slot is owned elsewhere: only an owner reports.
+                    if slot < self.bodies.len()
+                        && self.bodies[slot] == Some(h)
+                        && self.region[slot] as usize == r
+                        && !self.is_quarantined[slot]
+                    {
+                        self.is_quarantined[slot] = true;
+                        newly.push(RobotId(slot as u32));
+                    }
+                }
+            }
+        }
+
+        // After rapier's solve: ground truth (and, without encoder noise, odometry), in parallel.
+        {
+            let ctx = step_inputs!(self);
+            let sets = body_sets(&self.regions);
+            let run = |start: usize,
+                       s: &mut [StepScratch],
+                       t: &mut [Todo],
+                       g: &mut [[f64; 2]],
+                       mut truth: KinematicsMut<'_>,
+                       mut estimate: KinematicsMut<'_>| {
+                for (k, ((s, t), g)) in s.iter_mut().zip(t).zip(g).enumerate() {
+                    let i = start + k;
+                    *t = match ctx.body_in(i, sets) {
+                        Some(body) => {
+                            let mut kin = Kin::default();
+                            let t = ctx.after_solve(i, body, s, g, &mut kin);
+                            if t.is_live() {
+                                truth.set(k, kin);
+                            }
+                            t
+                        }
+                        None => Todo::Skip,
+                    };
+                    if !noisy && t.is_live() {
+                        let mut e = estimate.get(k);
+                        ctx.odometry(i, s, *g, None, &mut e);
+                        estimate.set(k, e);
+                    }
+                }
+            };
+            if parallel {
+                (
+                    self.scratch.par_chunks_mut(STEP_CHUNK),
+                    self.todo.par_chunks_mut(STEP_CHUNK),
+                    self.wheel_ground_speeds.par_chunks_mut(STEP_CHUNK),
+                    self.truth.par_chunks_mut(STEP_CHUNK),
+                    self.estimate.par_chunks_mut(STEP_CHUNK),
+                )
+                    .into_par_iter()
+                    .enumerate()
+                    .for_each(|(c, (s, t, g, truth, estimate))| {
+                        run(c * STEP_CHUNK, s, t, g, truth, estimate)
+                    });
+            } else {
+                run(
+                    0,
+                    &mut self.scratch,
+                    &mut self.todo,
+                    &mut self.wheel_ground_speeds,
+                    self.truth.as_mut(),
+                    self.estimate.as_mut(),
+                );
+            }
+        }
+    }
+
+    /// The step's work before rapier's solve in a split world, on a thread per region: each
+    /// robot's floor impulses from its own body, and the new velocities written into the
+    /// region's rapier world in slot order (the order its list of modified bodies records).
+    fn before_solve_by_region(&mut self) {
+        let n = self.bodies.len();
+        let ctx = step_inputs!(self);
+        let scratch = RegionSlots::new(&mut self.scratch);
+        let todo = RegionSlots::new(&mut self.todo);
+        let pushes = RegionSlots::new(&mut self.pushes);
+        let pass = |r: usize, rapier: &mut RapierWorld| {
+            for i in (0..n).filter(|&i| ctx.region[i] as usize == r) {
+                // SAFETY: slot `i` is region `r`'s, and only this closure works on region `r`;
+                // `region` does not change during the join, and each slot is taken once.
+                let (s, t, p) = unsafe { (scratch.slot(i), todo.slot(i), pushes.slot(i)) };
+                *t = match ctx.body(i, &rapier.bodies) {
+                    Some(body) => ctx.before_solve(i, body, s, p),
+                    None => Todo::Skip,
+                };
+                if let Todo::Velocity { linvel, angvel } = *t
+                    && let Some(body) = ctx.bodies[i].and_then(|h| rapier.bodies.get_mut(h))
+                {
+                    body.set_linvel(linvel, true);
+                    body.set_angvel(angvel, true);
+                }
+            }
+        };
+        let (a, b) = self.regions.split_at_mut(1);
+        rayon::join(|| pass(0, &mut a[0]), || pass(1, &mut b[0]));
+    }
+
+    /// The step's rapier solve and the work after it in a split world, on a thread per region:
+    /// rapier's step; the region's robots rapier quarantined (returned, per region, for the
+    /// caller to record); then for every other robot of the region the tyres' reaction to
+    /// contacts (its move written into rapier at once, in slot order), ground truth and,
+    /// without encoder noise, odometry.
+    fn solve_by_region(&mut self, noisy: bool) -> [Vec<usize>; 2] {
+        let n = self.bodies.len();
+        let ctx = step_inputs!(self);
+        let scratch = RegionSlots::new(&mut self.scratch);
+        let todo = RegionSlots::new(&mut self.todo);
+        let ground = RegionSlots::new(&mut self.wheel_ground_speeds);
+        let truth = RegionKinematics::new(&mut self.truth);
+        let estimate = RegionKinematics::new(&mut self.estimate);
+        let pass = |r: usize, rapier: &mut RapierWorld| -> Vec<usize> {
+            rapier.step();
+            let mut newly = Vec::new(); // allocates only if something is quarantined
+            for &h in rapier.quarantine().bodies() {
+                if let Some(b) = rapier.bodies.get(h) {
+                    let slot = b.user_data as usize;
+                    // A ghost's slot is owned elsewhere: only an owner reports.
+                    if slot < n
+                        && ctx.bodies[slot] == Some(h)
+                        && ctx.region[slot] as usize == r
+                        && !ctx.is_quarantined[slot]
+                        && !newly.contains(&slot)
+                    {
+                        newly.push(slot);
+                    }
+                }
+            }
+            for i in (0..n).filter(|&i| ctx.region[i] as usize == r) {
+                // SAFETY: as in `before_solve_by_region`.
+                let (s, t, g) = unsafe { (scratch.slot(i), todo.slot(i), ground.slot(i)) };
+                let body = if !newly.is_empty() && newly.contains(&i) {
+                    None
+                } else {
+                    ctx.body(i, &rapier.bodies)
+                };
+                *t = match body {
+                    Some(body) => {
+                        let mut kin = Kin::default();
+                        let t = ctx.after_solve(i, body, s, g, &mut kin);
+                        if t.is_live() {
+                            // SAFETY: as above.
+                            unsafe { truth.set(i, kin) };
+                        }
+                        t
+                    }
+                    None => Todo::Skip,
+                };
+                if !noisy && t.is_live() {
+                    // SAFETY: as above.
+                    unsafe {
+                        let mut e = estimate.get(i);
+                        ctx.odometry(i, s, *g, None, &mut e);
+                        estimate.set(i, e);
+                    }
+                }
+                if let Todo::Move {
+                    pose,
+                    linvel,
+                    angvel,
+                } = *t
+                {
+                    if let Some(body) = ctx.bodies[i].and_then(|h| rapier.bodies.get_mut(h)) {
+                        body.set_position(pose, true);
+                        body.set_linvel(linvel, true);
+                        body.set_angvel(angvel, true);
+                    }
+                    // Written: the serial pass only draws its noise.
+                    *t = Todo::Keep;
+                }
+            }
+            newly
+        };
+        let (a, b) = self.regions.split_at_mut(1);
+        let (n0, n1) = rayon::join(|| pass(0, &mut a[0]), || pass(1, &mut b[0]));
+        [n0, n1]
+    }
+
     fn sync_ghosts(&mut self) {
         let (a, b) = self.regions.split_at_mut(1);
         let (a, b) = (&mut a[0], &mut b[0]);
@@ -794,8 +1055,10 @@ impl PhysicsWorld {
     /// step: they were disabled and marked inactive, and everything else stepped normally, so
     /// the world can keep going.
     ///
-    /// The per-robot work before and after rapier's step runs in chunks on rayon's pool for
-    /// worlds of [`Self::set_parallel_min_slots`] slots or more. Each robot's values depend on
+    /// The per-robot work before and after rapier's step runs in parallel for worlds of
+    /// [`Self::set_parallel_min_slots`] slots or more: in chunks on rayon's pool, or, for a
+    /// world split in two regions, on one thread per region around its own rapier step. Each
+    /// robot's values depend on
     /// its own body and buffers only; what has to happen in robot order (writes into rapier,
     /// which records the bodies it hands out mutably in that order; the encoder noise draws;
     /// the quarantine list) is done by serial passes in between. The results are the same
@@ -805,155 +1068,34 @@ impl PhysicsWorld {
         let dt = self.config.dt;
         let n = self.bodies.len();
         let parallel = n >= self.parallel_min_slots && rayon::current_num_threads() > 1;
-        let odo = self.config.odometry;
-        let noisy = odo.encoder_noise_std > 0.0;
-        // What the per-robot passes read, borrowed field by field (a method would borrow all
-        // of `self` while the passes write its scratch buffers). Rebuilt per pass: the serial
-        // passes in between change `is_quarantined`.
-        macro_rules! step_inputs {
-            () => {
-                StepInputs {
-                    bodies: &self.bodies,
-                    is_quarantined: &self.is_quarantined,
-                    rapier: [
-                        &self.regions[0].bodies,
-                        &self.regions[self.regions.len() - 1].bodies,
-                    ],
-                    region: &self.region,
-                    commands: &self.commands,
-                    odo_scale: &self.odo_scale,
-                    geom: self.geom,
-                    dt,
-                    track: self.config.robot.track_width,
-                    odo,
-                }
-            };
-        }
+        let noisy = self.config.odometry.encoder_noise_std > 0.0;
 
-        // Before rapier's solve: floor impulses from each robot's own body, in parallel.
-        {
-            let ctx = step_inputs!();
-            let run = |start: usize, s: &mut [StepScratch], t: &mut [Todo], p: &mut [[f64; 2]]| {
-                for (k, ((s, t), p)) in s.iter_mut().zip(t).zip(p).enumerate() {
-                    *t = ctx.before_solve(start + k, s, p);
-                }
-            };
-            if parallel {
-                (
-                    self.scratch.par_chunks_mut(STEP_CHUNK),
-                    self.todo.par_chunks_mut(STEP_CHUNK),
-                    self.pushes.par_chunks_mut(STEP_CHUNK),
-                )
-                    .into_par_iter()
-                    .enumerate()
-                    .for_each(|(c, (s, t, p))| run(c * STEP_CHUNK, s, t, p));
-            } else {
-                run(0, &mut self.scratch, &mut self.todo, &mut self.pushes);
-            }
-        }
-        // Serial within each region, in slot order: only bodies whose velocity really changes
-        // are written (`get_mut` puts a body on rapier's list of user-modified bodies, which
-        // its next step walks: islands, change flags, non-finite checks). A split world's two
-        // regions are written side by side.
-        let (todo, bodies, region) = (&self.todo, &self.bodies, &self.region);
-        let write = |r: usize, rapier: &mut RapierWorld| {
-            for (i, t) in todo.iter().enumerate() {
-                if let Todo::Velocity { linvel, angvel } = *t
-                    && region[i] as usize == r
-                    && let Some(body) = bodies[i].and_then(|h| rapier.bodies.get_mut(h))
-                {
-                    body.set_linvel(linvel, true);
-                    body.set_angvel(angvel, true);
-                }
-            }
-        };
-        match self.regions.as_mut_slice() {
-            [a, b] if parallel => {
-                rayon::join(|| write(0, a), || write(1, b));
-            }
-            regions => {
-                for (r, rapier) in regions.iter_mut().enumerate() {
-                    write(r, rapier);
-                }
-            }
-        }
-
-        if self.cut.is_some() {
+        // A split world on a pool of two or more threads: each region's thread does all of its
+        // robots' work around its own rapier step, in two joins per step instead of four (the
+        // ghosts are synced in between). On a loaded two-core VM waking the pool's other thread
+        // cost about as much as a 1,000-robot pass itself, so the passes were no faster in
+        // parallel than serially. Not with rapier's `parallel` feature (see `solve_by_chunks`).
+        let fused = parallel && self.cut.is_some() && !cfg!(feature = "parallel");
+        let mut newly: Vec<RobotId> = Vec::new(); // allocates only if something is quarantined
+        if fused {
+            self.before_solve_by_region();
             self.sync_ghosts();
-            let (a, b) = self.regions.split_at_mut(1);
-            // Not side by side with rapier's `parallel` feature: its step blocks a pool thread
-            // on a task of its own, so two steps on a two-thread pool would wait for each other.
-            if cfg!(feature = "parallel") {
-                a[0].step();
-                b[0].step();
-            } else {
-                rayon::join(|| a[0].step(), || b[0].step());
+            for (r, slots) in self.solve_by_region(noisy).into_iter().enumerate() {
+                for slot in slots {
+                    debug_assert_eq!(self.region[slot] as usize, r);
+                    self.is_quarantined[slot] = true;
+                    newly.push(RobotId(slot as u32));
+                }
             }
         } else {
-            self.regions[0].step();
+            self.before_solve_by_chunks(parallel);
+            self.solve_by_chunks(parallel, noisy, &mut newly);
         }
         self.time += dt;
 
-        let mut newly: Vec<RobotId> = Vec::new(); // allocates only if something is quarantined
-        for (r, region) in self.regions.iter().enumerate() {
-            for &h in region.quarantine().bodies() {
-                if let Some(b) = region.bodies.get(h) {
-                    let slot = b.user_data as usize;
-                    // A ghost's slot is owned elsewhere: only an owner reports.
-                    if slot < self.bodies.len()
-                        && self.bodies[slot] == Some(h)
-                        && self.region[slot] as usize == r
-                        && !self.is_quarantined[slot]
-                    {
-                        self.is_quarantined[slot] = true;
-                        newly.push(RobotId(slot as u32));
-                    }
-                }
-            }
-        }
-
-        // After rapier's solve: ground truth (and, without encoder noise, odometry), in parallel.
-        {
-            let ctx = step_inputs!();
-            let run = |start: usize,
-                       s: &mut [StepScratch],
-                       t: &mut [Todo],
-                       g: &mut [[f64; 2]],
-                       mut truth: KinematicsMut<'_>,
-                       mut estimate: KinematicsMut<'_>| {
-                for (k, ((s, t), g)) in s.iter_mut().zip(t).zip(g).enumerate() {
-                    *t = ctx.after_solve(start + k, s, g, &mut truth, k);
-                    if !noisy && t.is_live() {
-                        ctx.odometry(start + k, s, *g, None, &mut estimate, k);
-                    }
-                }
-            };
-            if parallel {
-                (
-                    self.scratch.par_chunks_mut(STEP_CHUNK),
-                    self.todo.par_chunks_mut(STEP_CHUNK),
-                    self.wheel_ground_speeds.par_chunks_mut(STEP_CHUNK),
-                    self.truth.par_chunks_mut(STEP_CHUNK),
-                    self.estimate.par_chunks_mut(STEP_CHUNK),
-                )
-                    .into_par_iter()
-                    .enumerate()
-                    .for_each(|(c, (s, t, g, truth, estimate))| {
-                        run(c * STEP_CHUNK, s, t, g, truth, estimate)
-                    });
-            } else {
-                run(
-                    0,
-                    &mut self.scratch,
-                    &mut self.todo,
-                    &mut self.wheel_ground_speeds,
-                    self.truth.as_mut(),
-                    self.estimate.as_mut(),
-                );
-            }
-        }
-        // Serial, in slot order: bodies the tyres moved, the quarantine list, and the encoder
-        // noise (one stream, drawn robot by robot, left wheel then right).
+        // Serial, in slot order: bodies the tyres moved (unless a region's thread wrote them),
+        // the quarantine list, and the encoder noise (one stream, drawn robot by robot, left
+        // wheel then right).
         for (i, t) in self.todo.iter().enumerate() {
             match *t {
                 Todo::Skip | Todo::Velocity { .. } => continue,
@@ -982,7 +1124,7 @@ impl PhysicsWorld {
             }
         }
         if noisy {
-            let ctx = step_inputs!();
+            let ctx = step_inputs!(self);
             let ground = &self.wheel_ground_speeds;
             let run = |start: usize,
                        s: &mut [StepScratch],
@@ -992,7 +1134,9 @@ impl PhysicsWorld {
                     if t.is_live() {
                         let i = start + k;
                         let noise = Some(s.noise);
-                        ctx.odometry(i, s, ground[i], noise, &mut estimate, k);
+                        let mut e = estimate.get(k);
+                        ctx.odometry(i, s, ground[i], noise, &mut e);
+                        estimate.set(k, e);
                     }
                 }
             };
@@ -1500,6 +1644,17 @@ impl Todo {
     }
 }
 
+/// One slot of [`Kinematics`].
+#[derive(Debug, Clone, Copy, Default)]
+struct Kin {
+    x: f64,
+    y: f64,
+    theta: f64,
+    vx: f64,
+    vy: f64,
+    omega: f64,
+}
+
 /// Mutable views of [`Kinematics`]' arrays over a range of slots.
 struct KinematicsMut<'a> {
     x: &'a mut [f64],
@@ -1508,6 +1663,28 @@ struct KinematicsMut<'a> {
     vx: &'a mut [f64],
     vy: &'a mut [f64],
     omega: &'a mut [f64],
+}
+
+impl KinematicsMut<'_> {
+    fn get(&self, k: usize) -> Kin {
+        Kin {
+            x: self.x[k],
+            y: self.y[k],
+            theta: self.theta[k],
+            vx: self.vx[k],
+            vy: self.vy[k],
+            omega: self.omega[k],
+        }
+    }
+
+    fn set(&mut self, k: usize, v: Kin) {
+        self.x[k] = v.x;
+        self.y[k] = v.y;
+        self.theta[k] = v.theta;
+        self.vx[k] = v.vx;
+        self.vy[k] = v.vy;
+        self.omega[k] = v.omega;
+    }
 }
 
 impl Kinematics {
@@ -1547,12 +1724,120 @@ impl Kinematics {
     }
 }
 
+/// A slot-indexed array shared by the threads of a split step, one per region. Each slot is
+/// owned by one region for the whole join (`PhysicsWorld::region` does not change inside it),
+/// and a region's thread only takes its own slots, one at a time: no slot is ever reached from
+/// two places at once. Robots of the two regions are interleaved in slot order, which is why
+/// this is not a pair of `split_at_mut` halves.
+struct RegionSlots<'a, T> {
+    ptr: *mut T,
+    len: usize,
+    _borrow: std::marker::PhantomData<&'a mut [T]>,
+}
+
+// SAFETY: sharing it hands out `&mut T` to distinct slots on distinct threads (see
+// `RegionSlots::slot`), which is what `T: Send` allows.
+unsafe impl<T: Send> Sync for RegionSlots<'_, T> {}
+
+impl<'a, T> RegionSlots<'a, T> {
+    fn new(slots: &'a mut [T]) -> Self {
+        Self {
+            ptr: slots.as_mut_ptr(),
+            len: slots.len(),
+            _borrow: std::marker::PhantomData,
+        }
+    }
+
+    /// Slot `i` (bounds-checked).
+    ///
+    /// # Safety
+    /// No other reference to slot `i` may be live while the returned one is: the caller takes
+    /// only its own region's slots, and each of them once at a time.
+    #[allow(clippy::mut_from_ref)] // the point of the type; see its safety contract
+    unsafe fn slot(&self, i: usize) -> &mut T {
+        assert!(i < self.len, "slot {i} of {}", self.len);
+        // SAFETY: in bounds; exclusive by the caller's contract.
+        unsafe { &mut *self.ptr.add(i) }
+    }
+}
+
+/// [`Kinematics`]' arrays as [`RegionSlots`].
+struct RegionKinematics<'a> {
+    x: RegionSlots<'a, f64>,
+    y: RegionSlots<'a, f64>,
+    theta: RegionSlots<'a, f64>,
+    vx: RegionSlots<'a, f64>,
+    vy: RegionSlots<'a, f64>,
+    omega: RegionSlots<'a, f64>,
+}
+
+impl<'a> RegionKinematics<'a> {
+    fn new(k: &'a mut Kinematics) -> Self {
+        Self {
+            x: RegionSlots::new(&mut k.x),
+            y: RegionSlots::new(&mut k.y),
+            theta: RegionSlots::new(&mut k.theta),
+            vx: RegionSlots::new(&mut k.vx),
+            vy: RegionSlots::new(&mut k.vy),
+            omega: RegionSlots::new(&mut k.omega),
+        }
+    }
+
+    /// # Safety
+    /// As [`RegionSlots::slot`].
+    unsafe fn get(&self, i: usize) -> Kin {
+        // SAFETY: the caller's contract.
+        unsafe {
+            Kin {
+                x: *self.x.slot(i),
+                y: *self.y.slot(i),
+                theta: *self.theta.slot(i),
+                vx: *self.vx.slot(i),
+                vy: *self.vy.slot(i),
+                omega: *self.omega.slot(i),
+            }
+        }
+    }
+
+    /// # Safety
+    /// As [`RegionSlots::slot`].
+    unsafe fn set(&self, i: usize, v: Kin) {
+        // SAFETY: the caller's contract.
+        unsafe {
+            *self.x.slot(i) = v.x;
+            *self.y.slot(i) = v.y;
+            *self.theta.slot(i) = v.theta;
+            *self.vx.slot(i) = v.vx;
+            *self.vy.slot(i) = v.vy;
+            *self.omega.slot(i) = v.omega;
+        }
+    }
+}
+
+/// What the step's per-robot work reads from world `$w`, borrowed field by field (a method
+/// would borrow all of it while the passes write its scratch buffers). Rebuilt per pass: the
+/// serial passes in between change `is_quarantined`.
+macro_rules! step_inputs {
+    ($w:ident) => {
+        StepInputs {
+            bodies: &$w.bodies,
+            is_quarantined: &$w.is_quarantined,
+            region: &$w.region,
+            commands: &$w.commands,
+            odo_scale: &$w.odo_scale,
+            geom: $w.geom,
+            dt: $w.config.dt,
+            track: $w.config.robot.track_width,
+            odo: $w.config.odometry,
+        }
+    };
+}
+use step_inputs;
+
 /// What the step's per-robot work reads, shared by every chunk.
 struct StepInputs<'a> {
     bodies: &'a [Option<RigidBodyHandle>],
     is_quarantined: &'a [bool],
-    /// The body sets of regions 0 and 1 (the same set twice in a world of one region).
-    rapier: [&'a RigidBodySet; 2],
     region: &'a [u8],
     commands: &'a [WheelSpeeds],
     odo_scale: &'a [[f64; 2]],
@@ -1563,21 +1848,30 @@ struct StepInputs<'a> {
 }
 
 impl StepInputs<'_> {
-    /// The body of slot `i` if it is stepped.
-    fn body(&self, i: usize) -> Option<&RigidBody> {
+    /// The body of slot `i` in `set` (that of its region) if it is stepped.
+    fn body<'b>(&self, i: usize, set: &'b RigidBodySet) -> Option<&'b RigidBody> {
         let h = self.bodies[i]?;
         if self.is_quarantined[i] {
             return None;
         }
-        self.rapier[self.region[i] as usize].get(h)
+        set.get(h)
     }
 
-    /// Slot `i` before rapier's solve: the pending push and the floor impulses, from the body
-    /// as it is (read through `get`; the new velocity is returned for the serial pass to write).
-    fn before_solve(&self, i: usize, s: &mut StepScratch, push: &mut [f64; 2]) -> Todo {
-        let Some(body) = self.body(i) else {
-            return Todo::Skip;
-        };
+    /// The body of slot `i` if it is stepped, from the body sets of regions 0 and 1 (the same
+    /// set twice in a world of one region).
+    fn body_in<'b>(&self, i: usize, sets: [&'b RigidBodySet; 2]) -> Option<&'b RigidBody> {
+        self.body(i, sets[self.region[i] as usize])
+    }
+
+    /// Slot `i` before rapier's solve: the pending push and the floor impulses, from its
+    /// `body` as it is (read only; the new velocity is returned for the caller to write).
+    fn before_solve(
+        &self,
+        i: usize,
+        body: &RigidBody,
+        s: &mut StepScratch,
+        push: &mut [f64; 2],
+    ) -> Todo {
         let (geom, dt) = (self.geom, self.dt);
         let lv = body.linvel();
         let heading = s.heading.heading_of(body.rotation());
@@ -1621,19 +1915,17 @@ impl StepInputs<'_> {
         Todo::Keep
     }
 
-    /// Slot `i` after rapier's solve: the tyres' reaction to contacts, ground truth (into
-    /// `truth` at `k`) and the patch ground speeds (into `ground`).
+    /// Slot `i` after rapier's solve, from its `body`: the tyres' reaction to contacts,
+    /// ground truth (into `truth`, for a live result) and the patch ground speeds (into
+    /// `ground`).
     fn after_solve(
         &self,
         i: usize,
+        body: &RigidBody,
         s: &mut StepScratch,
         ground: &mut [f64; 2],
-        truth: &mut KinematicsMut<'_>,
-        k: usize,
+        truth: &mut Kin,
     ) -> Todo {
-        let Some(body) = self.body(i) else {
-            return Todo::Skip;
-        };
         let (geom, dt) = (self.geom, self.dt);
         let pos = body.position();
         let (mut x, mut y) = (pos.translation.x as f64, pos.translation.y as f64);
@@ -1712,12 +2004,14 @@ impl StepInputs<'_> {
         // Axle-centre velocity: centre-of-mass velocity plus ω × (axle − com).
         let (sn, c) = heading.sin_cos();
         let axle_v = v.at([-c * geom.com_x, -sn * geom.com_x]);
-        truth.x[k] = x;
-        truth.y[k] = y;
-        truth.theta[k] = theta;
-        truth.vx[k] = axle_v[0];
-        truth.vy[k] = axle_v[1];
-        truth.omega[k] = v.omega;
+        *truth = Kin {
+            x,
+            y,
+            theta,
+            vx: axle_v[0],
+            vy: axle_v[1],
+            omega: v.omega,
+        };
 
         // Encoders: the velocity that moved the body this step, seen from the wheels'
         // directions at the start of the step (rapier integrates the step with the
@@ -1726,16 +2020,15 @@ impl StepInputs<'_> {
         todo
     }
 
-    /// Odometry of slot `i` (into `estimate` at `k`) from its patch ground speeds and, with
-    /// encoder noise, this step's standard normal draws.
+    /// Odometry of slot `i` (its `estimate` advanced by one step) from its patch ground
+    /// speeds and, with encoder noise, this step's standard normal draws.
     fn odometry(
         &self,
         i: usize,
         s: &mut StepScratch,
         ground: [f64; 2],
         noise: Option<[f64; 2]>,
-        estimate: &mut KinematicsMut<'_>,
-        k: usize,
+        estimate: &mut Kin,
     ) {
         let (odo, dt) = (self.odo, self.dt);
         let mut meas = ground;
@@ -1749,18 +2042,23 @@ impl StepInputs<'_> {
         let yaw = (meas[1] - meas[0]) / self.track;
         // Forward Euler from the start-of-step heading: the same discretisation the
         // physics uses, so noise-free odometry follows the simulated path step for step.
-        let th = estimate.theta[k];
+        let th = estimate.theta;
         let (sn, c) = s.estimate_heading.sin_cos_of(th);
-        estimate.x[k] += fwd * c * dt;
-        estimate.y[k] += fwd * sn * dt;
+        estimate.x += fwd * c * dt;
+        estimate.y += fwd * sn * dt;
         let th = wrap_angle(th + yaw * dt);
-        estimate.theta[k] = th;
+        estimate.theta = th;
         // Kept for the next step, which starts from this heading.
         let (sn, c) = s.estimate_heading.sin_cos_of(th);
-        estimate.vx[k] = fwd * c;
-        estimate.vy[k] = fwd * sn;
-        estimate.omega[k] = yaw;
+        estimate.vx = fwd * c;
+        estimate.vy = fwd * sn;
+        estimate.omega = yaw;
     }
+}
+
+/// The body sets of regions 0 and 1 (the same set twice in a world of one region).
+fn body_sets(regions: &[RapierWorld]) -> [&RigidBodySet; 2] {
+    [&regions[0].bodies, &regions[regions.len() - 1].bodies]
 }
 
 /// Wraps an angle to (−π, π].

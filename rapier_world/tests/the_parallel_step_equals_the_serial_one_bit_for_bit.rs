@@ -99,7 +99,7 @@ fn on_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
 
 #[test]
 fn the_parallel_step_equals_the_serial_one_bit_for_bit() {
-    for (noise, split) in [(0.0, false), (0.004, false), (0.004, true)] {
+    for (noise, split) in [(0.0, false), (0.004, false), (0.0, true), (0.004, true)] {
         let serial = run(noise, usize::MAX, split);
         assert!(
             serial.1.iter().flatten().any(|&id| id == RobotId(700)),
