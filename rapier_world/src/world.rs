@@ -159,13 +159,9 @@ pub struct PhysicsWorld {
     /// Sensing scratch: which slots hold a simulated robot.
     #[serde(skip)]
     sensed: Vec<bool>,
-    /// Sensing scratch: (true squared distance, slot) of the candidates of one robot.
+    /// Sensing scratch, one per chunk of robots sensed side by side (one when serial).
     #[serde(skip)]
-    candidates: Vec<(f64, u32)>,
-    /// Sensing scratch: (measured squared distance, dx, dy in the robot frame, rank by true
-    /// distance) of the readings of one robot.
-    #[serde(skip)]
-    readings: Vec<(f64, f64, f64, u32)>,
+    sense_scratch: Vec<SenseScratch>,
     time: f64,
 }
 
@@ -204,8 +200,7 @@ impl PhysicsWorld {
             odo_rng,
             grid: UniformGrid::default(),
             sensed: Vec::new(),
-            candidates: Vec::new(),
-            readings: Vec::new(),
+            sense_scratch: Vec::new(),
             time: 0.0,
         })
     }
@@ -1221,7 +1216,26 @@ impl PhysicsWorld {
     /// marked inactive with no neighbours.
     pub fn sense(&mut self, frame: &mut SensorFrame) {
         let n = self.bodies.len();
-        if frame.len() != n {
+        // Every array at its size for `n` robots (a frame resized by hand is made whole, not
+        // indexed out of bounds; the parallel chunks below must line up).
+        let fk0 = frame.max_neighbours;
+        let whole = [frame.active.len(), frame.neighbour_count.len()]
+            .into_iter()
+            .chain(
+                [
+                    &frame.x,
+                    &frame.y,
+                    &frame.theta,
+                    &frame.vx,
+                    &frame.vy,
+                    &frame.omega,
+                ]
+                .map(Vec::len),
+            )
+            .all(|l| l == n)
+            && frame.neighbour_dx.len() == n * fk0
+            && frame.neighbour_dy.len() == n * fk0;
+        if !whole {
             frame.resize(n);
         }
         let params = self.config.sensing;
@@ -1246,68 +1260,234 @@ impl PhysicsWorld {
             self.grid
                 .rebuild(reach, &self.truth.x, &self.truth.y, &self.sensed);
         }
-        for i in 0..n {
-            let active = self.sensed[i];
-            frame.active[i] = active;
-            frame.neighbour_count[i] = 0;
-            if !active {
-                continue;
+        let ctx = SenseInputs {
+            k,
+            fk,
+            range2,
+            reach,
+            dropout: params.dropout,
+            noise_std: params.noise_std,
+            sensed: &self.sensed,
+            reported,
+            truth: &self.truth,
+            grid: &self.grid,
+        };
+        // Without noise or dropout sensing draws nothing, so robots are sensed side by side,
+        // in chunks of slots; the draws of a noisy sensor are one stream, robot by robot.
+        let chunks = n.div_ceil(SENSE_CHUNK).max(1);
+        let parallel = params.noise_std == 0.0
+            && params.dropout == 0.0
+            && fk > 0
+            && n >= self.parallel_min_slots
+            && rayon::current_num_threads() > 1;
+        let needed = if parallel { chunks } else { 1 };
+        if self.sense_scratch.len() < needed {
+            self.sense_scratch
+                .resize_with(needed, SenseScratch::default);
+        }
+        if parallel {
+            (
+                frame_chunks(frame, SENSE_CHUNK),
+                self.sense_scratch.par_iter_mut(),
+            )
+                .into_par_iter()
+                .enumerate()
+                .for_each(|(c, (mut out, scratch))| {
+                    for j in 0..out.active.len() {
+                        ctx.sense_robot(c * SENSE_CHUNK + j, j, &mut out, scratch, None);
+                    }
+                });
+        } else {
+            let mut out = FrameChunk::whole(frame);
+            let scratch = &mut self.sense_scratch[0];
+            for i in 0..n {
+                ctx.sense_robot(i, i, &mut out, scratch, Some(&mut self.sense_rng));
             }
-            frame.x[i] = reported.x[i];
-            frame.y[i] = reported.y[i];
-            frame.theta[i] = reported.theta[i];
-            frame.vx[i] = reported.vx[i];
-            frame.vy[i] = reported.vy[i];
-            frame.omega[i] = reported.omega[i];
-            if k == 0 {
-                continue;
-            }
-            let (x, y) = (self.truth.x[i], self.truth.y[i]);
-            self.candidates.clear();
-            let candidates = &mut self.candidates;
-            // The grid's d² is `(x_j − x)² + (y_j − y)²` from copies of the same f64 positions:
-            // bit for bit the distance the BVH path computed.
-            self.grid.for_each_within(x, y, reach, |j, _, _, d2| {
-                if j != i && d2 <= range2 {
-                    candidates.push((d2, j as u32));
-                }
-            });
-            // Sorted by true distance (ties by id) so the noise draws do not depend on the
-            // grid's traversal order.
-            self.candidates
-                .sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-            let (s, c) = self.truth.theta[i].sin_cos();
-            self.readings.clear();
-            for (rank, &(_, j)) in self.candidates.iter().enumerate() {
-                let j = j as usize;
-                if params.dropout > 0.0
-                    && rand::Rng::random_bool(&mut self.sense_rng, params.dropout)
-                {
-                    continue;
-                }
-                let dx = self.truth.x[j] - x;
-                let dy = self.truth.y[j] - y;
-                // Into the robot's own frame (x forward, y left), where its sensor is mounted.
-                let mut rx = c * dx + s * dy;
-                let mut ry = -s * dx + c * dy;
-                if params.noise_std > 0.0 {
-                    rx += params.noise_std * gaussian(&mut self.sense_rng);
-                    ry += params.noise_std * gaussian(&mut self.sense_rng);
-                }
-                self.readings.push((rx * rx + ry * ry, rx, ry, rank as u32));
-            }
-            // Equal measured distances keep the true-distance order. (Unstable sort with an
-            // explicit tie-break: the stable sort would allocate a merge buffer.)
-            self.readings
-                .sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.3.cmp(&b.3)));
-            let m = self.readings.len().min(k);
-            for (slot, r) in self.readings[..m].iter().enumerate() {
-                frame.neighbour_dx[i * fk + slot] = r.1;
-                frame.neighbour_dy[i * fk + slot] = r.2;
-            }
-            frame.neighbour_count[i] = m as u32;
         }
     }
+}
+
+/// Robots per chunk of noise-free sensing spread over the pool: at 10,000 robots about 40
+/// chunks of a few tens of microseconds each.
+const SENSE_CHUNK: usize = 256;
+
+/// Per-robot sensing scratch: (true squared distance, slot) of the candidates, and (measured
+/// squared distance, dx, dy in the robot frame, rank by true distance) of the readings.
+#[derive(Debug, Clone, Default)]
+struct SenseScratch {
+    candidates: Vec<(f64, u32)>,
+    readings: Vec<(f64, f64, f64, u32)>,
+}
+
+/// What sensing one robot reads, shared by every chunk.
+struct SenseInputs<'a> {
+    /// Neighbours reported at most.
+    k: usize,
+    /// Neighbour slots a robot in the frame.
+    fk: usize,
+    range2: f64,
+    /// Radius of the grid query (a hair over the range; the exact test decides).
+    reach: f64,
+    dropout: f64,
+    noise_std: f64,
+    sensed: &'a [bool],
+    /// The poses reported (the odometry estimate, or ground truth without odometry).
+    reported: &'a Kinematics,
+    truth: &'a Kinematics,
+    grid: &'a UniformGrid,
+}
+
+impl SenseInputs<'_> {
+    /// Robot `i`'s readings into `out` at `j`. `rng` draws the dropout and noise; without it
+    /// (only used when both are off) nothing is drawn.
+    fn sense_robot(
+        &self,
+        i: usize,
+        j: usize,
+        out: &mut FrameChunk<'_>,
+        scratch: &mut SenseScratch,
+        mut rng: Option<&mut ChaCha8Rng>,
+    ) {
+        let (k, fk) = (self.k, self.fk);
+        let active = self.sensed[i];
+        out.active[j] = active;
+        out.neighbour_count[j] = 0;
+        if !active {
+            return;
+        }
+        let reported = self.reported;
+        out.x[j] = reported.x[i];
+        out.y[j] = reported.y[i];
+        out.theta[j] = reported.theta[i];
+        out.vx[j] = reported.vx[i];
+        out.vy[j] = reported.vy[i];
+        out.omega[j] = reported.omega[i];
+        if k == 0 {
+            return;
+        }
+        let truth = self.truth;
+        let (x, y) = (truth.x[i], truth.y[i]);
+        let range2 = self.range2;
+        scratch.candidates.clear();
+        let candidates = &mut scratch.candidates;
+        // The grid's d² is `(x_j − x)² + (y_j − y)²` from copies of the same f64 positions:
+        // bit for bit the distance the BVH path computed.
+        self.grid.for_each_within(x, y, self.reach, |n, _, _, d2| {
+            if n != i && d2 <= range2 {
+                candidates.push((d2, n as u32));
+            }
+        });
+        // Sorted by true distance (ties by id) so the noise draws do not depend on the
+        // grid's traversal order.
+        candidates.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let (s, c) = truth.theta[i].sin_cos();
+        scratch.readings.clear();
+        for (rank, &(_, n)) in scratch.candidates.iter().enumerate() {
+            let n = n as usize;
+            if self.dropout > 0.0
+                && rng
+                    .as_deref_mut()
+                    .is_some_and(|r| rand::Rng::random_bool(r, self.dropout))
+            {
+                continue;
+            }
+            let dx = truth.x[n] - x;
+            let dy = truth.y[n] - y;
+            // Into the robot's own frame (x forward, y left), where its sensor is mounted.
+            let mut rx = c * dx + s * dy;
+            let mut ry = -s * dx + c * dy;
+            if self.noise_std > 0.0
+                && let Some(r) = rng.as_deref_mut()
+            {
+                rx += self.noise_std * gaussian(r);
+                ry += self.noise_std * gaussian(r);
+            }
+            scratch
+                .readings
+                .push((rx * rx + ry * ry, rx, ry, rank as u32));
+        }
+        // Equal measured distances keep the true-distance order. (Unstable sort with an
+        // explicit tie-break: the stable sort would allocate a merge buffer.)
+        scratch
+            .readings
+            .sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.3.cmp(&b.3)));
+        let m = scratch.readings.len().min(k);
+        for (slot, r) in scratch.readings[..m].iter().enumerate() {
+            out.neighbour_dx[j * fk + slot] = r.1;
+            out.neighbour_dy[j * fk + slot] = r.2;
+        }
+        out.neighbour_count[j] = m as u32;
+    }
+}
+
+/// A [`SensorFrame`]'s arrays over a range of slots.
+struct FrameChunk<'a> {
+    active: &'a mut [bool],
+    x: &'a mut [f64],
+    y: &'a mut [f64],
+    theta: &'a mut [f64],
+    vx: &'a mut [f64],
+    vy: &'a mut [f64],
+    omega: &'a mut [f64],
+    neighbour_count: &'a mut [u32],
+    neighbour_dx: &'a mut [f64],
+    neighbour_dy: &'a mut [f64],
+}
+
+impl<'a> FrameChunk<'a> {
+    fn whole(f: &'a mut SensorFrame) -> Self {
+        Self {
+            active: &mut f.active,
+            x: &mut f.x,
+            y: &mut f.y,
+            theta: &mut f.theta,
+            vx: &mut f.vx,
+            vy: &mut f.vy,
+            omega: &mut f.omega,
+            neighbour_count: &mut f.neighbour_count,
+            neighbour_dx: &mut f.neighbour_dx,
+            neighbour_dy: &mut f.neighbour_dy,
+        }
+    }
+}
+
+/// `frame` in chunks of `chunk` slots (the neighbour arrays in chunks of `chunk` robots'
+/// slots). Its arrays must be sized for one number of robots and `max_neighbours` must not be
+/// 0: the chunks are zipped, and the neighbour arrays would have none.
+fn frame_chunks(
+    frame: &mut SensorFrame,
+    chunk: usize,
+) -> impl IndexedParallelIterator<Item = FrameChunk<'_>> {
+    let nc = chunk * frame.max_neighbours;
+    (
+        frame.active.par_chunks_mut(chunk),
+        frame.x.par_chunks_mut(chunk),
+        frame.y.par_chunks_mut(chunk),
+        frame.theta.par_chunks_mut(chunk),
+        frame.vx.par_chunks_mut(chunk),
+        frame.vy.par_chunks_mut(chunk),
+        frame.omega.par_chunks_mut(chunk),
+        frame.neighbour_count.par_chunks_mut(chunk),
+        frame.neighbour_dx.par_chunks_mut(nc),
+        frame.neighbour_dy.par_chunks_mut(nc),
+    )
+        .into_par_iter()
+        .map(
+            |(active, x, y, theta, vx, vy, omega, neighbour_count, neighbour_dx, neighbour_dy)| {
+                FrameChunk {
+                    active,
+                    x,
+                    y,
+                    theta,
+                    vx,
+                    vy,
+                    omega,
+                    neighbour_count,
+                    neighbour_dx,
+                    neighbour_dy,
+                }
+            },
+        )
 }
 
 /// First bytes of a [`PhysicsWorld::snapshot`]: format name and version.

@@ -44,7 +44,7 @@ fn sensing_and_stepping_allocate_nothing_after_warm_up() {
         },
         ..WorldConfig::default()
     };
-    let mut world = PhysicsWorld::new(config).unwrap();
+    let mut world = PhysicsWorld::new(config.clone()).unwrap();
     // 400 robots: enough for the BVH traversal stacks to run deep.
     for i in 0..400 {
         let id = world
@@ -117,4 +117,36 @@ fn sensing_and_stepping_allocate_nothing_after_warm_up() {
     eprintln!("allocations over 60 parallel world steps: {par_allocs}");
     let per_step = par_allocs as f64 / 60.0;
     assert!(per_step < 100.0, "{per_step} allocations per parallel step");
+
+    // Noise-free sensing spread over the pool: each chunk keeps its own scratch buffers.
+    let mut world = PhysicsWorld::new(WorldConfig {
+        sensing: SensingParams {
+            noise_std: 0.0,
+            dropout: 0.0,
+            ..config.sensing
+        },
+        ..config
+    })
+    .unwrap();
+    for i in 0..400 {
+        world
+            .add_robot(RobotPose::new(
+                -9.5 + (i % 20) as f64,
+                -9.5 + (i / 20) as f64,
+                i as f64,
+            ))
+            .unwrap();
+    }
+    world.set_parallel_min_slots(0);
+    for _ in 0..5 {
+        world.sense(&mut frame);
+    }
+    let mut par_sense_allocs = 0;
+    for _ in 0..20 {
+        par_sense_allocs += count(|| world.sense(&mut frame)).1;
+    }
+    assert_eq!(
+        par_sense_allocs, 0,
+        "noise-free sensing on the pool allocated"
+    );
 }
