@@ -64,14 +64,6 @@ fn sensed(sensing: SensingParams, parallel_min_slots: usize, frame_k: usize) -> 
     out
 }
 
-fn on_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap()
-        .install(f)
-}
-
 #[test]
 fn noise_free_sensing_in_parallel_equals_the_serial_scan() {
     let p = params(0.0, 0.0);
@@ -84,7 +76,7 @@ fn noise_free_sensing_in_parallel_equals_the_serial_scan() {
     );
     assert!(!serial[0].active[900] && !serial[0].active[700] && serial[0].active[1]);
     for threads in [1, 2, 3] {
-        let parallel = on_threads(threads, || sensed(p, 0, 8));
+        let parallel = common::on_threads(threads, || sensed(p, 0, 8));
         for (k, (a, b)) in parallel.iter().zip(&serial).enumerate() {
             assert!(
                 a == b,
@@ -99,7 +91,7 @@ fn noisy_sensing_is_one_stream_whatever_the_pool() {
     let p = params(0.01, 0.1);
     let serial = sensed(p, usize::MAX, 6);
     for threads in [2, 3] {
-        let pooled = on_threads(threads, || sensed(p, 0, 6));
+        let pooled = common::on_threads(threads, || sensed(p, 0, 6));
         assert!(pooled == serial, "noisy sensing on {threads} threads");
     }
     // And the noise is there: the noise-free frame differs.

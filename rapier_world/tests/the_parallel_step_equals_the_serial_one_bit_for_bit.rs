@@ -89,14 +89,6 @@ fn run(noise: f64, parallel_min_slots: usize, split: bool) -> (Vec<u64>, Vec<Vec
     (out, reports)
 }
 
-fn on_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap()
-        .install(f)
-}
-
 #[test]
 fn the_parallel_step_equals_the_serial_one_bit_for_bit() {
     for (noise, split) in [(0.0, false), (0.004, false), (0.0, true), (0.004, true)] {
@@ -107,7 +99,7 @@ fn the_parallel_step_equals_the_serial_one_bit_for_bit() {
             serial.1
         );
         for threads in [1, 2, 3] {
-            let parallel = on_threads(threads, || run(noise, 0, split));
+            let parallel = common::on_threads(threads, || run(noise, 0, split));
             assert_eq!(
                 parallel.1, serial.1,
                 "quarantine reports, noise {noise}, split {split}, {threads} threads"

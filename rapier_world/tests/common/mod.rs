@@ -112,3 +112,12 @@ pub fn push_kinematics_bits(w: &PhysicsWorld, out: &mut Vec<u64>) {
             .map(|x| x.to_bits()),
     );
 }
+
+/// `f` run on a fresh rayon pool of `threads` threads.
+pub fn on_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(f)
+}
