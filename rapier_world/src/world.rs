@@ -1216,28 +1216,9 @@ impl PhysicsWorld {
     /// marked inactive with no neighbours.
     pub fn sense(&mut self, frame: &mut SensorFrame) {
         let n = self.bodies.len();
-        // Every array at its size for `n` robots (a frame resized by hand is made whole, not
-        // indexed out of bounds; the parallel chunks below must line up).
-        let fk0 = frame.max_neighbours;
-        let whole = [frame.active.len(), frame.neighbour_count.len()]
-            .into_iter()
-            .chain(
-                [
-                    &frame.x,
-                    &frame.y,
-                    &frame.theta,
-                    &frame.vx,
-                    &frame.vy,
-                    &frame.omega,
-                ]
-                .map(Vec::len),
-            )
-            .all(|l| l == n)
-            && frame.neighbour_dx.len() == n * fk0
-            && frame.neighbour_dy.len() == n * fk0;
-        if !whole {
-            frame.resize(n);
-        }
+        // Every array at its size for `n` robots (a no-op when they are; a frame resized by
+        // hand is made whole, not indexed out of bounds, and the parallel chunks line up).
+        frame.resize(n);
         let params = self.config.sensing;
         let k = params.max_neighbours.min(frame.max_neighbours);
         let fk = frame.max_neighbours;
