@@ -14,7 +14,8 @@
 //! too: the two yardsticks disagree about these VMs. Every fifth macro step it also times rapier
 //! alone on a copy of the run's own state, regions side by side, and prints the real-time
 //! factor no wheel model or scheduling could beat: with nothing but that rapier step, and
-//! with it plus the run's own sensing, controller and metrics.
+//! with it plus the run's own sensing, controller and metrics; and both ceilings scaled by
+//! each yardstick, so whether a target is within reach at all shows in one line.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -273,6 +274,20 @@ fn report_coupled(n: usize, yardstick: &mut RapierAlone, scalar: &ScalarYardstic
                 },
                 1e3 / floor,
                 1e3 / (floor + others),
+            );
+            // The same ceilings on the targets' machine by each yardstick: whether a target
+            // is within reach at all, whatever the world's own passes cost.
+            let (by_rapier, by_scalar) = (
+                rapier_ms / TARGET_YARDSTICK_MS,
+                TARGET_SCALAR_RATE / scalar_rate,
+            );
+            println!(
+                "           those ceilings where rapier's yardstick reads {TARGET_YARDSTICK_MS} ms: {:.1} and {:.1}; \
+                 where the scalar one reads {TARGET_SCALAR_RATE:.0} M terms/s: {:.1} and {:.1}",
+                by_rapier * 1e3 / floor,
+                by_rapier * 1e3 / (floor + others),
+                by_scalar * 1e3 / floor,
+                by_scalar * 1e3 / (floor + others),
             );
         }
     }
