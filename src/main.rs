@@ -136,7 +136,9 @@ struct RunArgs {
     /// Override the scenario's seed.
     #[arg(long)]
     seed: Option<u64>,
-    /// Override the number of robots.
+    /// Override the number of robots. The start region and the arena grow with the square
+    /// root of the count, keeping the scenario's density; the shapes keep their size, so a
+    /// contour holds only as many robots as fit along it and the rest crowd around it.
     #[arg(long)]
     robots: Option<usize>,
     /// Override the simulated duration (s).
