@@ -86,6 +86,18 @@ impl Kinematics {
         self.omega[i] = 0.0;
     }
 
+    /// Slot `i`, pose and velocity.
+    fn kin(&self, i: usize) -> Kin {
+        Kin {
+            x: self.x[i],
+            y: self.y[i],
+            theta: self.theta[i],
+            vx: self.vx[i],
+            vy: self.vy[i],
+            omega: self.omega[i],
+        }
+    }
+
     /// The pose in slot `i`.
     pub fn pose(&self, i: usize) -> RobotPose {
         RobotPose {
@@ -1336,13 +1348,7 @@ impl SenseInputs<'_> {
         if !active {
             return;
         }
-        let reported = self.reported;
-        out.x[j] = reported.x[i];
-        out.y[j] = reported.y[i];
-        out.theta[j] = reported.theta[i];
-        out.vx[j] = reported.vx[i];
-        out.vy[j] = reported.vy[i];
-        out.omega[j] = reported.omega[i];
+        out.pose.set(j, self.reported.kin(i));
         if k == 0 {
             return;
         }
@@ -1404,12 +1410,8 @@ impl SenseInputs<'_> {
 /// A [`SensorFrame`]'s arrays over a range of slots.
 struct FrameChunk<'a> {
     active: &'a mut [bool],
-    x: &'a mut [f64],
-    y: &'a mut [f64],
-    theta: &'a mut [f64],
-    vx: &'a mut [f64],
-    vy: &'a mut [f64],
-    omega: &'a mut [f64],
+    /// The reported poses and velocities.
+    pose: KinematicsMut<'a>,
     neighbour_count: &'a mut [u32],
     neighbour_dx: &'a mut [f64],
     neighbour_dy: &'a mut [f64],
@@ -1419,12 +1421,14 @@ impl<'a> FrameChunk<'a> {
     fn whole(f: &'a mut SensorFrame) -> Self {
         Self {
             active: &mut f.active,
-            x: &mut f.x,
-            y: &mut f.y,
-            theta: &mut f.theta,
-            vx: &mut f.vx,
-            vy: &mut f.vy,
-            omega: &mut f.omega,
+            pose: KinematicsMut::new([
+                &mut f.x,
+                &mut f.y,
+                &mut f.theta,
+                &mut f.vx,
+                &mut f.vy,
+                &mut f.omega,
+            ]),
             neighbour_count: &mut f.neighbour_count,
             neighbour_dx: &mut f.neighbour_dx,
             neighbour_dy: &mut f.neighbour_dy,
@@ -1440,33 +1444,32 @@ fn frame_chunks(
     chunk: usize,
 ) -> impl IndexedParallelIterator<Item = FrameChunk<'_>> {
     let nc = chunk * frame.max_neighbours;
+    let pose = kinematics_chunks(
+        [
+            &mut frame.x,
+            &mut frame.y,
+            &mut frame.theta,
+            &mut frame.vx,
+            &mut frame.vy,
+            &mut frame.omega,
+        ],
+        chunk,
+    );
     (
         frame.active.par_chunks_mut(chunk),
-        frame.x.par_chunks_mut(chunk),
-        frame.y.par_chunks_mut(chunk),
-        frame.theta.par_chunks_mut(chunk),
-        frame.vx.par_chunks_mut(chunk),
-        frame.vy.par_chunks_mut(chunk),
-        frame.omega.par_chunks_mut(chunk),
+        pose,
         frame.neighbour_count.par_chunks_mut(chunk),
         frame.neighbour_dx.par_chunks_mut(nc),
         frame.neighbour_dy.par_chunks_mut(nc),
     )
         .into_par_iter()
         .map(
-            |(active, x, y, theta, vx, vy, omega, neighbour_count, neighbour_dx, neighbour_dy)| {
-                FrameChunk {
-                    active,
-                    x,
-                    y,
-                    theta,
-                    vx,
-                    vy,
-                    omega,
-                    neighbour_count,
-                    neighbour_dx,
-                    neighbour_dy,
-                }
+            |(active, pose, neighbour_count, neighbour_dx, neighbour_dy)| FrameChunk {
+                active,
+                pose,
+                neighbour_count,
+                neighbour_dx,
+                neighbour_dy,
             },
         )
 }
@@ -1826,7 +1829,19 @@ struct KinematicsMut<'a> {
     omega: &'a mut [f64],
 }
 
-impl KinematicsMut<'_> {
+impl<'a> KinematicsMut<'a> {
+    /// The view of `[x, y, theta, vx, vy, omega]`.
+    fn new([x, y, theta, vx, vy, omega]: [&'a mut [f64]; 6]) -> Self {
+        Self {
+            x,
+            y,
+            theta,
+            vx,
+            vy,
+            omega,
+        }
+    }
+
     fn get(&self, k: usize) -> Kin {
         Kin {
             x: self.x[k],
@@ -1849,15 +1864,20 @@ impl KinematicsMut<'_> {
 }
 
 impl Kinematics {
+    /// The six arrays, in [`KinematicsMut::new`]'s order.
+    fn arrays(&mut self) -> [&mut [f64]; 6] {
+        [
+            &mut self.x,
+            &mut self.y,
+            &mut self.theta,
+            &mut self.vx,
+            &mut self.vy,
+            &mut self.omega,
+        ]
+    }
+
     fn as_mut(&mut self) -> KinematicsMut<'_> {
-        KinematicsMut {
-            x: &mut self.x,
-            y: &mut self.y,
-            theta: &mut self.theta,
-            vx: &mut self.vx,
-            vy: &mut self.vy,
-            omega: &mut self.omega,
-        }
+        KinematicsMut::new(self.arrays())
     }
 
     /// The arrays in chunks of `chunk` slots.
@@ -1865,24 +1885,26 @@ impl Kinematics {
         &mut self,
         chunk: usize,
     ) -> impl IndexedParallelIterator<Item = KinematicsMut<'_>> {
-        (
-            self.x.par_chunks_mut(chunk),
-            self.y.par_chunks_mut(chunk),
-            self.theta.par_chunks_mut(chunk),
-            self.vx.par_chunks_mut(chunk),
-            self.vy.par_chunks_mut(chunk),
-            self.omega.par_chunks_mut(chunk),
-        )
-            .into_par_iter()
-            .map(|(x, y, theta, vx, vy, omega)| KinematicsMut {
-                x,
-                y,
-                theta,
-                vx,
-                vy,
-                omega,
-            })
+        kinematics_chunks(self.arrays(), chunk)
     }
+}
+
+/// Six arrays `[x, y, theta, vx, vy, omega]` (of [`Kinematics`], or a [`SensorFrame`]'s pose
+/// and velocity) as [`KinematicsMut`] views of `chunk` slots each.
+fn kinematics_chunks(
+    [x, y, theta, vx, vy, omega]: [&mut [f64]; 6],
+    chunk: usize,
+) -> impl IndexedParallelIterator<Item = KinematicsMut<'_>> {
+    (
+        x.par_chunks_mut(chunk),
+        y.par_chunks_mut(chunk),
+        theta.par_chunks_mut(chunk),
+        vx.par_chunks_mut(chunk),
+        vy.par_chunks_mut(chunk),
+        omega.par_chunks_mut(chunk),
+    )
+        .into_par_iter()
+        .map(|(x, y, theta, vx, vy, omega)| KinematicsMut::new([x, y, theta, vx, vy, omega]))
 }
 
 /// A slot-indexed array shared by the threads of a split step, one per region. Each slot is
