@@ -9,14 +9,21 @@ root="$PWD"
 # Each section's start, in minutes and seconds since the script began: where CI time goes.
 section() { printf '== [%dm%02ds] %s\n' $((SECONDS / 60)) $((SECONDS % 60)) "$*"; }
 
-# bindgen (fmi-sys, the FMI C types) needs libclang.
-if ! ldconfig -p 2>/dev/null | grep -q libclang; then
-    section "apt-get install libclang-dev"
-    if [ "$(id -u)" = 0 ]; then
-        apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
-    else
-        sudo apt-get update -qq && sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
-    fi
+# Two tests need libclang: the FMI importer test (the `fmi` crate runs bindgen when it builds)
+# and the check that the committed FMI bindings are bindgen's output of the standard headers.
+# Nothing else does. Detect what bindgen loads (libclang.so or libclang-N.so, not
+# libclang-cpp) and clang's own headers (stddef.h), and install them when either is missing.
+have_libclang() {
+    ldconfig -p 2>/dev/null | grep -qE '[[:space:]]libclang(-[0-9.]+)?\.so' &&
+        compgen -G '/usr/lib/llvm-*/lib/clang/*/include/stddef.h' >/dev/null
+}
+if ! have_libclang; then
+    section "apt-get install libclang-dev (for the two tests that run bindgen)"
+    sudo=()
+    [ "$(id -u)" = 0 ] || sudo=(sudo)
+    "${sudo[@]}" apt-get update -qq
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
+    have_libclang || { echo "libclang-dev installed, but bindgen's libclang is still missing" >&2; exit 1; }
 fi
 
 section "cargo fmt --check"
@@ -48,8 +55,14 @@ venv="$root/.venv"
 "$venv/bin/pip" install -q --disable-pip-version-check \
     -r python_bindings/requirements-dev.txt -r tests/python/requirements.txt \
     -r tests/python/requirements-fmu.txt
-section "maturin develop --profile ci (the isoswarm package)"
-(cd python_bindings && VIRTUAL_ENV="$venv" PATH="$venv/bin:$PATH" maturin develop --profile ci --locked -q)
+section "maturin build --profile ci (the isoswarm wheel)"
+# The tests install the package as users do: from the wheel (and, in
+# tests/python/test_the_package_installs_in_a_clean_venv.py, into clean venvs).
+export ISOSWARM_WHEEL_DIR="${CARGO_TARGET_DIR:-$root/target}/wheels-ci"
+rm -rf "$ISOSWARM_WHEEL_DIR"
+(cd python_bindings && "$venv/bin/maturin" build --profile ci --locked -q --out "$ISOSWARM_WHEEL_DIR")
+"$venv/bin/pip" install -q --disable-pip-version-check --force-reinstall --no-deps \
+    "$ISOSWARM_WHEEL_DIR"/isoswarm-*.whl
 section "pytest"
 "$venv/bin/python" -m pytest -q --durations=8 python_bindings/tests tests/python
 section "all tests passed"

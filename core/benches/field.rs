@@ -71,6 +71,32 @@ fn bench(c: &mut Criterion) {
     );
     assert!(worst_scaled < 1e-12);
 
+    // The speed-ups, timed in 21 rounds that alternate the kernels so that all three see the
+    // same machine (a shared machine's speed drifts within a minute); medians of the rounds.
+    let time = |run: &mut dyn FnMut()| {
+        let t0 = std::time::Instant::now();
+        run();
+        t0.elapsed().as_secs_f64()
+    };
+    let (mut one, mut two, mut plain) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..21 {
+        let r = time(&mut || f.eval_batch_reference(&xs, &ys, &mut r1, &mut r2, &mut r3));
+        one.push(r / time(&mut || f.eval_batch(&xs, &ys, &mut o1, &mut o2, &mut o3)));
+        two.push(r / time(&mut || f.eval_batch_par(&xs, &ys, &mut o1, &mut o2, &mut o3)));
+        plain.push((m * n) as f64 / r / 1e6);
+    }
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    println!(
+        "field: the plain scalar loop {:.0} M terms/s; the batched kernel {:.2}x that on one core, \
+         {:.2}x on two (medians of 21 alternating rounds)",
+        median(&mut plain),
+        median(&mut one),
+        median(&mut two)
+    );
+
     let mut g = c.benchmark_group("field_m93_n10000");
     g.throughput(Throughput::Elements((m * n) as u64));
     g.bench_function("reference_scalar_std_ln", |b| {

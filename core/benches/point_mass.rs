@@ -112,57 +112,36 @@ fn steps_on_pool(s: &mut Setup, start: &[Vec<f64>; 4], range: f64, iters: u64) -
     })
 }
 
-/// Rate of the scalar reference field loop where the targets were set (M terms/s).
-const TARGET_YARDSTICK: f64 = 160.0;
-
-/// The step time scaled to the targets' machine, measured in rounds that alternate with the
-/// yardstick so that both see the same machine: a shared VM's speed drifts by tens of percent
-/// within a minute, which makes a yardstick read once at the start a poor scale for figures
-/// taken minutes later. Each round times one run of the reference loop and a few steps and
-/// scales those steps by that run's rate. Returns (median step in ms, median yardstick in
-/// M terms/s, median and best scaled step in ms).
-fn interleaved(
-    s: &mut Setup,
-    start: &[Vec<f64>; 4],
-    range: f64,
-    yard: &(ImplicitFunction, Vec<f64>, Vec<f64>),
-) -> [f64; 4] {
+/// The step time beside the plain scalar field loop over the same robots
+/// ([`ImplicitFunction::eval_batch_reference`], one pass of the shape's function over every
+/// robot), timed in rounds that alternate the two so both see the same machine: a shared
+/// machine's speed drifts within a minute. Returns the medians of the step (ms), of the
+/// scalar pass (ms) and of their ratio round by round.
+fn interleaved(s: &mut Setup, start: &[Vec<f64>; 4], range: f64) -> [f64; 3] {
     let steps = (200_000 / s.world.x.len()).clamp(2, 20) as u64;
-    let (mut step_ms, mut rate, mut scaled) = (Vec::new(), Vec::new(), Vec::new());
+    let function = s.ctrl.function().clone();
+    let (xs, ys) = (start[0].clone(), start[1].clone());
+    let terms = (xs.len() * function.len()) as f64;
+    let (mut step_ms, mut scalar_ms, mut ratio) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..21 {
-        let r = yard.0.reference_rate(&yard.1, &yard.2, 1) / 1e6;
+        let r = 1e3 * terms / function.reference_rate(&xs, &ys, 1);
         let t = 1e3 * steps_on_pool(s, start, range, steps).as_secs_f64() / steps as f64;
         step_ms.push(t);
-        rate.push(r);
-        scaled.push(t * r / TARGET_YARDSTICK);
+        scalar_ms.push(r);
+        ratio.push(t / r);
     }
-    let best = scaled.iter().copied().fold(f64::INFINITY, f64::min);
     let median = |v: &mut Vec<f64>| {
         v.sort_by(f64::total_cmp);
         v[v.len() / 2]
     };
     [
         median(&mut step_ms),
-        median(&mut rate),
-        median(&mut scaled),
-        best,
+        median(&mut scalar_ms),
+        median(&mut ratio),
     ]
 }
 
 fn bench(c: &mut Criterion) {
-    // The machine's yardstick (see `ImplicitFunction::reference_rate`): the targets were set
-    // where this read about 160 M terms/s.
-    let s = setup(10_000, false);
-    let yard = (
-        s.ctrl.function().clone(),
-        s.world.x.clone(),
-        s.world.y.clone(),
-    );
-    println!(
-        "yardstick: the scalar reference field loop runs at {:.0} M terms/s on this machine \
-         (the targets were set where it ran at about {TARGET_YARDSTICK} M/s)",
-        yard.0.reference_rate(&yard.1, &yard.2, 20) / 1e6
-    );
     let mut g = c.benchmark_group("point_mass_step");
     g.sample_size(20);
     for &n in &[1_000usize, 10_000, 100_000] {
@@ -179,11 +158,10 @@ fn bench(c: &mut Criterion) {
             g.bench_with_input(BenchmarkId::new(label, n), &n, |b, _| {
                 b.iter_custom(|iters| steps_on_pool(&mut s, &start, range, iters))
             });
-            let [ms, rate, scaled, best] = interleaved(&mut s, &start, range, &yard);
+            let [ms, scalar, ratio] = interleaved(&mut s, &start, range);
             println!(
-                "point_mass_step/{label}/{n}: {ms:.3} ms per step in rounds alternating with the \
-                 yardstick ({rate:.0} M terms/s); scaled round by round to the targets' \
-                 machine: {scaled:.3} ms (median), {best:.3} ms (best)"
+                "point_mass_step/{label}/{n}: {ms:.3} ms per step; the plain scalar field loop \
+                 over the same robots {scalar:.3} ms beside it; the step costs {ratio:.2}x that"
             );
         }
     }

@@ -474,10 +474,8 @@ impl ImplicitFunction {
     /// Terms per second of [`Self::eval_batch_reference`] on this machine, best of `runs`
     /// passes over `xs`, `ys` (one term is one centre × one position).
     ///
-    /// The benchmarks print it as the machine's yardstick: the project's speed targets were
-    /// set on a machine where this loop ran at about 160 M terms/s for 93 centres, and
-    /// virtual machines of the same nominal kind have differed from that by a factor of
-    /// three, so a figure is only comparable with the yardstick measured beside it.
+    /// The benchmarks time it beside their own figures, as the reference a speed ratio is
+    /// read against on the same machine at the same moment.
     pub fn reference_rate(&self, xs: &[f64], ys: &[f64], runs: usize) -> f64 {
         let n = xs.len().min(ys.len());
         let (mut f, mut gx, mut gy) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);

@@ -6,7 +6,7 @@
 use std::ffi::c_char;
 use std::ptr;
 
-use fmi_sys::fmi2::*;
+use crate::bindings::fmi2::*;
 
 use crate::config::FmiVersion;
 use crate::error::FmuError;

@@ -11,7 +11,7 @@
 use std::ffi::c_char;
 use std::ptr;
 
-use fmi_sys::fmi3::*;
+use crate::bindings::fmi3::*;
 
 use crate::config::FmiVersion;
 use crate::error::FmuError;

@@ -106,14 +106,14 @@ pub enum Logger {
     /// FMI 2's variadic logger and its environment.
     Fmi2 {
         /// The callback.
-        callback: fmi_sys::fmi2::fmi2CallbackLogger,
+        callback: crate::bindings::fmi2::fmi2CallbackLogger,
         /// Its first argument.
         env: *mut c_void,
     },
     /// FMI 3's log-message callback and its environment.
     Fmi3 {
         /// The callback.
-        callback: fmi_sys::fmi3::fmi3LogMessageCallback,
+        callback: crate::bindings::fmi3::fmi3LogMessageCallback,
         /// Its first argument.
         env: *mut c_void,
     },

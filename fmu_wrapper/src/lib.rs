@@ -20,6 +20,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod bindings;
 pub mod config;
 pub mod controller_model;
 pub mod description;

@@ -1,4 +1,4 @@
-"""Shared fixtures: the package must be importable (maturin develop, or PYTHONPATH=python)."""
+"""Shared fixtures: the package must be installed (`pip install ./python_bindings`, or the wheel)."""
 
 import numpy as np
 import pytest

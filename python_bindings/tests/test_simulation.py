@@ -14,7 +14,7 @@ import pytest
 import isoswarm
 
 HERE = Path(__file__).resolve().parent
-ENV = {**os.environ, "PYTHONPATH": os.pathsep.join([str(HERE.parent / "python"), os.environ.get("PYTHONPATH", "")])}
+ENV = dict(os.environ)
 
 
 def test_from_scenario_run_and_metrics():

@@ -4,18 +4,11 @@
 //!
 //! `cargo bench -p isoswarm-world --bench world_step` (add `--features parallel` for rapier's
 //! multi-threaded pipeline). Besides criterion's figures it prints ms per step and the
-//! real-time factor at 60 Hz for each N, measured over 120 steps after warm-up, and for the
-//! coupled run the real-time factor and where the time goes. Between the coupled run's macro
-//! steps it also times a step of the yardstick (rapier alone on the 10,000-robot crowd) and
-//! prints the real-time factor scaled to where the yardstick reads 6.6 ms, the machine the
-//! targets were set on: this VM's speed drifts by ±50% within minutes, so a yardstick read at
-//! another moment would not scale the run fairly. It also reads the scalar field loop that
-//! issue 2's targets were set by (about 160 M terms/s there), and prints the run scaled by that
-//! too: the two yardsticks disagree about these VMs. Every fifth macro step it also times rapier
-//! alone on a copy of the run's own state, regions side by side, and prints the real-time
-//! factor no wheel model or scheduling could beat: with nothing but that rapier step, and
-//! with it plus the run's own sensing, controller and metrics; and both ceilings scaled by
-//! each yardstick, so whether a target is within reach at all shows in one line.
+//! real-time factor at 60 Hz for each N, measured over 120 steps after warm-up, beside rapier
+//! alone stepping the same bodies. For the coupled run it prints the real-time factor, where
+//! the time goes, and, every fifth macro step, rapier alone stepping a copy of the run's own
+//! state in the same invocation: the ratio of the world's physics to it is our share of a
+//! physics step, whatever the machine's speed.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -134,11 +127,6 @@ fn report(n: usize) {
         "           rapier step alone {rapier_ms:8.3} ms; with every body touched by get_mut {touched_ms:8.3} ms"
     );
     if n == 10_000 {
-        // The machine's yardstick for the world targets: they were set where rapier alone
-        // stepped 10,000 such bodies in about 6.6 ms.
-        println!(
-            "           yardstick: rapier alone, 10,000 bodies: {rapier_ms:.2} ms here (the targets were set where it took about 6.6 ms)"
-        );
         // What splitting the world into two regions, each its own rapier pipeline on its own
         // core, could reach at best: two independent 5,000-body crowds stepped side by side
         // (no bodies crossing between them, no halo), timed in rounds alternating with the
@@ -178,9 +166,9 @@ fn report(n: usize) {
 /// The coupled run of the shipped `grasp` scenario with `n` robots (start region and arena
 /// grown to keep its density): seconds of wall time per simulated second, and the split. From
 /// `SPLIT_MIN_ROBOTS` robots on, the same run kept in one rapier world is stepped too, macro
-/// step by macro step in turn with the split one, so both see the same machine (this VM's speed
-/// drifts by tens of percent within a minute): what the two regions buy.
-fn report_coupled(n: usize, yardstick: &mut RapierAlone, scalar: &ScalarYardstick) {
+/// step by macro step in turn with the split one, so both see the same machine (a shared
+/// machine's speed drifts within a minute): what the two regions buy.
+fn report_coupled(n: usize) {
     let mut s = isoswarm_core::scenario::Scenario::builtin("grasp").unwrap();
     s.set_robot_count(n);
     let variants: &[bool] = if n >= isoswarm_world::SPLIT_MIN_ROBOTS {
@@ -204,11 +192,9 @@ fn report_coupled(n: usize, yardstick: &mut RapierAlone, scalar: &ScalarYardstic
         runs.push((runner, before, setup_s, 0.0));
     }
     let steps = if n >= 10_000 { 30 } else { 50 };
-    // The yardstick is read between the macro steps (not timed as part of them), so it sees
-    // the machine the run saw, whatever the VM's speed did meanwhile.
-    let mut rapier_ms = Vec::with_capacity(steps);
+    // Rapier alone on copies of the run's states, read between macro steps (not timed as part
+    // of them), so that it sees the machine the run saw.
     let mut floor_ms = Vec::new();
-    let mut scalar_rate = Vec::with_capacity(steps);
     // Stepped on a pool thread, as `isoswarm run` steps it (see `sim::on_pool`).
     isoswarm_core::sim::on_pool(|| {
         for k in 0..steps {
@@ -217,16 +203,12 @@ fn report_coupled(n: usize, yardstick: &mut RapierAlone, scalar: &ScalarYardstic
                 runner.step().unwrap();
                 *wall += t0.elapsed().as_secs_f64();
             }
-            rapier_ms.push(yardstick.step_ms());
-            scalar_rate.push(scalar.rate());
             if k % 5 == 0 {
                 floor_ms.push(rapier_floor_ms(&runs[0].0.plant.world));
             }
         }
     });
-    let rapier_ms = rapier_ms.iter().sum::<f64>() / steps as f64;
     let floor_ms = floor_ms.iter().sum::<f64>() / floor_ms.len() as f64;
-    let scalar_rate = scalar_rate.iter().sum::<f64>() / steps as f64;
     for (i, (runner, before, setup_s, wall)) in runs.iter().enumerate() {
         let sim = steps as f64 * runner.settings.control_dt;
         let after = *runner.timings();
@@ -245,17 +227,11 @@ fn report_coupled(n: usize, yardstick: &mut RapierAlone, scalar: &ScalarYardstic
         println!(
             "grasp with N = {n:>6}{regions}: real-time factor {rtf:7.1} (physics 60 Hz, controller 10 Hz); \
              per simulated second: physics {:.1} ms, sensing {:.1} ms, controller {:.1} ms, metrics {:.1} ms; \
-             set-up {setup_s:.2} s; yardstick meanwhile {rapier_ms:.2} ms, so {:.1} where it reads {TARGET_YARDSTICK_MS} ms",
+             set-up {setup_s:.2} s",
             per(after.physics_s, before.physics_s),
             per(after.sense_s, before.sense_s),
             per(after.control_s, before.control_s),
             per(after.metrics_s, before.metrics_s),
-            rtf * rapier_ms / TARGET_YARDSTICK_MS,
-        );
-        println!(
-            "           scalar yardstick meanwhile {scalar_rate:.0} M terms/s, so {:.1} where it reads \
-             {TARGET_SCALAR_RATE:.0} M terms/s",
-            rtf * TARGET_SCALAR_RATE / scalar_rate,
         );
         if i == 0 {
             // What no wheel model, odometry or scheduling could beat: rapier alone on this
@@ -266,28 +242,15 @@ fn report_coupled(n: usize, yardstick: &mut RapierAlone, scalar: &ScalarYardstic
                 + per(after.metrics_s, before.metrics_s);
             println!(
                 "           rapier alone on this run's states, {}: {floor_ms:.3} ms a step, {floor:.1} ms per simulated second; \
-                 so at most {:.1} with nothing but rapier, {:.1} with this run's sensing, controller and metrics",
+                 the world's physics is {:.2}x that; at most {:.1} real-time with nothing but rapier, {:.1} with this run's sensing, controller and metrics",
                 if world.cut().is_some() {
                     "regions side by side"
                 } else {
                     "one region"
                 },
+                per(after.physics_s, before.physics_s) / floor,
                 1e3 / floor,
                 1e3 / (floor + others),
-            );
-            // The same ceilings on the targets' machine by each yardstick: whether a target
-            // is within reach at all, whatever the world's own passes cost.
-            let (by_rapier, by_scalar) = (
-                rapier_ms / TARGET_YARDSTICK_MS,
-                TARGET_SCALAR_RATE / scalar_rate,
-            );
-            println!(
-                "           those ceilings where rapier's yardstick reads {TARGET_YARDSTICK_MS} ms: {:.1} and {:.1}; \
-                 where the scalar one reads {TARGET_SCALAR_RATE:.0} M terms/s: {:.1} and {:.1}",
-                by_rapier * 1e3 / floor,
-                by_rapier * 1e3 / (floor + others),
-                by_scalar * 1e3 / floor,
-                by_scalar * 1e3 / (floor + others),
             );
         }
     }
@@ -314,12 +277,8 @@ fn rapier_floor_ms(world: &PhysicsWorld) -> f64 {
     best
 }
 
-/// Rapier alone on the bench's 10,000-robot crowd kept in one region, the issue's yardstick
-/// (ms a step; 6.6 where the targets were set).
-const TARGET_YARDSTICK_MS: f64 = 6.6;
-
 /// Rapier alone stepping the bench's crowd of N robots kept in one region, read a step at a
-/// time; with 10,000 robots, the issue's yardstick. Rolled back to the crowd as it starts (after
+/// time. Rolled back to the crowd as it starts (after
 /// the warm-up) every 20 steps: rapier alone applies no floor friction, so the crowd would
 /// coast and pile up into another state, each step dearer than the last (2.4× dearer after 120
 /// steps, measured).
@@ -363,53 +322,12 @@ impl RapierAlone {
     }
 }
 
-/// The other machine yardstick, the one issue 2's targets were set by: the plain scalar loop
-/// of the thin-plate field (`ImplicitFunction::reference_rate`), about 160 M terms/s where the
-/// targets were set. Read between the coupled run's macro steps like the rapier one.
-const TARGET_SCALAR_RATE: f64 = 160.0;
-
-/// The scalar reference loop over 10,000 positions of a shipped letter (100 centres; the
-/// point-mass bench's function has 93, and the rate is per term).
-struct ScalarYardstick {
-    function: isoswarm_core::implicit::ImplicitFunction,
-    xs: Vec<f64>,
-    ys: Vec<f64>,
-}
-
-impl ScalarYardstick {
-    fn new() -> Self {
-        let shape = isoswarm_core::shapes::Shape::builtin("G").unwrap();
-        let b = shape.bounds();
-        let mut rng = ChaCha8Rng::seed_from_u64(7);
-        let (xs, ys) = (0..10_000)
-            .map(|_| {
-                (
-                    rng.random_range(b.min_x - 1.0..b.max_x + 1.0),
-                    rng.random_range(b.min_y - 1.0..b.max_y + 1.0),
-                )
-            })
-            .unzip();
-        Self {
-            function: shape.function,
-            xs,
-            ys,
-        }
-    }
-
-    /// One run of the loop (M terms/s).
-    fn rate(&self) -> f64 {
-        self.function.reference_rate(&self.xs, &self.ys, 1) / 1e6
-    }
-}
-
 fn bench(c: &mut Criterion) {
     for n in [100, 1_000, 10_000] {
         report(n);
     }
-    let mut yardstick = RapierAlone::new(10_000);
-    let scalar = ScalarYardstick::new();
     for n in [100, 1_000, 10_000] {
-        report_coupled(n, &mut yardstick, &scalar);
+        report_coupled(n);
     }
     let mut group = c.benchmark_group("world");
     group.sample_size(20);

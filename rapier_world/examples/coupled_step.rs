@@ -95,7 +95,7 @@ fn main() {
     let mut runners = runners;
     let before: Vec<_> = runners.iter().map(|r| *r.timings()).collect();
     let mut wall = vec![0.0; runners.len()];
-    // Physics B/A of each macro step pair: its median shrugs off a burst of the VM's noise
+    // Physics B/A of each macro step pair: its median shrugs off a burst of the machine's noise
     // that lands on one side only, where the ratio of the sums does not.
     let mut ratios = Vec::with_capacity(steps);
     let mut body = || {

@@ -1079,7 +1079,7 @@ impl PhysicsWorld {
 
         // A split world on a pool of two or more threads: each region's thread does all of its
         // robots' work around its own rapier step, in two joins per step instead of four (the
-        // ghosts are synced in between). On a loaded two-core VM waking the pool's other thread
+        // ghosts are synced in between). On a loaded two-core machine waking the pool's other thread
         // cost about as much as a 1,000-robot pass itself, so the passes were no faster in
         // parallel than serially. Not with rapier's `parallel` feature (see `solve_by_chunks`).
         let fused = parallel && self.cut.is_some() && !cfg!(feature = "parallel");
