@@ -2,6 +2,7 @@
 //!
 //! `cargo run --release` runs the embedded default scenario and prints a table per phase.
 
+mod interrupt;
 mod render;
 
 use std::path::PathBuf;
@@ -10,10 +11,10 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use isoswarm_core::contour::ZeroContour;
-use isoswarm_core::record;
 use isoswarm_core::scenario::{RobotModel, Scenario};
 use isoswarm_core::shapes::Shape;
 use isoswarm_core::sim::{PhaseSummary, Plant, Runner, contour_resolution, point_mass_runner};
+use isoswarm_trace::record;
 use serde::Serialize;
 
 /// Prints a line to stdout; a closed pipe (`isoswarm … | head`) ends the program quietly
@@ -203,7 +204,7 @@ fn real_main() -> Result<()> {
             scenario,
         } => {
             let s = Scenario::load(&scenario)?;
-            let r = isoswarm_core::import::import_poses(&input, topic.as_deref(), &s, &out)?;
+            let r = isoswarm_trace::import::import_poses(&input, topic.as_deref(), &s, &out)?;
             say!(
                 "imported {} steps of {} robots from {} ({}, {}) with scenario {}: wrote {} ({} messages)",
                 r.steps,
@@ -366,7 +367,8 @@ fn run_scenario<P: Plant>(
     let meta = record::RecordingMeta::from_scenario(s, &runner.controller, recorded_glyph);
     let options = record::RecordOptions::from_scenario(s);
     let mut rec = record::Recorder::create(&trace, &meta, options, &runner.controller)?;
-    record::install_interrupt_handler()?;
+    let stop =
+        interrupt::stop_on_signals().context("cannot register the Ctrl-C/SIGTERM handler")?;
     let bar = indicatif::ProgressBar::new((s.duration_s() * 10.0).round() as u64);
     bar.set_style(
         indicatif::ProgressStyle::with_template("{bar:40} {msg}")
@@ -375,7 +377,7 @@ fn run_scenario<P: Plant>(
     );
     let started = Instant::now();
     let setup_s = (started - wall).as_secs_f64();
-    let run = record::run_recorded(&mut runner, &mut rec, s.duration_s(), |r, _| {
+    let run = record::run_recorded(&mut runner, &mut rec, s.duration_s(), &stop, |r, _| {
         if r.steps() % 10 == 0 {
             let t = r.time();
             let rtf = t / started.elapsed().as_secs_f64().max(1e-9);
@@ -522,7 +524,7 @@ fn render_gif(
     fps: u16,
     width: u32,
 ) -> Result<()> {
-    use isoswarm_core::trace::{TraceEvent, TraceReader};
+    use isoswarm_trace::read::{TraceEvent, TraceReader};
     if fps == 0 || !(16..=4096).contains(&width) {
         bail!("--fps must be at least 1 and --width between 16 and 4096");
     }
@@ -614,7 +616,7 @@ fn replay_trace(
     max_listed: usize,
     dt: Option<f64>,
 ) -> Result<()> {
-    use isoswarm_core::replay::{ReplayOptions, replay};
+    use isoswarm_trace::replay::{ReplayOptions, replay};
     let options = ReplayOptions {
         tolerance,
         max_listed,

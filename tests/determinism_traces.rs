@@ -8,9 +8,9 @@
 
 use std::path::Path;
 
-use isoswarm_core::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph, topics};
 use isoswarm_core::scenario::{RobotModel, Scenario};
 use isoswarm_core::sim::point_mass_runner;
+use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph, topics};
 
 /// Records `s` to `path` as `isoswarm run` does.
 fn record_scenario(s: &Scenario, path: &Path) {
@@ -27,7 +27,14 @@ fn record_scenario(s: &Scenario, path: &Path) {
             &runner.controller,
         )
         .expect("create");
-        record::run_recorded(&mut runner, &mut rec, s.duration_s(), |_, _| {}).expect("run");
+        record::run_recorded(
+            &mut runner,
+            &mut rec,
+            s.duration_s(),
+            &Default::default(),
+            |_, _| {},
+        )
+        .expect("run");
         rec.finish().expect("finish");
     }
     match s.robots.model {

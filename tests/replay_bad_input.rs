@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use isoswarm_core::replay::{ReplayOptions, replay};
+use isoswarm_trace::replay::{ReplayOptions, replay};
 
 fn golden(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -150,7 +150,7 @@ fn a_truncated_trace_replays_up_to_its_last_complete_chunk_and_says_so() {
     // A point-mass run recorded in small chunks, so that a cut keeps several of them.
     let full = tmp("small_chunks.mcap");
     {
-        use isoswarm_core::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
+        use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
         let mut s = isoswarm_core::scenario::Scenario::builtin("grasp_point_mass").expect("s");
         s.duration = toml::Spanned::new(0..0, 3.0);
         let (mut runner, _) = isoswarm_core::sim::point_mass_runner(&s).expect("runner");
@@ -161,7 +161,14 @@ fn a_truncated_trace_replays_up_to_its_last_complete_chunk_and_says_so() {
             ..RecordOptions::from_scenario(&s)
         };
         let mut rec = Recorder::create(&full, &meta, options, &runner.controller).expect("create");
-        record::run_recorded(&mut runner, &mut rec, s.duration_s(), |_, _| {}).expect("run");
+        record::run_recorded(
+            &mut runner,
+            &mut rec,
+            s.duration_s(),
+            &Default::default(),
+            |_, _| {},
+        )
+        .expect("run");
         rec.finish().expect("finish");
     }
     let bytes = std::fs::read(&full).expect("golden");

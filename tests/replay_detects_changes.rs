@@ -8,10 +8,10 @@
 use std::path::{Path, PathBuf};
 
 use isoswarm_core::Similarity;
-use isoswarm_core::record::{RecordOptions, Recorder, RecordingMeta, RobotGlyph};
-use isoswarm_core::replay::{ReplayOptions, replay};
 use isoswarm_core::scenario::Scenario;
 use isoswarm_core::sim::{Plant as _, point_mass_runner};
+use isoswarm_trace::record::{RecordOptions, Recorder, RecordingMeta, RobotGlyph};
+use isoswarm_trace::replay::{ReplayOptions, replay};
 
 const STEPS: usize = 30;
 const ALTERED_STEP: usize = 20;
@@ -116,7 +116,7 @@ fn one_altered_value_is_the_one_mismatch_reported() {
 
     // The report serialises (the `--report` JSON) and reads back.
     let json = serde_json::to_string(&r).expect("json");
-    let back: isoswarm_core::replay::ReplayReport = serde_json::from_str(&json).expect("back");
+    let back: isoswarm_trace::replay::ReplayReport = serde_json::from_str(&json).expect("back");
     assert_eq!(back, r);
 
     // Within a tolerance above the change, it passes; just below, it does not.

@@ -8,11 +8,11 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use isoswarm_core::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
-use isoswarm_core::replay::{ReplayOptions, replay};
 use isoswarm_core::scenario::{RobotModel, Scenario};
 use isoswarm_core::sim::{PhaseSummary, point_mass_runner};
-use isoswarm_core::trace::TraceReader;
+use isoswarm_trace::read::TraceReader;
+use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
+use isoswarm_trace::replay::{ReplayOptions, replay};
 
 const GOLDEN: [&str; 3] = ["er1_split_short", "grasp_short", "grasp_point_mass_short"];
 
@@ -37,8 +37,14 @@ fn record_like_the_cli(s: &Scenario, path: &Path) -> Vec<PhaseSummary> {
             &runner.controller,
         )
         .expect("create");
-        let (_, summaries) =
-            record::run_recorded(&mut runner, &mut rec, s.duration_s(), |_, _| {}).expect("run");
+        let (_, summaries) = record::run_recorded(
+            &mut runner,
+            &mut rec,
+            s.duration_s(),
+            &Default::default(),
+            |_, _| {},
+        )
+        .expect("run");
         rec.finish().expect("finish");
         summaries
     }

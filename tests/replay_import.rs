@@ -5,10 +5,10 @@
 
 use std::path::{Path, PathBuf};
 
-use isoswarm_core::import::{ImportError, import_poses};
-use isoswarm_core::replay::{ReplayOptions, replay};
 use isoswarm_core::scenario::Scenario;
-use isoswarm_core::trace::TraceReader;
+use isoswarm_trace::import::{ImportError, import_poses};
+use isoswarm_trace::read::TraceReader;
+use isoswarm_trace::replay::{ReplayOptions, replay};
 
 fn sample() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/traces/foreign_poses.mcap")

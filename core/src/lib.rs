@@ -33,16 +33,12 @@ pub mod fastmath;
 pub mod frame;
 pub mod grid;
 pub mod implicit;
-pub mod import;
 pub mod metrics;
 pub mod params;
 pub mod pointmass;
-pub mod record;
-pub mod replay;
 pub mod scenario;
 pub mod shapes;
 pub mod sim;
-pub mod trace;
 
 pub use component::{Component, Variable, VariableTable};
 pub use controller::{LibraryEntry, SwarmController};

@@ -84,7 +84,7 @@ impl IntoPyErr for CoreComponentError {
     }
 }
 
-impl IntoPyErr for isoswarm_core::record::RecordError {
+impl IntoPyErr for isoswarm_trace::record::RecordError {
     fn into_py_err(self) -> PyErr {
         RecordError::new_err(self.to_string())
     }

@@ -10,11 +10,11 @@ use std::sync::Mutex;
 
 use isoswarm_core::contour::Bounds;
 use isoswarm_core::implicit::Similarity;
-use isoswarm_core::record::{
+use isoswarm_core::sim::Truth;
+use isoswarm_trace::record::{
     RecordOptions, Recorder, RecordingMeta, RecordingSummary, RobotGlyph, ShapeRecord,
     shape_source_text,
 };
-use isoswarm_core::sim::Truth;
 use numpy::PyArrayMethods;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;

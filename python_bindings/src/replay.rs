@@ -1,9 +1,9 @@
-//! `isoswarm.replay`: the core's trace replay (`isoswarm_core::replay`), run with the GIL
+//! `isoswarm.replay`: the core's trace replay (`isoswarm_trace::replay`), run with the GIL
 //! released, returning a `ReplayReport`.
 
 use std::path::PathBuf;
 
-use isoswarm_core::replay::{ReplayError, ReplayOptions, ReplayReport};
+use isoswarm_trace::replay::{ReplayError, ReplayOptions, ReplayReport};
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -139,7 +139,7 @@ pub fn replay(
         dt,
     };
     let result = py
-        .detach(|| catch(|| isoswarm_core::replay::replay(&path, &options)))
+        .detach(|| catch(|| isoswarm_trace::replay::replay(&path, &options)))
         .map_err(internal)?;
     match result {
         Ok(inner) => Ok(PyReplayReport { inner }),

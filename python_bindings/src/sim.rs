@@ -6,11 +6,11 @@ use std::sync::Mutex;
 
 use isoswarm_core::metrics::StepMetrics;
 use isoswarm_core::pointmass::PointMassWorld;
-use isoswarm_core::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
 use isoswarm_core::scenario::{RobotModel, Scenario};
 use isoswarm_core::shapes::Shape;
 use isoswarm_core::sim::{Phase, PhaseSummary, Runner, point_mass_runner};
 use isoswarm_core::{Component, LibraryEntry, SwarmController};
+use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::{PyIndexError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -392,7 +392,7 @@ impl PySimulation {
                 let Some(rec) = rec.as_mut() else {
                     return r.run(until, |_, m| last = Some(m.metrics)).py();
                 };
-                // The same per-step logging as `isoswarm run` (core::record::run_recorded).
+                // The same per-step logging as `isoswarm run` (isoswarm_trace::record::run_recorded).
                 let dt = r.settings.control_dt;
                 let mut failed = None;
                 let (out, _) = r

@@ -1,6 +1,6 @@
 """The recorder's MCAP trace read by the independent Python `mcap` reader.
 
-Runs `cargo run --release -p isoswarm-core --example record_sample` (honouring
+Runs `cargo run --release -p isoswarm-trace --example record_sample` (honouring
 CARGO_TARGET_DIR), then checks the summary and index, decodes the protobuf channels with the
 descriptors stored in the file, and validates every JSON message against its channel's schema.
 
@@ -34,7 +34,7 @@ def trace(tmp_path_factory):
     if prebuilt:
         cmd = [os.path.join(prebuilt, "examples", "record_sample")] + args
     else:
-        cmd = ["cargo", "run", "--release", "-q", "-p", "isoswarm-core",
+        cmd = ["cargo", "run", "--release", "-q", "-p", "isoswarm-trace",
                "--example", "record_sample", "--"] + args
     subprocess.run(cmd, cwd=REPO, check=True, env=os.environ.copy(), timeout=1800)
     return path

@@ -7,7 +7,7 @@ mod trace_support;
 use std::collections::BTreeMap;
 use std::io::BufWriter;
 
-use isoswarm_core::trace::{TraceError, TraceReader};
+use isoswarm_trace::read::{TraceError, TraceReader};
 use mcap::records::Metadata;
 use trace_support::temp_path;
 

@@ -3,9 +3,9 @@
 //! message or the `finish` that met it, instead of losing the run silently. The writer runs on
 //! a thread of its own, so the failure surfaces at the next message, or at `finish`.
 
-use isoswarm_core::record::{RecordError, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
 use isoswarm_core::scenario::Scenario;
 use isoswarm_core::sim::point_mass_runner;
+use isoswarm_trace::record::{RecordError, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
 
 #[test]
 fn a_full_disk_is_reported_with_the_file_and_never_panics() {

@@ -39,15 +39,15 @@
 //! array variables are `repeated` and packed. Reals go on the wire as their IEEE-754 bits, so
 //! decoding is bit-exact.
 //!
-//! # Stopping cleanly on Ctrl-C or SIGTERM
+//! # Stopping cleanly
 //!
-//! A run loop calls [`install_interrupt_handler`] once, checks [`interrupted`] after each macro
-//! step, stops when it is set and calls [`Recorder::finish`]; the file is then complete and
-//! indexed. A second Ctrl-C while the first is being handled exits at once (status 130).
+//! A run loop checks a stop flag after each macro step (the command line sets it on Ctrl-C or
+//! SIGTERM), stops when it is set and calls [`Recorder::finish`]; the file is then complete and
+//! indexed.
 //!
 //! ```no_run
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
-//! use isoswarm_core::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
+//! use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
 //! use isoswarm_core::scenario::Scenario;
 //! use isoswarm_core::sim::{Plant, point_mass_runner};
 //!
@@ -56,9 +56,9 @@
 //! let meta = RecordingMeta::from_scenario(&s, &runner.controller, RobotGlyph::for_scenario(&s));
 //! let mut rec = Recorder::create("run.mcap", &meta, RecordOptions::from_scenario(&s),
 //!     &runner.controller)?;
-//! record::install_interrupt_handler()?;
+//! let stop = std::sync::atomic::AtomicBool::new(false); // set by a signal handler, say
 //! rec.log_parameters(0.0, &runner.controller)?;
-//! while runner.time() < s.duration_s() && !record::interrupted() {
+//! while runner.time() < s.duration_s() && !stop.load(std::sync::atomic::Ordering::Relaxed) {
 //!     let t = runner.time();
 //!     let m = runner.step()?;
 //!     if m.phase_started.is_some() {
@@ -78,29 +78,24 @@ use std::collections::BTreeMap;
 use std::fs::File;
 use std::io::{BufWriter, Write as _};
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::sync::OnceLock;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::thread::JoinHandle;
 
 use mcap::McapError;
 use mcap::records::{MessageHeader, Metadata};
-use prost::Message as _;
-use prost_types::field_descriptor_proto::{Label, Type};
-use prost_types::{
-    DescriptorProto, FieldDescriptorProto, FieldOptions, FileDescriptorProto, FileDescriptorSet,
-};
 use serde_json::json;
 
-use crate::component::{Causality, Component, ValueType, VariableTable};
-use crate::contour::{Bounds, ZeroContour};
-use crate::controller::SwarmController;
-use crate::error::ComponentError;
-use crate::implicit::ImplicitFunction;
-use crate::metrics::StepMetrics;
-use crate::scenario::{RobotModel, Scenario};
-use crate::sim::{PhaseSummary, Plant, Runner, Truth};
+pub use crate::proto::field_name;
+use crate::proto::*;
+use isoswarm_core::component::{Causality, Component};
+use isoswarm_core::contour::{Bounds, ZeroContour};
+use isoswarm_core::controller::SwarmController;
+use isoswarm_core::error::ComponentError;
+use isoswarm_core::implicit::ImplicitFunction;
+use isoswarm_core::metrics::StepMetrics;
+use isoswarm_core::scenario::{RobotModel, Scenario};
+use isoswarm_core::sim::{PhaseSummary, Plant, Runner, Truth};
 
 /// Version of the trace layout (channels, schemas, metadata). A reader refuses other versions.
 pub const TRACE_FORMAT_VERSION: u32 = 1;
@@ -210,9 +205,6 @@ pub enum RecordError {
     /// A step of the run failed.
     #[error("run step failed: {0}")]
     Step(#[from] ComponentError),
-    /// Registering the signal handler failed.
-    #[error("cannot register the Ctrl-C/SIGTERM handler: {0}")]
-    Signal(std::io::Error),
 }
 
 /// How robots are drawn in the Foxglove scene.
@@ -299,14 +291,17 @@ impl RecordingMeta {
             shapes,
             robot_glyph: glyph,
             arena: s.arena,
-            control_dt: Some(crate::sim::settings_of(s).control_dt),
+            control_dt: Some(isoswarm_core::sim::settings_of(s).control_dt),
         }
     }
 }
 
 /// The TOML text of shape `name`: a shipped shape's embedded text, else the file at that path.
 pub fn shape_source_text(name: &str) -> Option<String> {
-    if let Some((_, t)) = crate::shapes::BUILTIN.iter().find(|(n, _)| *n == name) {
+    if let Some((_, t)) = isoswarm_core::shapes::BUILTIN
+        .iter()
+        .find(|(n, _)| *n == name)
+    {
         return Some((*t).to_string());
     }
     let p = Path::new(name);
@@ -338,7 +333,7 @@ impl Default for RecordOptions {
             truth_hz: 10.0,
             scene_hz: 10.0,
             grid_resolution: 0.2,
-            contour_resolution: crate::sim::CONTOUR_RESOLUTION,
+            contour_resolution: isoswarm_core::sim::CONTOUR_RESOLUTION,
             chunk_size: 1024 * 1024,
         }
     }
@@ -375,272 +370,6 @@ impl RecordingSummary {
     pub fn total_messages(&self) -> u64 {
         self.messages.values().sum()
     }
-}
-
-// ---------------------------------------------------------------------------------------------
-// Interrupt flag
-
-static INTERRUPT: OnceLock<Arc<AtomicBool>> = OnceLock::new();
-
-/// Registers SIGINT (Ctrl-C) and SIGTERM handlers that set the flag [`interrupted`] reads.
-/// Idempotent. While the flag is set, a second signal exits the process at once with status 130.
-pub fn install_interrupt_handler() -> Result<(), RecordError> {
-    if INTERRUPT.get().is_some() {
-        return Ok(());
-    }
-    let flag = Arc::new(AtomicBool::new(false));
-    for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
-        // Order matters: the conditional shutdown sees the flag before this signal sets it.
-        signal_hook::flag::register_conditional_shutdown(sig, 130, Arc::clone(&flag))
-            .map_err(RecordError::Signal)?;
-        signal_hook::flag::register(sig, Arc::clone(&flag)).map_err(RecordError::Signal)?;
-    }
-    let _ = INTERRUPT.set(flag);
-    Ok(())
-}
-
-/// Whether Ctrl-C or SIGTERM arrived since [`install_interrupt_handler`] (false if never
-/// installed). A run loop checks it each step, stops, and calls [`Recorder::finish`].
-pub fn interrupted() -> bool {
-    INTERRUPT.get().is_some_and(|f| f.load(Ordering::SeqCst))
-}
-
-// ---------------------------------------------------------------------------------------------
-// Protobuf schema generation and wire encoding
-
-/// One field of a generated message.
-#[derive(Debug, Clone)]
-struct PlanField {
-    /// Index of the variable in the table (`None` for a hand-written field).
-    var: Option<usize>,
-    vr: u32,
-    number: u32,
-    ty: ValueType,
-    array: bool,
-}
-
-/// The protobuf field name of a variable: dots become underscores.
-pub fn field_name(variable: &str) -> String {
-    variable.replace('.', "_")
-}
-
-fn valid_ident(s: &str) -> bool {
-    let mut c = s.chars();
-    matches!(c.next(), Some(ch) if ch.is_ascii_alphabetic() || ch == '_')
-        && c.all(|ch| ch.is_ascii_alphanumeric() || ch == '_')
-}
-
-/// Builds the message plan and its `FileDescriptorSet` for the variables of `causalities`.
-fn generate(
-    table: &VariableTable,
-    causalities: &[Causality],
-    message: &'static str,
-) -> Result<(Vec<PlanField>, Vec<u8>), RecordError> {
-    let mut plan = Vec::new();
-    let mut fields = vec![field_proto("t", 1, ValueType::Real, false)];
-    let mut names = vec!["t".to_string()];
-    for (i, v) in table.variables().iter().enumerate() {
-        if !causalities.contains(&v.causality) {
-            continue;
-        }
-        let name = field_name(&v.name);
-        if !valid_ident(&name) {
-            return Err(RecordError::Schema {
-                message,
-                reason: format!("variable '{}' gives field name '{name}'", v.name),
-            });
-        }
-        if names.contains(&name) {
-            return Err(RecordError::Schema {
-                message,
-                reason: format!("variable '{}' collides with another field '{name}'", v.name),
-            });
-        }
-        let number = plan.len() as u32 + 2;
-        fields.push(field_proto(&name, number, v.value_type, v.is_array()));
-        names.push(name);
-        plan.push(PlanField {
-            var: Some(i),
-            vr: v.value_reference,
-            number,
-            ty: v.value_type,
-            array: v.is_array(),
-        });
-    }
-    Ok((plan, descriptor_set(message, fields)))
-}
-
-fn field_proto(name: &str, number: u32, ty: ValueType, repeated: bool) -> FieldDescriptorProto {
-    let t = match ty {
-        ValueType::Real => Type::Double,
-        ValueType::Integer => Type::Sint64,
-        ValueType::Boolean => Type::Bool,
-    };
-    FieldDescriptorProto {
-        name: Some(name.to_string()),
-        number: Some(number as i32),
-        label: Some(if repeated {
-            Label::Repeated
-        } else {
-            Label::Optional
-        } as i32),
-        r#type: Some(t as i32),
-        json_name: Some(name.to_string()),
-        options: repeated.then(|| FieldOptions {
-            packed: Some(true),
-            ..Default::default()
-        }),
-        ..Default::default()
-    }
-}
-
-/// A `FileDescriptorSet` holding one proto3 file with one message named `full_name`.
-fn descriptor_set(full_name: &str, fields: Vec<FieldDescriptorProto>) -> Vec<u8> {
-    let (package, name) = full_name.rsplit_once('.').unwrap_or(("", full_name));
-    let file = FileDescriptorProto {
-        name: Some(format!("{}.proto", full_name.replace('.', "/"))),
-        package: Some(package.to_string()),
-        message_type: vec![DescriptorProto {
-            name: Some(name.to_string()),
-            field: fields,
-            ..Default::default()
-        }],
-        syntax: Some("proto3".to_string()),
-        ..Default::default()
-    };
-    FileDescriptorSet { file: vec![file] }.encode_to_vec()
-}
-
-#[inline]
-fn put_varint(buf: &mut Vec<u8>, mut v: u64) {
-    while v >= 0x80 {
-        buf.push((v as u8) | 0x80);
-        v >>= 7;
-    }
-    buf.push(v as u8);
-}
-
-#[inline]
-fn varint_len(v: u64) -> usize {
-    (64 - (v | 1).leading_zeros() as usize).div_ceil(7)
-}
-
-#[inline]
-fn zigzag(v: i64) -> u64 {
-    ((v << 1) ^ (v >> 63)) as u64
-}
-
-const WIRE_VARINT: u32 = 0;
-const WIRE_I64: u32 = 1;
-const WIRE_LEN: u32 = 2;
-
-#[inline]
-fn put_tag(buf: &mut Vec<u8>, number: u32, wire: u32) {
-    put_varint(buf, u64::from((number << 3) | wire));
-}
-
-fn put_double(buf: &mut Vec<u8>, number: u32, v: f64) {
-    put_tag(buf, number, WIRE_I64);
-    buf.extend_from_slice(&v.to_le_bytes());
-}
-
-fn put_doubles(buf: &mut Vec<u8>, number: u32, vs: &[f64]) {
-    if vs.is_empty() {
-        return;
-    }
-    put_tag(buf, number, WIRE_LEN);
-    put_varint(buf, 8 * vs.len() as u64);
-    for v in vs {
-        buf.extend_from_slice(&v.to_le_bytes());
-    }
-}
-
-fn put_sint64s(buf: &mut Vec<u8>, number: u32, vs: &[i64]) {
-    if vs.is_empty() {
-        return;
-    }
-    put_tag(buf, number, WIRE_LEN);
-    let len: usize = vs.iter().map(|&v| varint_len(zigzag(v))).sum();
-    put_varint(buf, len as u64);
-    for &v in vs {
-        put_varint(buf, zigzag(v));
-    }
-}
-
-fn put_bools(buf: &mut Vec<u8>, number: u32, vs: &[bool]) {
-    if vs.is_empty() {
-        return;
-    }
-    put_tag(buf, number, WIRE_LEN);
-    put_varint(buf, vs.len() as u64);
-    buf.extend(vs.iter().map(|&b| b as u8));
-}
-
-/// Reusable scratch for reading a component's variables.
-#[derive(Debug, Default)]
-struct Scratch {
-    reals: Vec<f64>,
-    ints: Vec<i64>,
-    bools: Vec<bool>,
-}
-
-/// Appends the fields of `plan` read from component `c` to `buf`.
-fn encode_vars<C: Component + ?Sized>(
-    buf: &mut Vec<u8>,
-    plan: &[PlanField],
-    c: &C,
-    s: &mut Scratch,
-    topic: &'static str,
-) -> Result<(), RecordError> {
-    let err = |source| RecordError::Component { topic, source };
-    for f in plan {
-        let len = match f.var {
-            Some(i) => c.table().variables()[i].len(),
-            None => 0,
-        };
-        match f.ty {
-            ValueType::Real => {
-                s.reals.resize(len, 0.0);
-                c.get_real(f.vr, 0, &mut s.reals).map_err(err)?;
-                if f.array {
-                    put_doubles(buf, f.number, &s.reals);
-                } else if let Some(&v) = s.reals.first() {
-                    put_double(buf, f.number, v);
-                }
-            }
-            ValueType::Integer => {
-                s.ints.resize(len, 0);
-                c.get_integer(f.vr, 0, &mut s.ints).map_err(err)?;
-                if f.array {
-                    put_sint64s(buf, f.number, &s.ints);
-                } else if let Some(&v) = s.ints.first() {
-                    put_tag(buf, f.number, WIRE_VARINT);
-                    put_varint(buf, zigzag(v));
-                }
-            }
-            ValueType::Boolean => {
-                s.bools.resize(len, false);
-                c.get_boolean(f.vr, 0, &mut s.bools).map_err(err)?;
-                if f.array {
-                    put_bools(buf, f.number, &s.bools);
-                } else if let Some(&v) = s.bools.first() {
-                    put_tag(buf, f.number, WIRE_VARINT);
-                    put_varint(buf, v as u64);
-                }
-            }
-        }
-    }
-    Ok(())
-}
-
-/// The fixed `isoswarm.TruthPoses` descriptor: t, x, y, theta, vx, vy (double), active (bool).
-fn truth_descriptor() -> Vec<u8> {
-    let mut fields = vec![field_proto("t", 1, ValueType::Real, false)];
-    for (i, n) in ["x", "y", "theta", "vx", "vy"].iter().enumerate() {
-        fields.push(field_proto(n, i as u32 + 2, ValueType::Real, true));
-    }
-    fields.push(field_proto("active", 7, ValueType::Boolean, true));
-    descriptor_set(schema_names::TRUTH, fields)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1695,7 +1424,7 @@ impl Recorder {
                     a,
                     self.options
                         .contour_resolution
-                        .max(crate::sim::contour_resolution(&a)),
+                        .max(isoswarm_core::sim::contour_resolution(&a)),
                 );
                 &extracted
             }
@@ -1890,20 +1619,21 @@ pub struct RunOutcome {
     pub steps: u64,
     /// Simulated time reached (s).
     pub t_end: f64,
-    /// Whether it stopped early on Ctrl-C / SIGTERM (see [`interrupted`]).
+    /// Whether it stopped early because the stop flag was set.
     pub interrupted: bool,
 }
 
 /// Runs `runner` until `until` (s), recording everything: the parameters (at start and on
 /// change), each function switch, the controller's inputs and outputs every step, truth and
 /// scene at their rates, and the metrics; `observe` is called after each step. Stops early,
-/// with a complete file still to [`Recorder::finish`], when [`interrupted`] becomes true.
+/// with a complete file still to [`Recorder::finish`], once `stop` is set.
 /// Returns how the run ended and the summary of every phase (as [`Runner::run`]).
 pub fn run_recorded<P: Plant>(
     runner: &mut Runner<P>,
     rec: &mut Recorder,
     until: f64,
-    mut observe: impl FnMut(&Runner<P>, &crate::sim::MacroStep),
+    stop: &AtomicBool,
+    mut observe: impl FnMut(&Runner<P>, &isoswarm_core::sim::MacroStep),
 ) -> Result<(RunOutcome, Vec<PhaseSummary>), RecordError> {
     log_start(rec, runner)?;
     let dt = runner.settings.control_dt;
@@ -1917,7 +1647,7 @@ pub fn run_recorded<P: Plant>(
             return false;
         }
         observe(r, m);
-        !interrupted()
+        !stop.load(Ordering::Relaxed)
     })?;
     if let Some(e) = failed {
         return Err(e);
@@ -1950,7 +1680,7 @@ pub fn log_start<P: Plant>(rec: &mut Recorder, runner: &Runner<P>) -> Result<(),
 pub fn log_step<P: Plant>(
     rec: &mut Recorder,
     r: &Runner<P>,
-    m: &crate::sim::MacroStep,
+    m: &isoswarm_core::sim::MacroStep,
     t: f64,
 ) -> Result<(), RecordError> {
     if m.phase_started.is_some() {
@@ -1959,7 +1689,7 @@ pub fn log_step<P: Plant>(
         let a = rec.arena();
         let shared = r.contour().filter(|_| {
             r.settings.metric_bounds == Some(a)
-                && rec.options.contour_resolution <= crate::sim::contour_resolution(&a)
+                && rec.options.contour_resolution <= isoswarm_core::sim::contour_resolution(&a)
         });
         rec.log_function_with(t, &r.controller, shared)?;
     }
@@ -2005,7 +1735,7 @@ mod tests {
 
     #[test]
     fn every_shipped_shape_has_its_source_text() {
-        for n in crate::shapes::Shape::builtin_names() {
+        for n in isoswarm_core::shapes::Shape::builtin_names() {
             assert!(shape_source_text(n).is_some(), "{n}");
         }
     }

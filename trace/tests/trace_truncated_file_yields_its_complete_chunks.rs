@@ -3,7 +3,7 @@
 
 mod trace_support;
 
-use isoswarm_core::trace::{TraceError, TraceEvent, TraceReader};
+use isoswarm_trace::read::{TraceError, TraceEvent, TraceReader};
 use trace_support::{record_short_run, temp_path};
 
 #[test]

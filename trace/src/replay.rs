@@ -28,8 +28,8 @@
 //! in 3.2 s with the same 37 MB.
 //!
 //! ```no_run
-//! # fn main() -> Result<(), isoswarm_core::replay::ReplayError> {
-//! use isoswarm_core::replay::{ReplayOptions, replay};
+//! # fn main() -> Result<(), isoswarm_trace::replay::ReplayError> {
+//! use isoswarm_trace::replay::{ReplayOptions, replay};
 //!
 //! let report = replay("run.mcap", &ReplayOptions::default())?;
 //! println!("{}", report.summary());
@@ -41,14 +41,14 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use crate::component::Component;
-use crate::controller::{LibraryEntry, SwarmController};
-use crate::frame::{ControlOutput, SensorFrame};
-use crate::implicit::{ImplicitFunction, Similarity};
-use crate::params::ControllerParams;
+use crate::read::{ParameterRecord, TraceError, TraceEvent, TraceReader, Values};
 use crate::record::topics;
-use crate::scenario::Scenario;
-use crate::trace::{ParameterRecord, TraceError, TraceEvent, TraceReader, Values};
+use isoswarm_core::component::Component;
+use isoswarm_core::controller::{LibraryEntry, SwarmController};
+use isoswarm_core::frame::{ControlOutput, SensorFrame};
+use isoswarm_core::implicit::{ImplicitFunction, Similarity};
+use isoswarm_core::params::ControllerParams;
+use isoswarm_core::scenario::Scenario;
 
 /// How to replay.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -367,7 +367,7 @@ fn dt_of(path: &str, scenario_text: &str) -> Result<f64, ReplayError> {
             path: path.into(),
             message: format!("metadata 'scenario': {e}"),
         })?;
-    Ok(crate::sim::settings_of(&s).control_dt)
+    Ok(isoswarm_core::sim::settings_of(&s).control_dt)
 }
 
 /// Replays the trace at `path` (see the [module docs](self)).
@@ -489,13 +489,14 @@ pub fn replay(
                 custom_changed = true;
             }
             TraceEvent::Controller(mut rec) => {
-                let refused =
-                    |step: u64, t: f64, e: crate::error::ComponentError| ReplayError::Controller {
+                let refused = |step: u64, t: f64, e: isoswarm_core::error::ComponentError| {
+                    ReplayError::Controller {
                         path: shown.clone(),
                         step,
                         t,
                         message: e.to_string(),
-                    };
+                    }
+                };
                 let c = match ctrl.as_mut() {
                     Some(c) => {
                         if let Some(p) = pending_params.take() {
@@ -681,7 +682,7 @@ mod tests {
             p,
             vec![LibraryEntry {
                 name: "er1_ellipse".into(),
-                function: crate::shapes::Shape::builtin("er1_ellipse")
+                function: isoswarm_core::shapes::Shape::builtin("er1_ellipse")
                     .expect("shipped")
                     .function,
             }],
@@ -690,7 +691,7 @@ mod tests {
         // The same fields the recorder writes: every parameter of the table, by field name.
         let mut fields = Vec::new();
         for v in c.table().variables() {
-            use crate::component::{Causality, ValueType};
+            use isoswarm_core::component::{Causality, ValueType};
             if !matches!(
                 v.causality,
                 Causality::Parameter | Causality::StructuralParameter

@@ -6,8 +6,8 @@
 //! variable table lists fields in another order still decodes.
 //!
 //! ```no_run
-//! # fn main() -> Result<(), isoswarm_core::trace::TraceError> {
-//! use isoswarm_core::trace::{TraceEvent, TraceReader};
+//! # fn main() -> Result<(), isoswarm_trace::read::TraceError> {
+//! use isoswarm_trace::read::{TraceEvent, TraceReader};
 //!
 //! let mut trace = TraceReader::open("run.mcap")?;
 //! println!("scenario {}", trace.meta().scenario_name);
@@ -26,23 +26,21 @@
 
 use std::collections::{HashMap, VecDeque};
 use std::fs::File;
-use std::io::{BufReader, Read};
+use std::io::Read as _;
 use std::path::Path;
 
-use mcap::records::{self, Record};
-use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
-use prost::Message as _;
-use prost_types::field_descriptor_proto::Type;
-use prost_types::{FieldDescriptorProto, FileDescriptorSet};
+use mcap::records;
 use serde::Deserialize;
 
-use crate::component::ValueType;
-use crate::frame::{ControlOutput, SensorFrame};
-use crate::implicit::{ImplicitFunction, Similarity};
-use crate::metrics::StepMetrics;
+use crate::proto::*;
 use crate::record::{
     ShapeRecord, TRACE_FORMAT_VERSION, field_name, metadata_names, schema_names, topics,
 };
+use crate::source::{Rec, Source, SourceError, read_summary};
+use isoswarm_core::component::ValueType;
+use isoswarm_core::frame::{ControlOutput, SensorFrame};
+use isoswarm_core::implicit::{ImplicitFunction, Similarity};
+use isoswarm_core::metrics::StepMetrics;
 
 /// Why a trace could not be read.
 #[derive(Debug, thiserror::Error)]
@@ -202,7 +200,7 @@ pub enum Values {
 }
 
 impl Values {
-    fn empty(ty: ValueType) -> Self {
+    pub(crate) fn empty(ty: ValueType) -> Self {
         match ty {
             ValueType::Real => Self::Real(Vec::new()),
             ValueType::Integer => Self::Integer(Vec::new()),
@@ -335,393 +333,6 @@ pub struct Truncation {
     /// Simulated time (s) of the last message read.
     pub after: Option<f64>,
 }
-
-// ---------------------------------------------------------------------------------------------
-// Record source: the sans-io linear reader fed from the file in bounded reads.
-
-enum Rec {
-    Schema {
-        id: u16,
-        name: String,
-        encoding: String,
-        data: Vec<u8>,
-    },
-    Channel(records::Channel),
-    Message {
-        channel_id: u16,
-        log_time: u64,
-        data: Vec<u8>,
-    },
-    Metadata(records::Metadata),
-    DataEnd,
-    Other,
-}
-
-enum SourceError {
-    Eof,
-    Mcap(mcap::McapError),
-    Io(std::io::Error),
-}
-
-struct Source {
-    file: BufReader<File>,
-    reader: LinearReader,
-    offset: u64,
-}
-
-/// Largest single read (bytes): memory grows with data actually present, not with a length
-/// field read from a damaged file.
-const MAX_READ: usize = 1 << 20;
-
-/// Largest record or chunk accepted (bytes).
-const RECORD_LIMIT: usize = 512 << 20;
-
-impl Source {
-    fn new(file: File) -> Self {
-        let options = LinearReaderOptions::default()
-            .with_prevalidate_chunk_crcs(true)
-            .with_record_length_limit(RECORD_LIMIT);
-        Self {
-            file: BufReader::with_capacity(1 << 16, file),
-            reader: LinearReader::new_with_options(options),
-            offset: 0,
-        }
-    }
-
-    /// The next record, owned; `Ok(None)` at a clean end of file.
-    fn next(&mut self) -> Result<Option<Rec>, SourceError> {
-        loop {
-            let event = match self.reader.next_event() {
-                None => return Ok(None),
-                Some(Err(mcap::McapError::UnexpectedEof)) => return Err(SourceError::Eof),
-                Some(Err(e)) => return Err(SourceError::Mcap(e)),
-                Some(Ok(e)) => e,
-            };
-            match event {
-                LinearReadEvent::ReadRequest(need) => {
-                    let want = need.clamp(1, MAX_READ);
-                    let n = loop {
-                        match self.file.read(self.reader.insert(want)) {
-                            Ok(n) => break n,
-                            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
-                            Err(e) => return Err(SourceError::Io(e)),
-                        }
-                    };
-                    self.reader.notify_read(n);
-                    self.offset += n as u64;
-                }
-                LinearReadEvent::Record { opcode, data } => {
-                    let rec = mcap::parse_record(opcode, data).map_err(SourceError::Mcap)?;
-                    return Ok(Some(match rec {
-                        Record::Schema { header, data } => Rec::Schema {
-                            id: header.id,
-                            name: header.name,
-                            encoding: header.encoding,
-                            data: data.into_owned(),
-                        },
-                        Record::Channel(c) => Rec::Channel(c),
-                        Record::Message { header, data } => Rec::Message {
-                            channel_id: header.channel_id,
-                            log_time: header.log_time,
-                            data: data.into_owned(),
-                        },
-                        Record::Metadata(m) => Rec::Metadata(m),
-                        Record::DataEnd(_) => Rec::DataEnd,
-                        _ => Rec::Other,
-                    }));
-                }
-            }
-        }
-    }
-}
-
-/// The summary section of a complete file (seeking to it; `None` for a truncated or damaged
-/// file, which is then read from the start only).
-fn read_summary(path: &Path) -> Option<mcap::Summary> {
-    use mcap::sans_io::summary_reader::{SummaryReadEvent, SummaryReader, SummaryReaderOptions};
-    use std::io::Seek;
-    let mut f = File::open(path).ok()?;
-    let size = f.metadata().ok()?.len();
-    let mut r = SummaryReader::new_with_options(
-        SummaryReaderOptions::default()
-            .with_file_size(size)
-            .with_record_length_limit(RECORD_LIMIT),
-    );
-    while let Some(event) = r.next_event() {
-        match event.ok()? {
-            SummaryReadEvent::ReadRequest(n) => {
-                let got = f.read(r.insert(n.clamp(1, MAX_READ))).ok()?;
-                r.notify_read(got);
-            }
-            SummaryReadEvent::SeekRequest(to) => {
-                let pos = f.seek(to).ok()?;
-                r.notify_seeked(pos);
-            }
-        }
-    }
-    r.finish()
-}
-
-// ---------------------------------------------------------------------------------------------
-// Protobuf decoding by descriptor
-
-#[derive(Debug, Clone)]
-struct FieldDesc {
-    name: String,
-    ty: ValueType,
-    /// Wire representation.
-    kind: Kind,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Kind {
-    Double,
-    Float,
-    Varint,
-    ZigZag,
-    Bool,
-}
-
-#[derive(Debug, Clone)]
-struct ProtoDecoder {
-    fields: Vec<FieldDesc>,
-    by_number: HashMap<u32, usize>,
-}
-
-fn field_kind(f: &FieldDescriptorProto) -> Option<(ValueType, Kind)> {
-    Some(match f.r#type() {
-        Type::Double => (ValueType::Real, Kind::Double),
-        Type::Float => (ValueType::Real, Kind::Float),
-        Type::Sint64 | Type::Sint32 => (ValueType::Integer, Kind::ZigZag),
-        Type::Int64 | Type::Int32 | Type::Uint64 | Type::Uint32 => {
-            (ValueType::Integer, Kind::Varint)
-        }
-        Type::Bool => (ValueType::Boolean, Kind::Bool),
-        _ => return None,
-    })
-}
-
-impl ProtoDecoder {
-    /// The decoder of message `full_name` in a serialised `FileDescriptorSet`.
-    fn from_schema(data: &[u8], full_name: &str) -> Result<Self, String> {
-        let set = FileDescriptorSet::decode(data)
-            .map_err(|e| format!("schema is not a protobuf FileDescriptorSet: {e}"))?;
-        let msg = set
-            .file
-            .iter()
-            .flat_map(|f| {
-                let pkg = f.package().to_string();
-                f.message_type.iter().map(move |m| (pkg.clone(), m))
-            })
-            .find(|(pkg, m)| {
-                let n = if pkg.is_empty() {
-                    m.name().to_string()
-                } else {
-                    format!("{pkg}.{}", m.name())
-                };
-                n == full_name
-            })
-            .map(|(_, m)| m)
-            .ok_or_else(|| format!("the schema's descriptors define no message {full_name}"))?;
-        let mut fields = Vec::new();
-        let mut by_number = HashMap::new();
-        for f in &msg.field {
-            let Some((ty, kind)) = field_kind(f) else {
-                continue; // unsupported types are skipped on the wire
-            };
-            by_number.insert(f.number() as u32, fields.len());
-            fields.push(FieldDesc {
-                name: f.name().to_string(),
-                ty,
-                kind,
-            });
-        }
-        Ok(Self { fields, by_number })
-    }
-
-    fn index(&self, name: &str) -> Option<usize> {
-        self.fields.iter().position(|f| f.name == name)
-    }
-
-    /// Checks that field `name` exists with type `ty`.
-    fn require(&self, name: &str, ty: ValueType) -> Result<(), String> {
-        match self.index(name) {
-            None => Err(format!("schema has no field '{name}'")),
-            Some(i) if self.fields[i].ty != ty => Err(format!(
-                "field '{name}' is {}, expected {}",
-                self.fields[i].ty.as_str(),
-                ty.as_str()
-            )),
-            Some(_) => Ok(()),
-        }
-    }
-
-    /// Decodes one message into values per field, in schema order.
-    fn decode(&self, mut data: &[u8]) -> Result<Vec<Values>, String> {
-        let mut out: Vec<Values> = self.fields.iter().map(|f| Values::empty(f.ty)).collect();
-        while !data.is_empty() {
-            let tag = varint(&mut data)?;
-            let (number, wire) = ((tag >> 3) as u32, (tag & 7) as u32);
-            let Some(&i) = self.by_number.get(&number) else {
-                skip(&mut data, wire, number)?;
-                continue;
-            };
-            let kind = self.fields[i].kind;
-            let name = &self.fields[i].name;
-            match wire {
-                2 => {
-                    let len = varint(&mut data)? as usize;
-                    if len > data.len() {
-                        return Err(format!("field '{name}' runs past the end of the message"));
-                    }
-                    let (mut packed, rest) = data.split_at(len);
-                    data = rest;
-                    while !packed.is_empty() {
-                        push_one(&mut out[i], kind, &mut packed, name)?;
-                    }
-                }
-                0 | 1 | 5 => {
-                    let expected = match kind {
-                        Kind::Double => 1,
-                        Kind::Float => 5,
-                        _ => 0,
-                    };
-                    if wire != expected {
-                        return Err(format!("field '{name}' has wire type {wire}"));
-                    }
-                    push_one(&mut out[i], kind, &mut data, name)?;
-                }
-                _ => return Err(format!("field '{name}' has wire type {wire}")),
-            }
-        }
-        Ok(out)
-    }
-}
-
-fn varint(data: &mut &[u8]) -> Result<u64, String> {
-    let mut v = 0u64;
-    for k in 0..10 {
-        let Some((&b, rest)) = data.split_first() else {
-            return Err("message ends inside a varint".into());
-        };
-        *data = rest;
-        v |= u64::from(b & 0x7f) << (7 * k);
-        if b < 0x80 {
-            return Ok(v);
-        }
-    }
-    Err("varint longer than 10 bytes".into())
-}
-
-fn take<'a>(data: &mut &'a [u8], n: usize, what: &str) -> Result<&'a [u8], String> {
-    if data.len() < n {
-        return Err(format!("message ends inside {what}"));
-    }
-    let (a, b) = data.split_at(n);
-    *data = b;
-    Ok(a)
-}
-
-fn skip(data: &mut &[u8], wire: u32, number: u32) -> Result<(), String> {
-    match wire {
-        0 => varint(data).map(|_| ()),
-        1 => take(data, 8, "a fixed64").map(|_| ()),
-        2 => {
-            let n = varint(data)? as usize;
-            take(data, n, "a length-delimited field").map(|_| ())
-        }
-        5 => take(data, 4, "a fixed32").map(|_| ()),
-        _ => Err(format!("unknown field {number} has wire type {wire}")),
-    }
-}
-
-fn push_one(out: &mut Values, kind: Kind, data: &mut &[u8], name: &str) -> Result<(), String> {
-    match (out, kind) {
-        (Values::Real(v), Kind::Double) => {
-            let b = take(data, 8, name)?;
-            v.push(f64::from_le_bytes(b.try_into().expect("8 bytes")));
-        }
-        (Values::Real(v), Kind::Float) => {
-            let b = take(data, 4, name)?;
-            v.push(f64::from(f32::from_le_bytes(
-                b.try_into().expect("4 bytes"),
-            )));
-        }
-        (Values::Integer(v), Kind::ZigZag) => {
-            let u = varint(data)?;
-            v.push(((u >> 1) as i64) ^ -((u & 1) as i64));
-        }
-        (Values::Integer(v), Kind::Varint) => v.push(varint(data)? as i64),
-        (Values::Boolean(v), Kind::Bool) => v.push(varint(data)? != 0),
-        _ => unreachable!("field kinds match their value type"),
-    }
-    Ok(())
-}
-
-fn take_reals(fields: &mut [Values], dec: &ProtoDecoder, name: &str) -> Vec<f64> {
-    match dec
-        .index(name)
-        .map(|i| std::mem::replace(&mut fields[i], Values::Real(vec![])))
-    {
-        Some(Values::Real(v)) => v,
-        _ => Vec::new(),
-    }
-}
-
-fn take_ints(fields: &mut [Values], dec: &ProtoDecoder, name: &str) -> Vec<i64> {
-    match dec
-        .index(name)
-        .map(|i| std::mem::replace(&mut fields[i], Values::Real(vec![])))
-    {
-        Some(Values::Integer(v)) => v,
-        _ => Vec::new(),
-    }
-}
-
-fn take_bools(fields: &mut [Values], dec: &ProtoDecoder, name: &str) -> Vec<bool> {
-    match dec
-        .index(name)
-        .map(|i| std::mem::replace(&mut fields[i], Values::Real(vec![])))
-    {
-        Some(Values::Boolean(v)) => v,
-        _ => Vec::new(),
-    }
-}
-
-fn scalar_real(fields: &mut [Values], dec: &ProtoDecoder, name: &str, default: f64) -> f64 {
-    take_reals(fields, dec, name)
-        .last()
-        .copied()
-        .unwrap_or(default)
-}
-
-/// Fields every controller channel must have: (field, type).
-const INPUT_FIELDS: &[(&str, ValueType)] = &[
-    ("t", ValueType::Real),
-    ("active", ValueType::Boolean),
-    ("x", ValueType::Real),
-    ("y", ValueType::Real),
-    ("theta", ValueType::Real),
-    ("vx", ValueType::Real),
-    ("vy", ValueType::Real),
-    ("omega", ValueType::Real),
-    ("neighbour_count", ValueType::Integer),
-    ("neighbour_dx", ValueType::Real),
-    ("neighbour_dy", ValueType::Real),
-];
-
-const OUTPUT_FIELDS: &[(&str, ValueType)] = &[
-    ("t", ValueType::Real),
-    ("ax", ValueType::Real),
-    ("ay", ValueType::Real),
-    ("v_cmd", ValueType::Real),
-    ("omega_cmd", ValueType::Real),
-    ("wheel_left", ValueType::Real),
-    ("wheel_right", ValueType::Real),
-    ("f", ValueType::Real),
-    ("grad_norm", ValueType::Real),
-    ("trapped", ValueType::Boolean),
-];
 
 const TRUTH_FIELDS: &[(&str, ValueType)] = &[
     ("t", ValueType::Real),

@@ -3,8 +3,8 @@
 
 mod trace_support;
 
-use isoswarm_core::record::{TRACE_FORMAT_VERSION, schema_names, topics};
-use isoswarm_core::trace::{TraceEvent, TraceReader};
+use isoswarm_trace::read::{TraceEvent, TraceReader};
+use isoswarm_trace::record::{TRACE_FORMAT_VERSION, schema_names, topics};
 use trace_support::{record_short_run, temp_path};
 
 fn bits(v: &[f64]) -> Vec<u64> {

@@ -4,9 +4,9 @@
 use std::path::{Path, PathBuf};
 
 use isoswarm_core::frame::{ControlOutput, SensorFrame};
-use isoswarm_core::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
 use isoswarm_core::scenario::Scenario;
 use isoswarm_core::sim::point_mass_runner;
+use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
 
 /// The shipped point-mass GRASP scenario, shortened to `seconds` and `robots` in its text.
 pub fn short_scenario(seconds: f64, robots: usize) -> Scenario {
@@ -58,11 +58,17 @@ pub fn record_short_run(path: &Path, seconds: f64, robots: usize, chunk_size: u6
         },
     };
     let dt = runner.settings.control_dt;
-    record::run_recorded(&mut runner, &mut rec, s.duration_s(), |r, _| {
-        logged.t.push((r.steps() - 1) as f64 * dt);
-        logged.inputs.push(r.controller.inputs.clone());
-        logged.outputs.push(r.controller.outputs.clone());
-    })
+    record::run_recorded(
+        &mut runner,
+        &mut rec,
+        s.duration_s(),
+        &Default::default(),
+        |r, _| {
+            logged.t.push((r.steps() - 1) as f64 * dt);
+            logged.inputs.push(r.controller.inputs.clone());
+            logged.outputs.push(r.controller.outputs.clone());
+        },
+    )
     .unwrap();
     logged.summary = rec.finish().unwrap();
     logged

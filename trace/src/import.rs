@@ -25,21 +25,20 @@
 
 use std::collections::HashMap;
 use std::fs::File;
-use std::io::{BufReader, Read};
 use std::path::Path;
 
-use mcap::records::Record;
-use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
 use prost::Message as _;
+
+use crate::source::{Rec, Source, SourceError};
 use serde::Deserialize;
 
-use crate::component::Component;
-use crate::controller::SwarmController;
-use crate::grid::{UniformGrid, k_nearest};
-use crate::params::ControllerParams;
 use crate::record::{RecordError, RecordOptions, Recorder, RecordingMeta, RecordingSummary};
-use crate::scenario::Scenario;
-use crate::sim::{Truth, resolve_schedule, settings_of};
+use isoswarm_core::component::Component;
+use isoswarm_core::controller::SwarmController;
+use isoswarm_core::grid::{UniformGrid, k_nearest};
+use isoswarm_core::params::ControllerParams;
+use isoswarm_core::scenario::Scenario;
+use isoswarm_core::sim::{Truth, resolve_schedule, settings_of};
 
 /// The schemas an import reads.
 pub const POSES_IN_FRAME: &str = "foxglove.PosesInFrame";
@@ -315,13 +314,7 @@ pub fn import_poses(
         source,
     };
     let file = File::open(input).map_err(io)?;
-    let mut file = BufReader::with_capacity(1 << 16, file);
-    let mut reader = LinearReader::new_with_options(
-        LinearReaderOptions::default()
-            .with_prevalidate_chunk_crcs(true)
-            .with_record_length_limit(512 << 20),
-    );
-    let mut offset = 0u64;
+    let mut source = Source::new(file);
     let mut schemas: HashMap<u16, (String, String)> = HashMap::new();
     let mut channels: Vec<(u16, String, String, String)> = Vec::new();
     let mut chosen: Option<Chosen> = None;
@@ -347,54 +340,40 @@ pub fn import_poses(
     let mut steps = 0u64;
 
     loop {
-        let event = match reader.next_event() {
-            None => break,
-            Some(Err(mcap::McapError::UnexpectedEof)) => {
+        let rec = match source.next() {
+            Ok(Some(rec)) => rec,
+            Ok(None) => break,
+            Err(SourceError::Eof) => {
                 return Err(ImportError::Mcap {
                     path: shown.clone(),
-                    offset,
+                    offset: source.offset,
                     what: "truncated: the file ends inside a record".into(),
                 });
             }
-            Some(Err(e)) => {
+            Err(SourceError::Mcap(e)) => {
                 return Err(ImportError::Mcap {
                     path: shown.clone(),
-                    offset,
+                    offset: source.offset,
                     what: format!("corrupt MCAP ({e})"),
                 });
             }
-            Some(Ok(e)) => e,
+            Err(SourceError::Io(e)) => return Err(io(e)),
         };
-        let (opcode, data) = match event {
-            LinearReadEvent::ReadRequest(need) => {
-                let buf = reader.insert(need.clamp(1, 1 << 20));
-                let n = loop {
-                    match file.read(buf) {
-                        Ok(n) => break n,
-                        Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
-                        Err(e) => return Err(io(e)),
-                    }
-                };
-                reader.notify_read(n);
-                offset += n as u64;
-                continue;
-            }
-            LinearReadEvent::Record { opcode, data } => (opcode, data),
-        };
-        let rec = mcap::parse_record(opcode, data).map_err(|e| ImportError::Mcap {
-            path: shown.clone(),
-            offset,
-            what: format!("corrupt record ({e})"),
-        })?;
         match rec {
-            Record::Schema { header, .. } => {
-                schemas.insert(header.id, (header.name, header.encoding));
+            Rec::Schema {
+                id, name, encoding, ..
+            } => {
+                schemas.insert(id, (name, encoding));
             }
-            Record::Channel(c) => {
+            Rec::Channel(c) => {
                 let (schema, _) = schemas.get(&c.schema_id).cloned().unwrap_or_default();
                 channels.push((c.id, c.topic, schema, c.message_encoding));
             }
-            Record::Message { header, data } => {
+            Rec::Message {
+                channel_id,
+                log_time,
+                data,
+            } => {
                 if chosen.is_none() {
                     chosen = Some(choose(&shown, topic, &channels)?);
                     let c = chosen.as_ref().expect("just chosen");
@@ -402,13 +381,13 @@ pub fn import_poses(
                     poses.json = c.encoding == "json";
                 }
                 let c = chosen.as_ref().expect("chosen above");
-                if header.channel_id != c.id {
+                if channel_id != c.id {
                     continue;
                 }
                 let bad = |message: String| ImportError::Message {
                     path: shown.clone(),
                     topic: c.topic.clone(),
-                    log_time: header.log_time,
+                    log_time,
                     message,
                 };
                 poses.update(&data).map_err(&bad)?;
@@ -436,7 +415,7 @@ pub fn import_poses(
                         )?;
                         rec.log_parameters(0.0, &ctrl)?;
                         state.insert(Run {
-                            t0: header.log_time,
+                            t0: log_time,
                             last: None,
                             rec,
                             grid: UniformGrid::new(range),
@@ -448,9 +427,9 @@ pub fn import_poses(
                         })
                     }
                 };
-                let t = (header.log_time.saturating_sub(run.t0)) as f64 * 1e-9;
+                let t = (log_time.saturating_sub(run.t0)) as f64 * 1e-9;
                 if let Some((lt, _)) = run.last
-                    && header.log_time <= lt
+                    && log_time <= lt
                 {
                     return Err(bad(format!(
                         "log time not after the previous message's ({lt} ns)"
@@ -487,7 +466,7 @@ pub fn import_poses(
                 };
                 run.rec.log_truth(t, &truth)?;
                 run.rec.log_scene(t, &truth)?;
-                run.last = Some((header.log_time, t));
+                run.last = Some((log_time, t));
                 steps += 1;
             }
             _ => {}

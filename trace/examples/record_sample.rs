@@ -1,15 +1,15 @@
 //! Writes an MCAP trace of a short point-mass run of the shipped `grasp_point_mass` scenario.
 //!
 //! ```text
-//! cargo run --release -p isoswarm-core --example record_sample -- OUT.mcap [SECONDS] [ROBOTS]
+//! cargo run --release -p isoswarm-trace --example record_sample -- OUT.mcap [SECONDS] [ROBOTS]
 //! ```
 //!
 //! Defaults: 8 s of simulated time, 12 robots. Ctrl-C or SIGTERM stops the run early and still
 //! leaves a complete, indexed file.
 
-use isoswarm_core::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
 use isoswarm_core::scenario::Scenario;
 use isoswarm_core::sim::point_mass_runner;
+use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
 
 fn main() {
     if let Err(e) = run() {
@@ -41,17 +41,21 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         RecordOptions::from_scenario(&s),
         &runner.controller,
     )?;
-    record::install_interrupt_handler()?;
-    let (out, _) = record::run_recorded(&mut runner, &mut rec, s.duration_s(), |_, _| {})?;
+    let (out, _) = record::run_recorded(
+        &mut runner,
+        &mut rec,
+        s.duration_s(),
+        &Default::default(),
+        |_, _| {},
+    )?;
     let summary = rec.finish()?;
     let per = summary.bytes as f64 / (robots as f64 * out.steps.max(1) as f64);
     println!(
-        "{path}: {} bytes, {} messages, {} steps to t = {:.1} s{} ({per:.1} bytes per robot per step)",
+        "{path}: {} bytes, {} messages, {} steps to t = {:.1} s ({per:.1} bytes per robot per step)",
         summary.bytes,
         summary.total_messages(),
         out.steps,
         out.t_end,
-        if out.interrupted { ", interrupted" } else { "" },
     );
     Ok(())
 }

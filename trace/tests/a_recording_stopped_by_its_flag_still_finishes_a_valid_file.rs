@@ -1,15 +1,15 @@
-//! A run that receives SIGTERM stops at the next step and still finishes a complete, indexed
-//! trace (the flag `record::interrupted` that a run loop checks).
+//! A run whose stop flag is set (as the command line sets it on Ctrl-C or SIGTERM) stops at the
+//! end of that step and still finishes a complete, indexed trace.
 
 mod trace_support;
 
-use isoswarm_core::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
 use isoswarm_core::sim::point_mass_runner;
-use isoswarm_core::trace::{TraceEvent, TraceReader};
+use isoswarm_trace::read::{TraceEvent, TraceReader};
+use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
 use trace_support::{short_scenario, temp_path};
 
 #[test]
-fn recording_interrupted_by_sigterm_still_finishes_a_valid_file() {
+fn a_recording_stopped_by_its_flag_still_finishes_a_valid_file() {
     let s = short_scenario(60.0, 6);
     let (mut runner, _) = point_mass_runner(&s).unwrap();
     let meta = RecordingMeta::from_scenario(&s, &runner.controller, RobotGlyph::for_scenario(&s));
@@ -21,11 +21,10 @@ fn recording_interrupted_by_sigterm_still_finishes_a_valid_file() {
         &runner.controller,
     )
     .unwrap();
-    record::install_interrupt_handler().unwrap();
-    assert!(!record::interrupted());
-    let (out, _) = record::run_recorded(&mut runner, &mut rec, s.duration_s(), |r, _| {
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    let (out, _) = record::run_recorded(&mut runner, &mut rec, s.duration_s(), &stop, |r, _| {
         if r.steps() == 25 {
-            signal_hook::low_level::raise(signal_hook::consts::SIGTERM).unwrap();
+            stop.store(true, std::sync::atomic::Ordering::Relaxed);
         }
     })
     .unwrap();
