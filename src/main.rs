@@ -11,7 +11,7 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use isoswarm_core::contour::ZeroContour;
-use isoswarm_core::scenario::{RobotModel, Scenario};
+use isoswarm_core::scenario::{Overrides, RobotModel, Scenario};
 use isoswarm_core::shapes::Shape;
 use isoswarm_core::sim::{PhaseSummary, Plant, Runner, contour_resolution, point_mass_runner};
 use isoswarm_trace::record;
@@ -252,24 +252,16 @@ fn real_main() -> Result<()> {
 fn load_scenario(args: &RunArgs) -> Result<Scenario> {
     let name = args.scenario.as_deref().unwrap_or(DEFAULT_SCENARIO);
     let mut s = Scenario::load(name)?;
-    if let Some(seed) = args.seed {
-        s.seed = seed;
-    }
-    if let Some(n) = args.robots {
-        if n == 0 {
-            bail!("--robots must be at least 1");
-        }
-        if let Some(k) = s.set_robot_count(n) {
-            say!(
-                "{n} robots: start region and arena scaled by {k:.2} to keep the scenario's density"
-            );
-        }
-    }
-    if let Some(d) = args.duration {
-        if !(d.is_finite() && d > 0.0) {
-            bail!("--duration must be a positive number of seconds, got {d}");
-        }
-        s.duration = toml::Spanned::new(0..0, d);
+    let overrides = Overrides {
+        robots: args.robots,
+        duration: args.duration,
+        seed: args.seed,
+    };
+    if let Some(k) = s.apply(&overrides)? {
+        say!(
+            "{} robots: start region and arena scaled by {k:.2} to keep the scenario's density",
+            s.robot_count()
+        );
     }
     Ok(s)
 }

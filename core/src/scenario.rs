@@ -72,6 +72,17 @@ fn location(line: Option<usize>, col: Option<usize>) -> String {
     }
 }
 
+/// What a run may change of a scenario, from a command line or a keyword argument.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Overrides {
+    /// Number of robots; more than the scenario has grow its start region and arena.
+    pub robots: Option<usize>,
+    /// Simulated duration (s).
+    pub duration: Option<f64>,
+    /// Seed of every random generator of the run.
+    pub seed: Option<u64>,
+}
+
 /// Robot model of a scenario.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -502,6 +513,36 @@ impl Scenario {
         grow(region);
         grow(&mut self.arena);
         Some(k)
+    }
+
+    /// Applies a run's overrides, with the same meaning for every face (`isoswarm run
+    /// --robots`, `python -m isoswarm run --robots`, `Simulation.from_scenario(robots=…)`).
+    /// Returns the factor the start region and arena grew by, if they did
+    /// (see [`Self::set_robot_count`]).
+    pub fn apply(&mut self, o: &Overrides) -> Result<Option<f64>, ScenarioError> {
+        let bad = |message: String| ScenarioError {
+            origin: format!("scenario '{}'", self.name),
+            line: None,
+            column: None,
+            message,
+        };
+        if o.robots == Some(0) {
+            return Err(bad("robots must be at least 1".into()));
+        }
+        if let Some(d) = o.duration
+            && !(d.is_finite() && d > 0.0)
+        {
+            return Err(bad(format!(
+                "duration must be a positive number of seconds, got {d}"
+            )));
+        }
+        if let Some(seed) = o.seed {
+            self.seed = seed;
+        }
+        if let Some(d) = o.duration {
+            self.duration = Spanned::new(0..0, d);
+        }
+        Ok(o.robots.and_then(|n| self.set_robot_count(n)))
     }
 
     /// Duration (s).

@@ -6,7 +6,7 @@ use std::sync::Mutex;
 
 use isoswarm_core::metrics::StepMetrics;
 use isoswarm_core::pointmass::PointMassWorld;
-use isoswarm_core::scenario::{RobotModel, Scenario};
+use isoswarm_core::scenario::{Overrides, RobotModel, Scenario};
 use isoswarm_core::shapes::Shape;
 use isoswarm_core::sim::{Phase, PhaseSummary, Runner, point_mass_runner};
 use isoswarm_core::{Component, LibraryEntry, SwarmController};
@@ -41,30 +41,20 @@ macro_rules! with_runner {
     };
 }
 
-/// Applies the command line's overrides to a scenario.
+/// Applies the overrides as every face does ([`Scenario::apply`]).
 pub fn apply_overrides(
     s: &mut Scenario,
     seed: Option<u64>,
     robots: Option<usize>,
     duration: Option<f64>,
 ) -> PyResult<()> {
-    if let Some(seed) = seed {
-        s.seed = seed;
-    }
-    if let Some(n) = robots {
-        if n == 0 {
-            return Err(PyValueError::new_err("robots must be at least 1"));
-        }
-        s.robots.count = toml::Spanned::new(0..0, n);
-    }
-    if let Some(d) = duration {
-        if !(d.is_finite() && d > 0.0) {
-            return Err(PyValueError::new_err(format!(
-                "duration must be a positive number of seconds, got {d}"
-            )));
-        }
-        s.duration = toml::Spanned::new(0..0, d);
-    }
+    let o = Overrides {
+        robots,
+        duration,
+        seed,
+    };
+    // A bad override is a bad argument, not a bad scenario file.
+    s.apply(&o).map_err(|e| PyValueError::new_err(e.message))?;
     Ok(())
 }
 
