@@ -34,7 +34,7 @@ def cargo_run_example(name, *args, stdin=None):
 
 @pytest.fixture(scope="session")
 def fmu_path(tmp_path_factory):
-    """fmu_path(model, fmi, robots) -> path of a packaged FMU (built once per session)."""
+    """fmu_path(model, fmi, robots) -> path of a packaged FMU (built once per test run)."""
     cache = {}
     out_dir = tmp_path_factory.mktemp("fmus")
 
