@@ -188,10 +188,8 @@ impl UniformGrid {
         let n = xs.len();
         // The bounding box and each robot's cell are per-robot work: in parallel above
         // PAR_MIN robots (min/max are exact, so the box is the same in any order). Below it
-        // the loops take tens of microseconds, less than waking a pool thread that went to
-        // sleep costs on a virtual machine (measured: 10,000 robots' box and cells took
-        // 0.4 ms in two parallel chunks, 0.1 ms serial). The counting sort that follows is
-        // serial and in index order: deterministic.
+        // the loops take tens of microseconds, less than waking a sleeping pool thread costs.
+        // The counting sort that follows is serial and in index order: deterministic.
         const PAR_MIN: usize = 1 << 16;
         let [mut minx, mut miny, mut maxx, mut maxy] = if n >= PAR_MIN {
             (0..n.div_ceil(PAR_MIN))

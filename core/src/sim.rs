@@ -585,11 +585,9 @@ impl<P: Plant> Runner<P> {
 /// the pool, every section is handed to the pool while that thread sleeps: on two cores its
 /// workers must wake each time (they have gone to sleep during the serial physics), and a
 /// third thread competes for the cores. Stepped from a worker, the loop's own thread takes
-/// part in each section. Measured on the 2-core machine with 10,000 ER1 robots
-/// (`cargo run --release -p isoswarm-world --example coupled_step -- 10000 50`, with and
-/// without `IN_POOL=1`, three runs each): the controller's share fell from 21–23 to 12–17 ms
-/// per simulated second and the metrics' from 16–18 to 10–13 ms. Results are the same bits
-/// either way (each parallel section is deterministic for any number of threads).
+/// part in each section (`examples/coupled_step.rs` with and without `IN_POOL=1` compares the
+/// two). Results are the same bits either way: each parallel section is deterministic for any
+/// number of threads.
 pub fn on_pool<R: Send>(f: impl FnOnce() -> R + Send) -> R {
     rayon::scope(|_| f())
 }

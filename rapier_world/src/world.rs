@@ -1737,10 +1737,8 @@ impl Cut {
 /// How far past its band a ghost is kept before it is dropped (m).
 const GHOST_KEEP: f64 = 0.25;
 
-/// Default of [`PhysicsWorld::set_split_min_robots`]. Measured in lockstep A/B runs of the
-/// coupled `grasp` run (`examples/coupled_step.rs`, split and parallel against neither): the
-/// physics took 0.66–0.85 of the time from 800 to 2,000 robots, 0.80–0.92 at 600, and
-/// about 1.0 (or worse) at 300–450, where rapier's step is too short for the fork-joins.
+/// Default of [`PhysicsWorld::set_split_min_robots`]: below it rapier's step is too short to
+/// pay for the fork-joins of two regions (`examples/coupled_step.rs` compares split and whole).
 pub const SPLIT_MIN_ROBOTS: usize = 768;
 
 fn default_split_min_robots() -> usize {

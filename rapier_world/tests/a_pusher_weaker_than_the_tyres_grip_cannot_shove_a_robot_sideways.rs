@@ -1,7 +1,7 @@
 //! Robot A drives into robot B's side. A's drive can push with at most 2 τ/r = 36 N, less than
 //! the 65 N B's tyres hold sideways: after the impact B must stay where it is, and the two must
-//! not sink into each other. (Floor friction that lagged rapier's contacts by a step used to
-//! let A shove B along at 5 cm/s.)
+//! not sink into each other (floor friction that lags rapier's contacts by a step lets A shove
+//! B along at about 5 cm/s).
 mod common;
 
 use isoswarm_core::WheelSpeeds;
