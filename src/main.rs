@@ -257,7 +257,11 @@ fn load_scenario(args: &RunArgs) -> Result<Scenario> {
         duration: args.duration,
         seed: args.seed,
     };
-    if let Some(k) = s.apply(&overrides)? {
+    // The core's message starts with the override's name, which is the flag's.
+    let grew = s
+        .apply(&overrides)
+        .map_err(|e| anyhow::anyhow!("--{}", e.message))?;
+    if let Some(k) = grew {
         say!(
             "{} robots: start region and arena scaled by {k:.2} to keep the scenario's density",
             s.robot_count()
