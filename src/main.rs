@@ -3,6 +3,7 @@
 //! `cargo run --release` runs the embedded default scenario and prints a table per phase.
 
 mod render;
+mod seeds;
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -49,6 +50,10 @@ struct Cli {
 enum Command {
     /// Run a scenario (a shipped name or a TOML file) and report every phase.
     Run(RunArgs),
+    /// Run a scenario over many seeds in parallel and report each phase over the seeds: a
+    /// Markdown table (`table.md`), the figures as JSON (`seeds.json`), and the fraction
+    /// within δ against time per phase, median and spread (`fraction_within.png`).
+    Seeds(SeedsArgs),
     /// Render a recorded trace as an animated GIF.
     Render {
         /// The trace (`trace.mcap` of `isoswarm run`).
@@ -146,6 +151,24 @@ struct RunArgs {
     duration: Option<f64>,
 }
 
+#[derive(clap::Args)]
+struct SeedsArgs {
+    /// Scenario name (shipped) or path to a scenario TOML file.
+    scenario: String,
+    /// Seeds: an inclusive range `1..20`, or a list `1,4,7`.
+    #[arg(long, default_value = "1..20")]
+    seeds: String,
+    /// Output folder (default: `out/<scenario>-seeds/`).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Override the number of robots (as for `run`).
+    #[arg(long)]
+    robots: Option<usize>,
+    /// Override the simulated duration (s).
+    #[arg(long)]
+    duration: Option<f64>,
+}
+
 #[derive(Serialize)]
 struct Summary<'a> {
     scenario: &'a str,
@@ -195,6 +218,7 @@ fn real_main() -> Result<()> {
     match cli.command.unwrap_or(Command::Run(RunArgs::default())) {
         // The run loop on a pool thread: see `isoswarm_core::sim::on_pool`.
         Command::Run(args) => isoswarm_core::sim::on_pool(|| run(args)),
+        Command::Seeds(args) => run_seeds(args),
         Command::Shape { shape } => shape_info(shape),
         Command::Import {
             input,
@@ -271,6 +295,33 @@ fn load_scenario(args: &RunArgs) -> Result<Scenario> {
         s.duration = toml::Spanned::new(0..0, d);
     }
     Ok(s)
+}
+
+fn run_seeds(args: SeedsArgs) -> Result<()> {
+    let seeds = seeds::parse_seeds(&args.seeds)?;
+    let s = load_scenario(&RunArgs {
+        scenario: Some(args.scenario.clone()),
+        robots: args.robots,
+        duration: args.duration,
+        ..RunArgs::default()
+    })?;
+    let out = args
+        .out
+        .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-seeds", s.name)));
+    let wall = Instant::now();
+    let md = seeds::seeds_report(&s, &seeds, &out)?;
+    for line in md.lines() {
+        say!("{line}");
+    }
+    say!(
+        "{} seeds in {:.1} s; wrote {}, {} and {}",
+        seeds.len(),
+        wall.elapsed().as_secs_f64(),
+        out.join("table.md").display(),
+        out.join("seeds.json").display(),
+        out.join("fraction_within.png").display()
+    );
+    Ok(())
 }
 
 fn run(args: RunArgs) -> Result<()> {
@@ -451,9 +502,9 @@ fn phase_label(s: &Scenario, p: &PhaseSummary) -> Vec<String> {
     vec![
         format!("{}  t = {:.0}-{:.0} s", p.shape, p.start_s, p.end_s),
         format!(
-            "{} robots, {:.0}% within {:.2} m",
+            "{} robots, {} within {:.2} m",
             s.robot_count(),
-            100.0 * p.fraction_within_delta,
+            seeds::percent(p.fraction_within_delta),
             p.delta_m
         ),
         format!(
@@ -500,11 +551,11 @@ fn print_table(s: &Scenario, phases: &[PhaseSummary], wall_s: f64) {
     );
     for p in phases {
         say!(
-            "{:<18} {:>8.1} {:>8} {:>8.1}% {:>10.2} {:>9.3} {:>9} {:>8.1}%  {:?}",
+            "{:<18} {:>8.1} {:>8} {:>9} {:>10.2} {:>9.3} {:>9} {:>8.1}%  {:?}",
             p.shape,
             p.start_s,
             fmt_opt(p.convergence_time_s, 1),
-            100.0 * p.fraction_within_delta,
+            seeds::percent(p.fraction_within_delta),
             p.delta_m,
             p.mean_distance_m,
             fmt_opt(p.spacing_cv, 2),

@@ -226,7 +226,8 @@ pub fn overlay(
     }
 }
 
-fn solid(r: u8, g: u8, b: u8, a: u8) -> Paint<'static> {
+/// An anti-aliased solid paint.
+pub fn solid(r: u8, g: u8, b: u8, a: u8) -> Paint<'static> {
     let mut p = Paint {
         anti_alias: true,
         ..Paint::default()
@@ -236,7 +237,7 @@ fn solid(r: u8, g: u8, b: u8, a: u8) -> Paint<'static> {
 }
 
 /// Writes 8×8 glyphs scaled by `zoom` at pixel (x, y), black.
-fn text(pm: &mut Pixmap, s: &str, x: u32, y: u32, zoom: u32) {
+pub fn text(pm: &mut Pixmap, s: &str, x: u32, y: u32, zoom: u32) {
     let (w, h) = (pm.width(), pm.height());
     let data = pm.data_mut();
     for (k, ch) in s.chars().enumerate() {
