@@ -13,6 +13,20 @@
 //! force jumping from `k_r/R` to 0 causes as neighbours cross the range. The cap keeps two
 //! touching robots from launching each other.
 //!
+//! **Spreading along the contour** (`along_contour`, off by default): the paper's `F_r` is
+//! isotropic, so a robot that arrives behind one already on the curve pushes it off the curve
+//! and is pushed back out itself: physical robots stack two deep on the outer side of a stroke,
+//! and the new equilibria off the curve that §III-B warns of are exactly these stacks. Near the
+//! curve each robot therefore keeps only the component of every neighbour's `F_r` along its own
+//! tangent `t = (−n_y, n_x)`, `n = ∇f/|∇f|`, so neighbours spread it along the curve and never
+//! off it. It also estimates the neighbour's `f` to first order, `f_j ≈ f + ∇f·r` (r the
+//! neighbour's offset): a neighbour *nearer* the curve is in the robot's way, and adds a slide
+//! `s · |F_r| · w` along `±t`, away from the neighbour's side (`+t` when it is dead ahead),
+//! where `w = (|f| − |f_j|)/(|∇f| d) ∈ (0, 1]` is how squarely it blocks the way.
+//!
+//! Both are parts of the repulsion term: with repulsion off the law is the paper's, and the
+//! Lyapunov argument of eq. (8) is untouched.
+//!
 //! **Nonholonomic ER1, eq. (10)–(11)**: the paper writes `v1 = −K_v ∇f − C_v v1`,
 //! `v2 = K_w(ψ − θ) − C_w v2`, which is only meaningful as a second-order law like eq. (3): the
 //! right-hand sides are the *rates* of the commanded forward speed and yaw rate, and the damping
@@ -32,7 +46,7 @@
 //! undefined and only the yaw damping acts.
 
 use crate::frame::WheelSpeeds;
-use crate::params::{Limits, RepulsionParams, UnicycleGains};
+use crate::params::{JamParams, Limits, RepulsionParams, UnicycleGains};
 
 /// Wraps an angle to (−π, π].
 #[inline]
@@ -55,17 +69,29 @@ pub fn descent(k: f64, f: f64, gx: f64, gy: f64) -> (f64, f64) {
 }
 
 /// Repulsion on a robot from neighbours at world-frame offsets `(wx, wy)` (neighbour minus
-/// robot), given the robot's own `f`. Zero outside the band `|f| < ε`.
+/// robot), given the robot's own `f` and `∇f`. Zero outside the band `|f| < ε`. With
+/// `along_contour` off it is the paper's isotropic `F_r`; on, it spreads robots along the
+/// contour (see the module docs).
 #[inline]
 pub fn repulsion(
     p: &RepulsionParams,
     f: f64,
+    (gx, gy): (f64, f64),
     neighbours: impl Iterator<Item = (f64, f64)>,
 ) -> (f64, f64) {
     if !p.enabled || f.abs() >= p.epsilon {
         return (0.0, 0.0);
     }
     let inv_r = 1.0 / p.range;
+    let gn = gx.mul_add(gx, gy * gy).sqrt();
+    // Without a usable gradient there is no tangent: the isotropic law.
+    let along = p.along_contour && gn > 1e-9;
+    let (nx, ny) = if along {
+        (gx / gn, gy / gn)
+    } else {
+        (0.0, 0.0)
+    };
+    let (tx, ty) = (-ny, nx);
     let (mut fx, mut fy) = (0.0, 0.0);
     for (wx, wy) in neighbours {
         let d2 = wx * wx + wy * wy;
@@ -74,10 +100,84 @@ pub fn repulsion(
         }
         let inv_d = 1.0 / d2.sqrt();
         let mag = (p.gain * (inv_d - inv_r)).min(p.max);
-        fx -= mag * inv_d * wx;
-        fy -= mag * inv_d * wy;
+        let (rx, ry) = (-mag * inv_d * wx, -mag * inv_d * wy);
+        if !along {
+            fx += rx;
+            fy += ry;
+            continue;
+        }
+        // Along the tangent only: near the curve no neighbour pushes a robot off it.
+        let mut ft = rx * tx + ry * ty;
+        let fj = f + gx * wx + gy * wy;
+        let ahead = f.abs() - fj.abs();
+        if ahead > 0.0 {
+            // The neighbour is nearer the curve, in the way: slide past it, to the side away
+            // from it.
+            let side = if wx * tx + wy * ty > 0.0 { -1.0 } else { 1.0 };
+            let w = (ahead * inv_d / gn).min(1.0);
+            ft += p.slide * mag * w * side;
+        }
+        fx += ft * tx;
+        fy += ft * ty;
     }
     (fx, fy)
+}
+
+/// One robot's jam watch: |f| at the start of the current window, the time since, and the
+/// slide under way (signed: `+` along `t = (−n_y, n_x)`, `−` against it; its magnitude is the
+/// time left, s).
+#[derive(Debug)]
+pub struct JamState<'a> {
+    /// |f| when the window started (m).
+    pub reference: &'a mut f64,
+    /// Time since the window started (s).
+    pub age: &'a mut f64,
+    /// Slide under way: direction sign times the time left (s); 0 when none.
+    pub slide: &'a mut f64,
+}
+
+/// Jam detection and slide along the contour for one robot (see [`JamParams`]): updates its
+/// watch and returns the slide acceleration (world frame; zero unless a slide is under way).
+/// `neighbours` are world-frame offsets of the sensed neighbours.
+#[inline]
+pub fn jam(
+    p: &JamParams,
+    st: JamState<'_>,
+    f: f64,
+    (gx, gy): (f64, f64),
+    neighbours: impl Iterator<Item = (f64, f64)>,
+    dt: f64,
+) -> (f64, f64) {
+    let af = f.abs();
+    let gn = gx.mul_add(gx, gy * gy).sqrt();
+    let (tx, ty) = if gn > 1e-9 {
+        (-gy / gn, gx / gn)
+    } else {
+        (0.0, 0.0)
+    };
+    if *st.slide == 0.0 {
+        let (mut count, mut side) = (0usize, 0.0);
+        for (wx, wy) in neighbours {
+            count += 1;
+            side += wx * tx + wy * ty;
+        }
+        if af <= p.value_threshold || count == 0 || af < *st.reference - p.progress {
+            // Near the curve, alone, or getting closer: not jammed; a new window starts.
+            (*st.reference, *st.age) = (af, 0.0);
+            return (0.0, 0.0);
+        }
+        *st.age += dt;
+        if *st.age + 1e-9 < p.window || p.duration <= 0.0 || gn <= 1e-9 {
+            return (0.0, 0.0);
+        }
+        // Jammed: slide towards the side with fewer neighbours (+t when they balance).
+        *st.slide = if side > 0.0 { -p.duration } else { p.duration };
+    }
+    let sign = st.slide.signum();
+    let left = st.slide.abs() - dt;
+    *st.slide = if left > 0.0 { sign * left } else { 0.0 };
+    (*st.reference, *st.age) = (af, 0.0);
+    (sign * p.acceleration * tx, sign * p.acceleration * ty)
 }
 
 /// Scales `(x, y)` down to magnitude `max` if it is longer.
@@ -197,18 +297,26 @@ mod tests {
             range: 1.0,
             epsilon: 0.5,
             max: 10.0,
+            along_contour: false,
+            slide: 0.0,
         };
         // Neighbour at +x, 0.5 m: force (1/0.5 − 1) = 1 towards −x.
-        let (fx, fy) = repulsion(&p, 0.0, [(0.5, 0.0)].into_iter());
+        let (fx, fy) = repulsion(&p, 0.0, (1.0, 0.0), [(0.5, 0.0)].into_iter());
         assert!((fx + 1.0).abs() < 1e-12 && fy.abs() < 1e-12);
         // Outside the range: nothing. Outside the band: nothing.
-        assert_eq!(repulsion(&p, 0.0, [(1.5, 0.0)].into_iter()), (0.0, 0.0));
-        assert_eq!(repulsion(&p, 0.6, [(0.5, 0.0)].into_iter()), (0.0, 0.0));
+        assert_eq!(
+            repulsion(&p, 0.0, (1.0, 0.0), [(1.5, 0.0)].into_iter()),
+            (0.0, 0.0)
+        );
+        assert_eq!(
+            repulsion(&p, 0.6, (1.0, 0.0), [(0.5, 0.0)].into_iter()),
+            (0.0, 0.0)
+        );
         // Very close: capped.
-        let (fx, _) = repulsion(&p, 0.0, [(1e-4, 0.0)].into_iter());
+        let (fx, _) = repulsion(&p, 0.0, (1.0, 0.0), [(1e-4, 0.0)].into_iter());
         assert!((fx + 10.0).abs() < 1e-12);
         // Continuous at R.
-        let (fx, _) = repulsion(&p, 0.0, [(0.999_999, 0.0)].into_iter());
+        let (fx, _) = repulsion(&p, 0.0, (1.0, 0.0), [(0.999_999, 0.0)].into_iter());
         assert!(fx.abs() < 1e-5);
     }
 

@@ -117,6 +117,12 @@ const REAL_PARAMS: &[(&str, &str, &str, ParamAccess)] = &[
         "cap on one neighbour's repulsion",
         |p| &mut p.repulsion.max,
     ),
+    (
+        "repulsion.slide",
+        "1",
+        "slide along the contour past a neighbour in the way, per unit of its repulsion",
+        |p| &mut p.repulsion.slide,
+    ),
     ("unicycle.k_v", "1", "K_v of eq. (11)", |p| {
         &mut p.unicycle.k_v
     }),
@@ -146,6 +152,30 @@ const REAL_PARAMS: &[(&str, &str, &str, ParamAccess)] = &[
     ),
     ("trap.escape_duration", "s", "duration of one escape", |p| {
         &mut p.trap.escape_duration
+    }),
+    (
+        "jam.value_threshold",
+        "m",
+        "a robot can be jammed while |f| is above this",
+        |p| &mut p.jam.value_threshold,
+    ),
+    (
+        "jam.progress",
+        "m",
+        "jammed when |f| has not fallen by this much",
+        |p| &mut p.jam.progress,
+    ),
+    ("jam.window", "s", "over this long, with neighbours", |p| {
+        &mut p.jam.window
+    }),
+    (
+        "jam.acceleration",
+        "m/s2",
+        "slide acceleration along the contour",
+        |p| &mut p.jam.acceleration,
+    ),
+    ("jam.duration", "s", "duration of one slide", |p| {
+        &mut p.jam.duration
     }),
     ("limits.speed", "m/s", "maximum speed", |p| {
         &mut p.limits.speed
@@ -180,6 +210,11 @@ const BOOL_PARAMS: &[(&str, &str, FlagAccess)] = &[
         &mut p.repulsion.enabled
     }),
     (
+        "repulsion.along_contour",
+        "near the curve, spread along the contour instead of pushing robots off it",
+        |p| &mut p.repulsion.along_contour,
+    ),
+    (
         "unicycle.bidirectional",
         "drive backwards when the target is behind",
         |p| &mut p.unicycle.bidirectional,
@@ -188,6 +223,11 @@ const BOOL_PARAMS: &[(&str, &str, FlagAccess)] = &[
         "trap.enabled",
         "whether trapped robots escape at random",
         |p| &mut p.trap.enabled,
+    ),
+    (
+        "jam.enabled",
+        "whether robots blocked by neighbours slide along the contour",
+        |p| &mut p.jam.enabled,
     ),
 ];
 
@@ -270,6 +310,9 @@ pub struct SwarmController {
     escape_timer: Vec<f64>,
     escape_x: Vec<f64>,
     escape_y: Vec<f64>,
+    jam_ref: Vec<f64>,
+    jam_age: Vec<f64>,
+    jam_slide: Vec<f64>,
     rng: ChaCha8Rng,
     time: f64,
     table: VariableTable,
@@ -293,11 +336,14 @@ struct ControllerState {
     escape_timer: Vec<f64>,
     escape_x: Vec<f64>,
     escape_y: Vec<f64>,
+    jam_ref: Vec<f64>,
+    jam_age: Vec<f64>,
+    jam_slide: Vec<f64>,
     rng: ChaCha8Rng,
     time: f64,
 }
 
-const STATE_FORMAT: u32 = 1;
+const STATE_FORMAT: u32 = 2;
 
 impl SwarmController {
     /// A controller for `robots` slots (all active), sensing up to `max_neighbours` each,
@@ -330,6 +376,9 @@ impl SwarmController {
             escape_timer: vec![0.0; robots],
             escape_x: vec![0.0; robots],
             escape_y: vec![0.0; robots],
+            jam_ref: vec![0.0; robots],
+            jam_age: vec![0.0; robots],
+            jam_slide: vec![0.0; robots],
             rng: ChaCha8Rng::seed_from_u64(params.seed),
             time: 0.0,
             table,
@@ -491,6 +540,9 @@ impl SwarmController {
             let wr = DisjointSlice::new(&mut out.wheel_right);
             let trapped = DisjointSlice::new(&mut out.trapped);
             let timer = DisjointSlice::new(&mut self.escape_timer);
+            let jref = DisjointSlice::new(&mut self.jam_ref);
+            let jage = DisjointSlice::new(&mut self.jam_age);
+            let jslide = DisjointSlice::new(&mut self.jam_slide);
             let deferred = DisjointSlice::new(&mut self.deferred);
             let gxs = DisjointSlice::new(&mut self.gx);
             let gys = DisjointSlice::new(&mut self.gy);
@@ -514,12 +566,21 @@ impl SwarmController {
                         deferred.range_mut(at, len),
                     )
                 };
+                // SAFETY: as above.
+                let (jref, jage, jslide) = unsafe {
+                    (
+                        jref.range_mut(at, len),
+                        jage.range_mut(at, len),
+                        jslide.range_mut(at, len),
+                    )
+                };
                 function.eval_batch(&fr.x[r.clone()], &fr.y[r.clone()], fv, gxs, gys);
                 for (o, i) in r.enumerate() {
                     if !fr.active[i] {
                         (ax[o], ay[o], gnorm[o], fv[o]) = (0.0, 0.0, 0.0, 0.0);
                         (vo[o], wo[o], wl[o], wr[o]) = (0.0, 0.0, 0.0, 0.0);
                         (timer[o], trapped[o], deferred[o]) = (0.0, false, false);
+                        (jref[o], jage[o], jslide[o]) = (0.0, 0.0, 0.0);
                         continue;
                     }
                     let f = fv[o];
@@ -539,9 +600,21 @@ impl SwarmController {
                         let (dx, dy) = (fr.neighbour_dx[i * k + j], fr.neighbour_dy[i * k + j]);
                         (c * dx - s * dy, s * dx + c * dy)
                     });
-                    let (rx, ry) = control::repulsion(&p.repulsion, f, nb);
+                    let (rx, ry) = control::repulsion(&p.repulsion, f, (gx, gy), nb.clone());
                     dax += rx;
                     day += ry;
+                    if p.jam.enabled && p.repulsion.enabled {
+                        let st = control::JamState {
+                            reference: &mut jref[o],
+                            age: &mut jage[o],
+                            slide: &mut jslide[o],
+                        };
+                        let (sx, sy) = control::jam(&p.jam, st, f, (gx, gy), nb, dt);
+                        dax += sx;
+                        day += sy;
+                    } else {
+                        (jref[o], jage[o], jslide[o]) = (0.0, 0.0, 0.0);
+                    }
                     let watched = trap.enabled
                         && (timer[o] > 0.0
                             || (gn < trap.gradient_threshold && f.abs() > trap.value_threshold));
@@ -599,6 +672,9 @@ impl SwarmController {
         self.escape_timer.resize(robots, 0.0);
         self.escape_x.resize(robots, 0.0);
         self.escape_y.resize(robots, 0.0);
+        self.jam_ref.resize(robots, 0.0);
+        self.jam_age.resize(robots, 0.0);
+        self.jam_slide.resize(robots, 0.0);
         self.gx.resize(robots, 0.0);
         self.gy.resize(robots, 0.0);
         self.deferred.resize(robots, false);
@@ -1074,6 +1150,9 @@ impl Component for SwarmController {
         self.escape_timer.fill(0.0);
         self.escape_x.fill(0.0);
         self.escape_y.fill(0.0);
+        self.jam_ref.fill(0.0);
+        self.jam_age.fill(0.0);
+        self.jam_slide.fill(0.0);
         self.rng = ChaCha8Rng::seed_from_u64(self.params.seed);
         self.time = 0.0;
     }
@@ -1090,6 +1169,9 @@ impl Component for SwarmController {
             escape_timer: self.escape_timer.clone(),
             escape_x: self.escape_x.clone(),
             escape_y: self.escape_y.clone(),
+            jam_ref: self.jam_ref.clone(),
+            jam_age: self.jam_age.clone(),
+            jam_slide: self.jam_slide.clone(),
             rng: self.rng.clone(),
             time: self.time,
         };
@@ -1110,6 +1192,9 @@ impl Component for SwarmController {
             || s.inputs.max_neighbours != self.inputs.max_neighbours
             || s.outputs.len() != n
             || s.escape_timer.len() != n
+            || s.jam_ref.len() != n
+            || s.jam_age.len() != n
+            || s.jam_slide.len() != n
         {
             return Err(ComponentError::BadSnapshot(format!(
                 "snapshot has {} robots / {} neighbours, this controller {n} / {}",
@@ -1137,6 +1222,9 @@ impl Component for SwarmController {
         self.escape_timer = s.escape_timer;
         self.escape_x = s.escape_x;
         self.escape_y = s.escape_y;
+        self.jam_ref = s.jam_ref;
+        self.jam_age = s.jam_age;
+        self.jam_slide = s.jam_slide;
         self.rng = s.rng;
         self.time = s.time;
         self.refresh_function();

@@ -37,6 +37,13 @@ pub struct RepulsionParams {
     /// Cap on the magnitude of one neighbour's force (m/s²), so two robots that touch do not
     /// launch each other.
     pub max: f64,
+    /// Spread along the contour: in the band, neighbours push only along the contour's
+    /// tangent, and one nearer the curve (in the way) also slides the robot along it (see
+    /// `control`). Off (the default): the paper's isotropic repulsion, which point masses
+    /// slip through but physical robots stack behind.
+    pub along_contour: bool,
+    /// Gain of that slide (dimensionless): its magnitude per unit of the neighbour's `F_r`.
+    pub slide: f64,
 }
 
 impl Default for RepulsionParams {
@@ -47,6 +54,8 @@ impl Default for RepulsionParams {
             range: 0.8,
             epsilon: 1.0,
             max: 1.5,
+            along_contour: false,
+            slide: 2.0,
         }
     }
 }
@@ -110,6 +119,40 @@ impl Default for TrapParams {
     }
 }
 
+/// Jam detection and the slide along the contour: a robot that sees neighbours, is still away
+/// from the curve and has made no progress in |f| for a while is blocked by them, so it slides
+/// along the contour (the tangent of its level set) towards the side with fewer neighbours.
+/// Like the repulsion it needs neighbour sensing, so it is off whenever the repulsion is.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct JamParams {
+    /// Whether blocked robots slide (off by default: the paper has no such rule).
+    pub enabled: bool,
+    /// A robot farther than this from the curve (|f|, m) can be jammed…
+    pub value_threshold: f64,
+    /// …when |f| has not fallen by this much (m)…
+    pub progress: f64,
+    /// …over this long (s) with neighbours in sensing range.
+    pub window: f64,
+    /// Magnitude of the slide acceleration along the tangent (m/s²).
+    pub acceleration: f64,
+    /// How long one slide lasts (s).
+    pub duration: f64,
+}
+
+impl Default for JamParams {
+    fn default() -> Self {
+        Self {
+            enabled: false,
+            value_threshold: 0.15,
+            progress: 0.05,
+            window: 3.0,
+            acceleration: 1.5,
+            duration: 3.0,
+        }
+    }
+}
+
 /// Saturation from the robot model.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -167,6 +210,8 @@ pub struct ControllerParams {
     pub unicycle: UnicycleGains,
     /// Trap escape.
     pub trap: TrapParams,
+    /// Jam detection and slide along the contour.
+    pub jam: JamParams,
     /// Saturation.
     pub limits: Limits,
     /// Seed of the escape RNG.
@@ -183,6 +228,7 @@ impl Default for ControllerParams {
             repulsion: RepulsionParams::default(),
             unicycle: UnicycleGains::default(),
             trap: TrapParams::default(),
+            jam: JamParams::default(),
             limits: Limits::default(),
             seed: 0,
         }
@@ -224,6 +270,7 @@ impl ControllerParams {
         )?;
         positive("repulsion.epsilon", self.repulsion.epsilon)?;
         positive("repulsion.max", self.repulsion.max)?;
+        finite_nonneg("repulsion.slide", self.repulsion.slide)?;
         finite_nonneg("unicycle.k_v", self.unicycle.k_v)?;
         finite_nonneg("unicycle.c_v", self.unicycle.c_v)?;
         finite_nonneg("unicycle.k_w", self.unicycle.k_w)?;
@@ -232,6 +279,11 @@ impl ControllerParams {
         finite_nonneg("trap.value_threshold", self.trap.value_threshold)?;
         finite_nonneg("trap.escape_acceleration", self.trap.escape_acceleration)?;
         finite_nonneg("trap.escape_duration", self.trap.escape_duration)?;
+        finite_nonneg("jam.value_threshold", self.jam.value_threshold)?;
+        finite_nonneg("jam.progress", self.jam.progress)?;
+        positive("jam.window", self.jam.window)?;
+        finite_nonneg("jam.acceleration", self.jam.acceleration)?;
+        finite_nonneg("jam.duration", self.jam.duration)?;
         positive("limits.speed", self.limits.speed)?;
         positive("limits.acceleration", self.limits.acceleration)?;
         positive("limits.yaw_rate", self.limits.yaw_rate)?;

@@ -328,7 +328,9 @@ fn params_from_record(rec: &ParameterRecord) -> Result<ControllerParams, String>
             }
             _ => {
                 let (group, name) = match field.split_once('_') {
-                    Some((g, n)) if ["repulsion", "unicycle", "trap", "limits"].contains(&g) => {
+                    Some((g, n))
+                        if ["repulsion", "unicycle", "trap", "jam", "limits"].contains(&g) =>
+                    {
                         (Some(g), n)
                     }
                     _ => (None, field.as_str()),

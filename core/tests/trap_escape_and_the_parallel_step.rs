@@ -168,7 +168,7 @@ impl Reference {
                 let (dx, dy) = (fr.neighbour_dx[i * K + j], fr.neighbour_dy[i * K + j]);
                 (c * dx - s * dy, s * dx + c * dy)
             });
-            let (rx, ry) = control::repulsion(&p.repulsion, fv[i], nb);
+            let (rx, ry) = control::repulsion(&p.repulsion, fv[i], (gx[i], gy[i]), nb);
             ax += rx;
             ay += ry;
             let t = &p.trap;
