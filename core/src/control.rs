@@ -123,8 +123,8 @@ pub fn repulsion(
     (fx, fy)
 }
 
-/// One robot's jam watch: |f| at the start of the current window, the time since, and the
-/// slide under way (signed: `+` along `t = (−n_y, n_x)`, `−` against it; its magnitude is the
+/// One robot's jam watch: |f| at the start of the current window (negative: none yet), the
+/// time since, and the slide under way (signed: `+` along `t = (−n_y, n_x)`, `−` against it; its magnitude is the
 /// time left, s).
 #[derive(Debug)]
 pub struct JamState<'a> {
@@ -161,7 +161,9 @@ pub fn jam(
             count += 1;
             side += wx * tx + wy * ty;
         }
-        if af <= p.value_threshold || count == 0 || af < *st.reference - p.progress {
+        // A negative reference: no window yet (a new robot, or a new function broadcast).
+        let fresh = *st.reference < 0.0;
+        if fresh || af <= p.value_threshold || count == 0 || af < *st.reference - p.progress {
             // Near the curve, alone, or getting closer: not jammed; a new window starts.
             (*st.reference, *st.age) = (af, 0.0);
             return (0.0, 0.0);
@@ -318,6 +320,113 @@ mod tests {
         // Continuous at R.
         let (fx, _) = repulsion(&p, 0.0, (1.0, 0.0), [(0.999_999, 0.0)].into_iter());
         assert!(fx.abs() < 1e-5);
+    }
+
+    fn along() -> RepulsionParams {
+        RepulsionParams {
+            enabled: true,
+            gain: 1.0,
+            range: 1.0,
+            epsilon: 0.5,
+            max: 10.0,
+            along_contour: true,
+            slide: 2.0,
+        }
+    }
+
+    #[test]
+    fn along_the_contour_a_neighbour_behind_cannot_push_a_robot_off_the_curve() {
+        // f = x − 5 near x = 5 (a distance-like f, ∇f = +x, tangent +y). The robot is on the
+        // curve; a neighbour 0.5 m farther out (+x) is behind it.
+        let iso = RepulsionParams {
+            along_contour: false,
+            ..along()
+        };
+        let (fx, _) = repulsion(&iso, 0.0, (1.0, 0.0), [(0.5, 0.0)].into_iter());
+        assert!(
+            fx < -0.9,
+            "the paper's F_r pushes it inside, off the curve: {fx}"
+        );
+        let (fx, fy) = repulsion(&along(), 0.0, (1.0, 0.0), [(0.5, 0.0)].into_iter());
+        assert_eq!((fx, fy), (0.0, 0.0), "no push off the curve");
+        // A neighbour beside it on the curve pushes along the curve exactly as F_r does.
+        let n = [(0.0, 0.5)];
+        let a = repulsion(&along(), 0.0, (1.0, 0.0), n.into_iter());
+        let b = repulsion(&iso, 0.0, (1.0, 0.0), n.into_iter());
+        assert!((a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-12 && a.1 < 0.0);
+    }
+
+    #[test]
+    fn a_robot_blocked_by_a_neighbour_nearer_the_curve_slides_past_it() {
+        // The robot is 0.4 m outside (f = 0.4); its neighbour sits on the curve, 0.4 m in.
+        let p = along();
+        let mag = 1.0 / 0.4 - 1.0;
+        let (fx, fy) = repulsion(&p, 0.4, (1.0, 0.0), [(-0.4, 0.0)].into_iter());
+        // Dead ahead: no normal push, a slide of s·|F_r| along +t (= +y).
+        assert!(fx.abs() < 1e-12, "{fx}");
+        assert!((fy - p.slide * mag).abs() < 1e-12, "{fy}");
+        // Slightly to the +t side: it slides the other way, past it.
+        let (_, fy) = repulsion(&p, 0.4, (1.0, 0.0), [(-0.4, 0.05)].into_iter());
+        assert!(fy < -1.0, "{fy}");
+        // Without the slide, only F_r's (here tiny) tangential part is left.
+        let p0 = RepulsionParams { slide: 0.0, ..p };
+        let (_, fy) = repulsion(&p0, 0.4, (1.0, 0.0), [(-0.4, 0.05)].into_iter());
+        assert!(fy < 0.0 && fy > -0.5, "{fy}");
+        // Off the band, nothing.
+        assert_eq!(
+            repulsion(&p, 0.6, (1.0, 0.0), [(-0.4, 0.0)].into_iter()),
+            (0.0, 0.0)
+        );
+    }
+
+    fn watch(p: &JamParams, st: &mut (f64, f64, f64), f: f64, nb: &[(f64, f64)]) -> (f64, f64) {
+        let (reference, age, slide) = (&mut st.0, &mut st.1, &mut st.2);
+        let s = JamState {
+            reference,
+            age,
+            slide,
+        };
+        jam(p, s, f, (1.0, 0.0), nb.iter().copied(), 0.5)
+    }
+
+    #[test]
+    fn a_robot_that_makes_no_progress_beside_neighbours_slides_along_the_contour() {
+        let p = JamParams {
+            enabled: true,
+            ..JamParams::default()
+        };
+        let steps = (p.window / 0.5).round() as usize; // the window in steps of 0.5 s
+        // Stuck at f = 0.5 with a neighbour on the +t side: after the window, a slide along −t
+        // for the set duration, then a new window.
+        let mut st = (-1.0, 0.0, 0.0);
+        let nb = [(-0.3, 0.2)];
+        let mut out = Vec::new();
+        for _ in 0..steps + 7 {
+            out.push(watch(&p, &mut st, 0.5, &nb));
+        }
+        for (k, a) in out.iter().enumerate() {
+            let sliding = (steps..steps + 6).contains(&k);
+            let want = if sliding {
+                (0.0, -p.acceleration)
+            } else {
+                (0.0, 0.0)
+            };
+            assert_eq!(*a, want, "step {k}");
+        }
+        // Alone, near the curve, or getting closer: never.
+        let mut st = (-1.0, 0.0, 0.0);
+        for _ in 0..3 * steps {
+            assert_eq!(watch(&p, &mut st, 0.5, &[]), (0.0, 0.0));
+        }
+        let mut st = (-1.0, 0.0, 0.0);
+        for _ in 0..3 * steps {
+            assert_eq!(watch(&p, &mut st, 0.1, &nb), (0.0, 0.0));
+        }
+        let mut st = (-1.0, 0.0, 0.0);
+        for k in 0..3 * steps {
+            let f = 2.0 - 0.1 * k as f64;
+            assert_eq!(watch(&p, &mut st, f, &nb), (0.0, 0.0), "step {k}");
+        }
     }
 
     #[test]

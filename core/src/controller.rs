@@ -376,7 +376,7 @@ impl SwarmController {
             escape_timer: vec![0.0; robots],
             escape_x: vec![0.0; robots],
             escape_y: vec![0.0; robots],
-            jam_ref: vec![0.0; robots],
+            jam_ref: vec![-1.0; robots],
             jam_age: vec![0.0; robots],
             jam_slide: vec![0.0; robots],
             rng: ChaCha8Rng::seed_from_u64(params.seed),
@@ -458,13 +458,20 @@ impl SwarmController {
         self.shape = index;
         self.transform = transform;
         self.custom = None;
-        self.refresh_function();
+        self.broadcast();
         Ok(())
     }
 
     /// Broadcasts an arbitrary function (in the shape frame; the transform still applies).
     pub fn set_function(&mut self, f: ImplicitFunction) {
         self.custom = Some(f);
+        self.broadcast();
+    }
+
+    /// A new function broadcast: the descended function, and new jam windows (progress
+    /// towards the old curve says nothing about the new one).
+    fn broadcast(&mut self) {
+        self.jam_ref.fill(-1.0);
         self.refresh_function();
     }
 
@@ -580,7 +587,7 @@ impl SwarmController {
                         (ax[o], ay[o], gnorm[o], fv[o]) = (0.0, 0.0, 0.0, 0.0);
                         (vo[o], wo[o], wl[o], wr[o]) = (0.0, 0.0, 0.0, 0.0);
                         (timer[o], trapped[o], deferred[o]) = (0.0, false, false);
-                        (jref[o], jage[o], jslide[o]) = (0.0, 0.0, 0.0);
+                        (jref[o], jage[o], jslide[o]) = (-1.0, 0.0, 0.0);
                         continue;
                     }
                     let f = fv[o];
@@ -613,7 +620,7 @@ impl SwarmController {
                         dax += sx;
                         day += sy;
                     } else {
-                        (jref[o], jage[o], jslide[o]) = (0.0, 0.0, 0.0);
+                        (jref[o], jage[o], jslide[o]) = (-1.0, 0.0, 0.0);
                     }
                     let watched = trap.enabled
                         && (timer[o] > 0.0
@@ -672,7 +679,7 @@ impl SwarmController {
         self.escape_timer.resize(robots, 0.0);
         self.escape_x.resize(robots, 0.0);
         self.escape_y.resize(robots, 0.0);
-        self.jam_ref.resize(robots, 0.0);
+        self.jam_ref.resize(robots, -1.0);
         self.jam_age.resize(robots, 0.0);
         self.jam_slide.resize(robots, 0.0);
         self.gx.resize(robots, 0.0);
@@ -1013,7 +1020,7 @@ impl Component for SwarmController {
                     });
                 }
                 self.transform = t;
-                self.refresh_function();
+                self.broadcast();
             }
             Binding::InReal(i) => {
                 in_real_mut(&mut self.inputs, i)[start..end].copy_from_slice(values)
@@ -1150,7 +1157,7 @@ impl Component for SwarmController {
         self.escape_timer.fill(0.0);
         self.escape_x.fill(0.0);
         self.escape_y.fill(0.0);
-        self.jam_ref.fill(0.0);
+        self.jam_ref.fill(-1.0);
         self.jam_age.fill(0.0);
         self.jam_slide.fill(0.0);
         self.rng = ChaCha8Rng::seed_from_u64(self.params.seed);

@@ -146,7 +146,7 @@ impl Default for JamParams {
             enabled: false,
             value_threshold: 0.15,
             progress: 0.05,
-            window: 3.0,
+            window: 1.5,
             acceleration: 1.5,
             duration: 3.0,
         }
