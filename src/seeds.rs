@@ -293,7 +293,7 @@ pub fn plot(runs: &[SeedRun], stats: &[PhaseStats], path: &Path) -> Result<()> {
     let phases = stats.len();
     let cols = phases.clamp(1, 3);
     let rows = phases.div_ceil(cols).max(1);
-    let (pw, ph) = (420u32, 300u32);
+    let (pw, ph) = (480u32, 300u32);
     let mut pm = Pixmap::new(pw * cols as u32, ph * rows as u32).context("picture size")?;
     pm.fill(tiny_skia::Color::WHITE);
     for (p, st) in stats.iter().enumerate() {
@@ -429,7 +429,7 @@ pub fn plot(runs: &[SeedRun], stats: &[PhaseStats], path: &Path) -> Result<()> {
         text(
             &mut pm,
             &format!(
-                "{}  {}/{} conv.  median {} s",
+                "{}: {}/{}, median {} s",
                 st.shape,
                 st.converged,
                 st.seeds,

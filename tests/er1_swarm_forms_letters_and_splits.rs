@@ -1,6 +1,6 @@
 //! End to end with physical ER1 robots (rapier world, wheel contact, collisions): the swarm
-//! forms the first letter of the GRASP scenario, and in the ER1 experiment the group splits
-//! onto the two ellipses with no command to any robot (the paper's Fig. 5 and Fig. 10).
+//! forms every letter of the GRASP scenario and LUIZ, and in the ER1 experiment the group
+//! splits onto the two ellipses with no command to any robot (the paper's Fig. 5, 7 and 10).
 use std::process::Command;
 
 fn run(args: &[&str], dir: &std::path::Path) -> serde_json::Value {
@@ -18,22 +18,41 @@ fn run(args: &[&str], dir: &std::path::Path) -> serde_json::Value {
 }
 
 #[test]
-fn er1_robots_form_the_letter_g() {
-    let dir = std::env::temp_dir().join(format!("isoswarm-er1-g-{}", std::process::id()));
-    let s = run(&["run", "grasp", "--duration", "60"], &dir);
-    let g = &s["phases"][0];
-    assert_eq!(g["shape"], "G");
-    let frac = g["fraction_within_delta"].as_f64().unwrap();
+fn er1_robots_form_every_letter_of_grasp() {
+    let dir = std::env::temp_dir().join(format!("isoswarm-er1-grasp-{}", std::process::id()));
+    let s = run(&["run", "grasp", "--seed", "3"], &dir);
+    let phases = s["phases"].as_array().unwrap();
+    let names: Vec<&str> = phases
+        .iter()
+        .map(|p| p["shape"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["G", "R", "A", "S", "P"]);
+    for p in phases {
+        let frac = p["fraction_within_delta"].as_f64().unwrap();
+        let conv = p["convergence_time_s"].as_f64();
+        assert!(
+            frac >= 0.95 && conv.is_some_and(|t| t <= 60.0),
+            "{}: {:.1}% of 55 ER1s within δ, converged {conv:?}",
+            p["shape"],
+            100.0 * frac
+        );
+    }
+    assert!(dir.join("trace.mcap").exists() && dir.join("01_G.png").exists());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn eighty_er1_robots_form_luiz_within_a_minute() {
+    let dir = std::env::temp_dir().join(format!("isoswarm-er1-luiz-{}", std::process::id()));
+    let s = run(&["run", "luiz", "--seed", "2"], &dir);
+    let p = &s["phases"][0];
+    let frac = p["fraction_within_delta"].as_f64().unwrap();
+    let conv = p["convergence_time_s"].as_f64();
     assert!(
-        frac >= 0.95,
-        "{:.1}% of 55 ER1s within δ of G",
+        frac >= 0.95 && conv.is_some_and(|t| t <= 60.0),
+        "{:.1}% of 80 ER1s within δ of LUIZ, converged {conv:?}",
         100.0 * frac
     );
-    assert!(
-        g["convergence_time_s"].as_f64().is_some(),
-        "G never settled"
-    );
-    assert!(dir.join("trace.mcap").exists() && dir.join("01_G.png").exists());
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -1,0 +1,51 @@
+//! `isoswarm seeds`: a scenario over several seeds writes the per-phase table, the JSON and
+//! the picture of the fraction within δ against time, with one row per seed.
+use std::process::Command;
+
+#[test]
+fn command_line_runs_a_scenario_over_many_seeds() {
+    let dir = std::env::temp_dir().join(format!("isoswarm-seeds-{}", std::process::id()));
+    let out = Command::new(env!("CARGO_BIN_EXE_isoswarm"))
+        .args([
+            "seeds",
+            "grasp_point_mass",
+            "--seeds",
+            "4..6",
+            "--robots",
+            "12",
+            "--duration",
+            "34",
+            "--out",
+            dir.to_str().unwrap(),
+        ])
+        .output()
+        .expect("run isoswarm");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let table = std::fs::read_to_string(dir.join("table.md")).unwrap();
+    assert!(table.contains("| G | 30 |"), "{table}");
+    assert!(table.contains("| R | 4 |"), "{table}");
+    for seed in ["| 4 |", "| 5 |", "| 6 |"] {
+        assert!(table.contains(seed), "no row {seed}: {table}");
+    }
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("seeds.json")).unwrap()).unwrap();
+    assert_eq!(json["seeds"], serde_json::json!([4, 5, 6]));
+    let phases = json["phases"].as_array().unwrap();
+    assert_eq!(phases.len(), 2, "G, then the first 4 s of R");
+    assert_eq!(phases[0]["seeds"], 3);
+    // The table's counts are the runs' own: converged seeds are those whose summary has a
+    // convergence time.
+    let runs = json["runs"].as_array().unwrap();
+    let converged = runs
+        .iter()
+        .filter(|r| !r["phases"][0]["convergence_time_s"].is_null())
+        .count();
+    assert_eq!(phases[0]["converged"], converged);
+    let png = tiny_skia::Pixmap::load_png(dir.join("fraction_within.png")).unwrap();
+    assert_eq!((png.width(), png.height()), (2 * 480, 300));
+    std::fs::remove_dir_all(&dir).ok();
+}
