@@ -32,7 +32,7 @@
 //! | `/metrics` | `isoswarm.StepMetrics` (jsonschema) | json | every macro step |
 //!
 //! The three controller schemas are generated at run time from the component's
-//! [`VariableTable`]: field 1 is `double t` (simulated time, s); then every variable of the
+//! [`VariableTable`](isoswarm_core::VariableTable): field 1 is `double t` (simulated time, s); then every variable of the
 //! message's causality (inputs; outputs; parameters and structural parameters) in table order,
 //! numbered from 2. The field name is the variable name with `.` replaced by `_`
 //! (`transform.x` → `transform_x`). Reals are `double`, integers `sint64`, booleans `bool`;
