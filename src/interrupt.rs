@@ -1,16 +1,36 @@
 //! Ctrl-C and SIGTERM: the command line's stop flag, which the run loop checks each step.
 
 use std::sync::Arc;
-use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// The flag the signals set, and which signal came.
+pub struct Stop {
+    /// Set by SIGINT or SIGTERM.
+    pub flag: Arc<AtomicBool>,
+    terminated: Arc<AtomicBool>,
+}
+
+impl Stop {
+    /// The shell's status for a run stopped by the signal: 128 + its number.
+    pub fn exit_code(&self) -> i32 {
+        if self.terminated.load(Ordering::Relaxed) {
+            128 + signal_hook::consts::SIGTERM
+        } else {
+            128 + signal_hook::consts::SIGINT
+        }
+    }
+}
 
 /// Registers SIGINT and SIGTERM handlers that set the returned flag. While it is set, a second
 /// signal exits the process at once with status 130.
-pub fn stop_on_signals() -> std::io::Result<Arc<AtomicBool>> {
+pub fn stop_on_signals() -> std::io::Result<Stop> {
     let flag = Arc::new(AtomicBool::new(false));
+    let terminated = Arc::new(AtomicBool::new(false));
     for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
         // Order matters: the conditional shutdown sees the flag before this signal sets it.
         signal_hook::flag::register_conditional_shutdown(sig, 130, Arc::clone(&flag))?;
         signal_hook::flag::register(sig, Arc::clone(&flag))?;
     }
-    Ok(flag)
+    signal_hook::flag::register(signal_hook::consts::SIGTERM, Arc::clone(&terminated))?;
+    Ok(Stop { flag, terminated })
 }

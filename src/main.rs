@@ -14,9 +14,7 @@ use clap::{Parser, Subcommand};
 use isoswarm_core::contour::ZeroContour;
 use isoswarm_core::scenario::{Overrides, RobotModel, Scenario};
 use isoswarm_core::shapes::Shape;
-use isoswarm_core::sim::{PhaseSummary, Plant, Runner, contour_resolution, point_mass_runner};
-use isoswarm_trace::record;
-use serde::Serialize;
+use isoswarm_core::sim::contour_resolution;
 
 /// Prints a line to stdout; a closed pipe (`isoswarm … | head`) ends the program quietly
 /// instead of panicking as `println!` would.
@@ -170,55 +168,31 @@ struct SeedsArgs {
     duration: Option<f64>,
 }
 
-#[derive(Serialize)]
-struct Summary<'a> {
-    scenario: &'a str,
-    robots: usize,
-    model: RobotModel,
-    seed: u64,
-    sim_seconds: f64,
-    wall_seconds: f64,
-    real_time_factor: f64,
-    /// Where the wall time went (s).
-    time: WallTime,
-    phases: &'a [PhaseSummary],
-}
-
-/// Where the wall time of a run went (s).
-#[derive(Debug, Clone, Copy, Default, Serialize)]
-struct WallTime {
-    /// Building the world, the controller and the shapes; creating the trace.
-    setup_s: f64,
-    /// The run loop's parts (see `isoswarm_core::sim::StepTimings`).
-    #[serde(flatten)]
-    steps: isoswarm_core::sim::StepTimings,
-    /// Writing the trace (encoding, compression) and the progress bar: the rest of the loop.
-    logging_s: f64,
-    /// Drawing the PNG of each phase.
-    pictures_s: f64,
-}
-
 fn main() {
-    if let Err(e) = real_main() {
-        // One clear line: the error and its causes, never a panic trace.
-        let mut msg = e.to_string();
-        for cause in e.chain().skip(1) {
-            let c = cause.to_string();
-            if !msg.contains(&c) {
-                msg.push_str(": ");
-                msg.push_str(&c);
+    match real_main() {
+        Ok(code) => std::process::exit(code),
+        Err(e) => {
+            // One clear line: the error and its causes, never a panic trace.
+            let mut msg = e.to_string();
+            for cause in e.chain().skip(1) {
+                let c = cause.to_string();
+                if !msg.contains(&c) {
+                    msg.push_str(": ");
+                    msg.push_str(&c);
+                }
             }
+            eprintln!("isoswarm: error: {msg}");
+            std::process::exit(1);
         }
-        eprintln!("isoswarm: error: {msg}");
-        std::process::exit(1);
     }
 }
 
-fn real_main() -> Result<()> {
+/// Runs the command; returns the exit status (0, or 130/143 for a run stopped by a signal).
+fn real_main() -> Result<i32> {
     let cli = Cli::parse();
-    match cli.command.unwrap_or(Command::Run(RunArgs::default())) {
+    let done = match cli.command.unwrap_or(Command::Run(RunArgs::default())) {
         // The run loop on a pool thread: see `isoswarm_core::sim::on_pool`.
-        Command::Run(args) => isoswarm_core::sim::on_pool(|| run(args)),
+        Command::Run(args) => return isoswarm_core::sim::on_pool(|| run(args)),
         Command::Seeds(args) => run_seeds(args),
         Command::Shape { shape } => shape_info(shape),
         Command::Import {
@@ -228,7 +202,9 @@ fn real_main() -> Result<()> {
             scenario,
         } => {
             let s = Scenario::load(&scenario)?;
-            let r = isoswarm_trace::import::import_poses(&input, topic.as_deref(), &s, &out)?;
+            let glyph = isoswarm_run::robot_glyph(&s, &isoswarm_world::Er1Params::default());
+            let r =
+                isoswarm_trace::import::import_poses(&input, topic.as_deref(), &s, glyph, &out)?;
             say!(
                 "imported {} steps of {} robots from {} ({}, {}) with scenario {}: wrote {} ({} messages)",
                 r.steps,
@@ -270,7 +246,8 @@ fn real_main() -> Result<()> {
             );
             Ok(())
         }
-    }
+    };
+    done.map(|()| 0)
 }
 
 fn load_scenario(args: &RunArgs) -> Result<Scenario> {
@@ -321,47 +298,45 @@ fn run_seeds(args: SeedsArgs) -> Result<()> {
     Ok(())
 }
 
-fn run(args: RunArgs) -> Result<()> {
+fn run(args: RunArgs) -> Result<i32> {
     let s = load_scenario(&args)?;
     let out = args
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(&s.name));
-    std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
-    let wall = Instant::now();
-    let (phases, time) = match s.robots.model {
-        RobotModel::PointMass => {
-            let (runner, _shapes) = point_mass_runner(&s)?;
-            let glyph = render::RobotGlyph::Disc(s.point_mass.radius);
-            run_scenario(
-                runner,
-                &s,
-                glyph,
-                record::RobotGlyph::for_scenario(&s),
-                &out,
-                wall,
-            )?
+    let stop =
+        interrupt::stop_on_signals().context("cannot register the Ctrl-C/SIGTERM handler")?;
+    let bar = indicatif::ProgressBar::new((s.duration_s() * 10.0).round() as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {msg}")
+            .expect("static template")
+            .progress_chars("=> "),
+    );
+    let run = isoswarm_run::run_in_folder(&s, &out, &stop.flag, |p| {
+        if p.steps % 10 == 0 {
+            let rtf = p.t / p.wall_s.max(1e-9);
+            bar.set_position((p.t * 10.0).round() as u64);
+            bar.set_message(format!("t = {:.0} s, real-time factor {rtf:.0}", p.t));
         }
-        RobotModel::Er1 => {
-            let robot = isoswarm_world::Er1Params::default();
-            let glyph = render::RobotGlyph::Box(
-                robot.footprint_length,
-                robot.footprint_width,
-                robot.footprint_center_x,
-            );
-            // The recorded box: the ER1 footprint, about 0.6 m tall (2002 press material).
-            let box3 = record::RobotGlyph::Box {
-                length: robot.footprint_length,
-                width: robot.footprint_width,
-                height: 0.6,
-            };
-            let (runner, _shapes) = isoswarm_world::er1_runner_with(&s, robot)?;
-            run_scenario(runner, &s, glyph, box3, &out, wall)?
-        }
-    };
-    let wall_s = wall.elapsed().as_secs_f64();
-    print_table(&s, &phases, wall_s);
-    let st = &time.steps;
+    });
+    bar.finish_and_clear();
+    let mut run = run?;
+    say!(
+        "wrote {} ({:.1} MB, {} messages)",
+        run.trace_path.display(),
+        run.trace.bytes as f64 / 1e6,
+        run.trace.total_messages()
+    );
+    let drawing = Instant::now();
+    draw_phases(&s, &run, &out)?;
+    let summary = &mut run.summary;
+    summary.time.pictures_s = drawing.elapsed().as_secs_f64();
+    summary.wall_seconds += summary.time.pictures_s;
+    summary.real_time_factor = summary.sim_seconds / summary.wall_seconds.max(1e-9);
+    for line in summary.table().lines() {
+        say!("{line}");
+    }
+    let (time, st) = (&summary.time, &summary.time.steps);
     say!(
         "time: set-up {:.2} s, physics {:.2} s, sensing {:.2} s, controller {:.2} s, metrics {:.2} s, \
          switches {:.2} s, logging {:.2} s, pictures {:.2} s",
@@ -374,192 +349,50 @@ fn run(args: RunArgs) -> Result<()> {
         time.logging_s,
         time.pictures_s
     );
-    let summary = Summary {
-        scenario: &s.name,
-        robots: s.robot_count(),
-        model: s.robots.model,
-        seed: s.seed,
-        sim_seconds: s.duration_s(),
-        wall_seconds: wall_s,
-        real_time_factor: s.duration_s() / wall_s.max(1e-9),
-        time,
-        phases: &phases,
-    };
-    let path = out.join("summary.json");
-    std::fs::write(&path, serde_json::to_string_pretty(&summary)? + "\n")
-        .with_context(|| format!("cannot write {}", path.display()))?;
+    let path = summary.write(&out)?;
     say!("wrote {}", path.display());
-    Ok(())
-}
-
-/// Runs a coupled scenario to its end, drawing each phase as it ends.
-fn run_scenario<P: Plant>(
-    mut runner: Runner<P>,
-    s: &Scenario,
-    glyph: render::RobotGlyph,
-    recorded_glyph: record::RobotGlyph,
-    out: &std::path::Path,
-    wall: Instant,
-) -> Result<(Vec<PhaseSummary>, WallTime)> {
-    // Each phase's last poses and its zero contour (the run loop's own, so drawing does not
-    // extract it again).
-    let mut pictures: Vec<(usize, Vec<[f64; 3]>, Option<ZeroContour>)> = Vec::new();
-    let ends: Vec<f64> = runner
-        .phases
-        .iter()
-        .map(|p| p.end.min(s.duration_s()))
-        .collect();
-    let dt = runner.settings.control_dt;
-    let trace = out.join("trace.mcap");
-    let meta = record::RecordingMeta::from_scenario(s, &runner.controller, recorded_glyph);
-    let options = record::RecordOptions::from_scenario(s);
-    let mut rec = record::Recorder::create(&trace, &meta, options, &runner.controller)?;
-    let stop =
-        interrupt::stop_on_signals().context("cannot register the Ctrl-C/SIGTERM handler")?;
-    let bar = indicatif::ProgressBar::new((s.duration_s() * 10.0).round() as u64);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:40} {msg}")
-            .expect("static template")
-            .progress_chars("=> "),
-    );
-    let started = Instant::now();
-    let setup_s = (started - wall).as_secs_f64();
-    let run = record::run_recorded(&mut runner, &mut rec, s.duration_s(), &stop, |r, _| {
-        if r.steps() % 10 == 0 {
-            let t = r.time();
-            let rtf = t / started.elapsed().as_secs_f64().max(1e-9);
-            bar.set_position((t * 10.0).round() as u64);
-            bar.set_message(format!("t = {t:.0} s, real-time factor {rtf:.0}"));
-        }
-        if let Some(p) = r.phase()
-            && (r.time() - ends[p]).abs() < 0.5 * dt
-        {
-            let t = r.plant.truth();
-            let poses = (0..t.x.len())
-                .filter(|&i| t.active[i])
-                .map(|i| [t.x[i], t.y[i], t.theta[i]])
-                .collect();
-            let contour = r
-                .contour()
-                .filter(|_| r.settings.metric_bounds == Some(s.arena))
-                .cloned();
-            pictures.push((p, poses, contour));
-        }
-    });
-    bar.finish_and_clear();
-    let loop_s = started.elapsed().as_secs_f64();
-    // Finish the file whatever happened, so a failed or interrupted run still leaves a valid
-    // trace of what it did.
-    let written = rec.finish()?;
-    let (outcome, summaries) = run?;
-    say!(
-        "wrote {} ({:.1} MB, {} messages)",
-        trace.display(),
-        written.bytes as f64 / 1e6,
-        written.total_messages()
-    );
-    if outcome.interrupted {
+    if summary.interrupted {
         say!(
             "interrupted at t = {:.1} s: the trace and summary cover the run so far",
-            outcome.t_end
+            summary.sim_seconds
         );
+        return Ok(stop.exit_code());
     }
-    let drawing = Instant::now();
-    for (p, poses, contour) in pictures {
-        let ph = &runner.phases[p];
-        let f = runner.controller.library()[ph.index as usize]
-            .function
-            .transformed(&ph.transform);
-        let contour = contour
-            .unwrap_or_else(|| ZeroContour::extract(&f, s.arena, contour_resolution(&s.arena)));
+    Ok(0)
+}
+
+/// Draws each phase as it ended: its function, zero contour and robots, with its figures.
+fn draw_phases(s: &Scenario, run: &isoswarm_run::FolderRun, out: &std::path::Path) -> Result<()> {
+    let glyph = render_glyph(s);
+    for end in &run.phase_ends {
+        let contour = end.contour.clone().unwrap_or_else(|| {
+            ZeroContour::extract(&end.function, s.arena, contour_resolution(&s.arena))
+        });
         let scene = render::Scene {
-            function: &f,
+            function: &end.function,
             contour: &contour,
             view: s.arena,
-            robots: &poses,
+            robots: &end.poses,
             glyph,
-            label: phase_label(s, &summaries[p]),
+            label: run.summary.phase_label(&run.summary.phases[end.phase]),
         };
         render::save_png(
             &scene,
             800,
-            &out.join(format!("{:02}_{}.png", p + 1, ph.name)),
+            &out.join(format!("{:02}_{}.png", end.phase + 1, end.name)),
         )?;
     }
-    let steps = *runner.timings();
-    let time = WallTime {
-        setup_s,
-        steps,
-        logging_s: (loop_s - steps.total_s()).max(0.0),
-        pictures_s: drawing.elapsed().as_secs_f64(),
-    };
-    Ok((summaries, time))
+    Ok(())
 }
 
-fn phase_label(s: &Scenario, p: &PhaseSummary) -> Vec<String> {
-    vec![
-        format!("{}  t = {:.0}-{:.0} s", p.shape, p.start_s, p.end_s),
-        format!(
-            "{} robots, {} within {:.2} m",
-            s.robot_count(),
-            seeds::percent(p.fraction_within_delta),
-            p.delta_m
-        ),
-        format!(
-            "converged: {}",
-            p.convergence_time_s
-                .map_or("no".to_string(), |t| format!("{t:.1} s"))
-        ),
-        format!(
-            "spacing CV {}  coverage {:.0}%",
-            fmt_opt(p.spacing_cv, 2),
-            100.0 * p.coverage
-        ),
-    ]
-}
-
-fn fmt_opt(v: Option<f64>, digits: usize) -> String {
-    v.map_or_else(|| "-".to_string(), |x| format!("{x:.digits$}"))
-}
-
-fn print_table(s: &Scenario, phases: &[PhaseSummary], wall_s: f64) {
-    say!(
-        "{}: {} {} robots, seed {}, {:.0} s simulated in {:.1} s (real-time factor {:.1})",
-        s.name,
-        s.robot_count(),
-        match s.robots.model {
-            RobotModel::Er1 => "ER1",
-            RobotModel::PointMass => "point-mass",
-        },
-        s.seed,
-        s.duration_s(),
-        wall_s,
-        s.duration_s() / wall_s.max(1e-9)
-    );
-    say!(
-        "{:<18} {:>8} {:>8} {:>9} {:>10} {:>9} {:>9} {:>9}  per contour",
-        "shape",
-        "start s",
-        "conv. s",
-        "within δ",
-        "δ m",
-        "mean d m",
-        "spacing",
-        "coverage"
-    );
-    for p in phases {
-        say!(
-            "{:<18} {:>8.1} {:>8} {:>9} {:>10.2} {:>9.3} {:>9} {:>8.1}%  {:?}",
-            p.shape,
-            p.start_s,
-            fmt_opt(p.convergence_time_s, 1),
-            seeds::percent(p.fraction_within_delta),
-            p.delta_m,
-            p.mean_distance_m,
-            fmt_opt(p.spacing_cv, 2),
-            100.0 * p.coverage,
-            p.robots_per_contour
-        );
+/// How robots are drawn in pictures: the point-mass disc or the ER1 footprint.
+fn render_glyph(s: &Scenario) -> render::RobotGlyph {
+    match s.robots.model {
+        RobotModel::PointMass => render::RobotGlyph::Disc(s.point_mass.radius),
+        RobotModel::Er1 => {
+            let r = isoswarm_world::Er1Params::default();
+            render::RobotGlyph::Box(r.footprint_length, r.footprint_width, r.footprint_center_x)
+        }
     }
 }
 
@@ -581,13 +414,7 @@ fn render_gif(
         &meta.scenario_text,
         &format!("{} (scenario in the trace)", trace.display()),
     )?;
-    let glyph = match scenario.robots.model {
-        RobotModel::PointMass => render::RobotGlyph::Disc(scenario.point_mass.radius),
-        RobotModel::Er1 => {
-            let r = isoswarm_world::Er1Params::default();
-            render::RobotGlyph::Box(r.footprint_length, r.footprint_width, r.footprint_center_x)
-        }
-    };
+    let glyph = render_glyph(&scenario);
     let every = every.unwrap_or(scenario.duration_s() / 150.0);
     if !(every.is_finite() && every > 0.0) {
         bail!("--every must be a positive number of seconds");

@@ -7,8 +7,9 @@ use std::path::Path;
 
 use anyhow::{Context, Result, bail};
 use isoswarm_core::metrics::CONVERGED_FRACTION;
-use isoswarm_core::scenario::{RobotModel, Scenario};
-use isoswarm_core::sim::{PhaseSummary, Plant, Runner, point_mass_runner};
+use isoswarm_core::scenario::{Overrides, RobotModel, Scenario};
+use isoswarm_core::sim::{PhaseSummary, Plant, Runner};
+use isoswarm_run::{Coupled, percent};
 use serde::Serialize;
 use tiny_skia::{FillRule, PathBuilder, Pixmap, Rect, Stroke, StrokeDash, Transform};
 
@@ -77,11 +78,14 @@ pub fn run_seeds(s: &Scenario, seeds: &[u64]) -> Result<Vec<SeedRun>> {
         .par_iter()
         .map(|&seed| {
             let mut s = s.clone();
-            s.seed = seed;
+            s.apply(&Overrides {
+                seed: Some(seed),
+                ..Overrides::default()
+            })?;
             let until = s.duration_s();
-            match s.robots.model {
-                RobotModel::PointMass => run_one(point_mass_runner(&s)?.0, until, seed),
-                RobotModel::Er1 => run_one(isoswarm_world::er1_runner(&s)?.0, until, seed),
+            match Coupled::new(&s)?.0 {
+                Coupled::PointMass(r) => run_one(*r, until, seed),
+                Coupled::Er1(r) => run_one(*r, until, seed),
             }
             .with_context(|| format!("seed {seed}"))
         })
@@ -179,19 +183,6 @@ pub fn phase_stats(runs: &[SeedRun]) -> Vec<PhaseStats> {
             }
         })
         .collect()
-}
-
-/// A fraction as a percentage with one decimal, never rounded across the convergence
-/// threshold: 94.96% reads 94.9%, so "converged" and the number agree.
-pub fn percent(f: f64) -> String {
-    let mut v = (f * 1000.0).floor() / 10.0;
-    let t = 100.0 * CONVERGED_FRACTION;
-    if f >= CONVERGED_FRACTION {
-        v = v.max(t);
-    } else {
-        v = v.min(t - 0.1);
-    }
-    format!("{v:.1}%")
 }
 
 fn fmt_s(v: Option<f64>) -> String {
@@ -517,16 +508,6 @@ mod tests {
         assert_eq!(parse_seeds("5, 2,9").unwrap(), vec![5, 2, 9]);
         assert!(parse_seeds("4..1").is_err());
         assert!(parse_seeds("x").is_err());
-    }
-
-    #[test]
-    fn percentages_never_round_across_the_threshold() {
-        assert_eq!(percent(52.0 / 55.0), "94.5%");
-        assert_eq!(percent(0.9499), "94.9%");
-        assert_eq!(percent(0.94999999), "94.9%");
-        assert_eq!(percent(19.0 / 20.0), "95.0%");
-        assert_eq!(percent(53.0 / 55.0), "96.3%");
-        assert_eq!(percent(1.0), "100.0%");
     }
 
     #[test]

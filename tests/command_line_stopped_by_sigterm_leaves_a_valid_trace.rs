@@ -1,5 +1,6 @@
 //! SIGTERM (like Ctrl-C) stops `isoswarm run` at the end of the step under way; the trace it
-//! leaves is complete and indexed, and covers the run up to there.
+//! leaves is complete and indexed, and covers the run up to there; the summary says the run
+//! was interrupted and how far it got, and the exit status is the shell's for SIGTERM (143).
 use std::process::{Command, Stdio};
 use std::time::Duration;
 
@@ -41,7 +42,7 @@ fn sigterm_stops_the_run_and_leaves_a_complete_trace() {
     assert!(killed.success());
     let out = child.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.code().is_some(), "exited, not killed: {stderr}");
+    assert_eq!(out.status.code(), Some(143), "{stderr}");
 
     let mut reader = TraceReader::open(&trace).unwrap();
     let steps = reader
@@ -54,6 +55,16 @@ fn sigterm_stops_the_run_and_leaves_a_complete_trace() {
         "{} steps",
         steps.len()
     );
-    assert!(dir.join("summary.json").exists(), "{stderr}");
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("summary.json")).expect("summary"))
+            .expect("json");
+    assert_eq!(summary["interrupted"], true);
+    let reached = summary["sim_seconds"].as_f64().expect("sim_seconds");
+    let dt = 0.1;
+    assert!(
+        (reached - steps.len() as f64 * dt).abs() < 1e-6,
+        "summary says {reached} s, the trace holds {} steps",
+        steps.len()
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

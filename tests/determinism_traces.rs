@@ -6,47 +6,18 @@
 //! robot's result to its own slot, so the thread count cannot change a value; rapier's
 //! integration is sequential here. Both plants are covered: point masses and ER1s in rapier2d.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
 
-use isoswarm_core::scenario::{RobotModel, Scenario};
-use isoswarm_core::sim::point_mass_runner;
-use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph, topics};
+use isoswarm_core::scenario::{Overrides, Scenario};
+use isoswarm_trace::record::topics;
 
-/// Records `s` to `path` as `isoswarm run` does.
-fn record_scenario(s: &Scenario, path: &Path) {
-    fn go<P: isoswarm_core::sim::Plant>(
-        mut runner: isoswarm_core::sim::Runner<P>,
-        s: &Scenario,
-        path: &Path,
-    ) {
-        let meta = RecordingMeta::from_scenario(s, &runner.controller, RobotGlyph::for_scenario(s));
-        let mut rec = Recorder::create(
-            path,
-            &meta,
-            RecordOptions::from_scenario(s),
-            &runner.controller,
-        )
-        .expect("create");
-        record::run_recorded(
-            &mut runner,
-            &mut rec,
-            s.duration_s(),
-            &Default::default(),
-            |_, _| {},
-        )
-        .expect("run");
-        rec.finish().expect("finish");
-    }
-    match s.robots.model {
-        RobotModel::PointMass => go(point_mass_runner(s).expect("runner").0, s, path),
-        RobotModel::Er1 => go(
-            isoswarm_world::er1_runner_with(s, isoswarm_world::Er1Params::default())
-                .expect("runner")
-                .0,
-            s,
-            path,
-        ),
-    }
+/// Records `s` into `dir` as `isoswarm run` does; returns the trace's path.
+fn record_scenario(s: &Scenario, dir: &Path) -> PathBuf {
+    let stop = AtomicBool::new(false);
+    isoswarm_run::run_in_folder(s, dir, &stop, |_| {})
+        .expect("run")
+        .trace_path
 }
 
 type Msg = (String, u64, u64, u32, Vec<u8>);
@@ -69,13 +40,13 @@ fn messages(path: &Path) -> Vec<Msg> {
 }
 
 /// Runs `s` in a rayon pool of `threads` threads and returns its messages.
-fn run_with_threads(s: &Scenario, threads: usize, path: &Path) -> Vec<Msg> {
-    rayon::ThreadPoolBuilder::new()
+fn run_with_threads(s: &Scenario, threads: usize, dir: &Path) -> Vec<Msg> {
+    let path = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .expect("pool")
-        .install(|| record_scenario(s, path));
-    messages(path)
+        .install(|| record_scenario(s, dir));
+    messages(&path)
 }
 
 fn assert_same(name: &str, what: &str, a: &[Msg], b: &[Msg]) {
@@ -92,37 +63,22 @@ fn assert_same(name: &str, what: &str, a: &[Msg], b: &[Msg]) {
 
 fn check(name: &str, duration: f64, robots: Option<usize>) {
     let mut s = Scenario::builtin(name).expect("scenario");
-    s.duration = toml::Spanned::new(0..0, duration);
-    if let Some(n) = robots {
-        // As `isoswarm run --robots`: grow the start region and arena to keep the density.
-        let k = (n as f64 / s.robot_count() as f64).sqrt().max(1.0);
-        s.robots.count = toml::Spanned::new(0..0, n);
-        let grow = |b: &mut isoswarm_core::contour::Bounds| {
-            let (cx, cy) = (0.5 * (b.min_x + b.max_x), 0.5 * (b.min_y + b.max_y));
-            let (hw, hh) = (0.5 * k * b.width(), 0.5 * k * b.height());
-            *b = isoswarm_core::contour::Bounds {
-                min_x: cx - hw,
-                min_y: cy - hh,
-                max_x: cx + hw,
-                max_y: cy + hh,
-            };
-        };
-        if let isoswarm_core::pointmass::InitialDistribution::Uniform { region, .. } =
-            &mut s.robots.initial
-        {
-            grow(region);
-        }
-        grow(&mut s.arena);
-    }
+    // As `isoswarm run --robots`: more robots grow the start region and arena.
+    s.apply(&Overrides {
+        robots,
+        duration: Some(duration),
+        seed: None,
+    })
+    .expect("overrides");
     let dir = std::env::temp_dir().join(format!(
         "isoswarm-determinism-{}-{name}-{}",
         std::process::id(),
         robots.unwrap_or(0)
     ));
     std::fs::create_dir_all(&dir).expect("tmp");
-    let one = run_with_threads(&s, 1, &dir.join("one.mcap"));
-    let two = run_with_threads(&s, 2, &dir.join("two.mcap"));
-    let again = run_with_threads(&s, 2, &dir.join("again.mcap"));
+    let one = run_with_threads(&s, 1, &dir.join("one"));
+    let two = run_with_threads(&s, 2, &dir.join("two"));
+    let again = run_with_threads(&s, 2, &dir.join("again"));
     assert_same(name, "1 vs 2 threads", &one, &two);
     assert_same(name, "run twice", &two, &again);
 

@@ -154,8 +154,13 @@ fn a_truncated_trace_replays_up_to_its_last_complete_chunk_and_says_so() {
         let mut s = isoswarm_core::scenario::Scenario::builtin("grasp_point_mass").expect("s");
         s.duration = toml::Spanned::new(0..0, 3.0);
         let (mut runner, _) = isoswarm_core::sim::point_mass_runner(&s).expect("runner");
-        let meta =
-            RecordingMeta::from_scenario(&s, &runner.controller, RobotGlyph::for_scenario(&s));
+        let meta = RecordingMeta::from_scenario(
+            &s,
+            &runner.controller,
+            RobotGlyph::Sphere {
+                diameter: 2.0 * s.point_mass.radius,
+            },
+        );
         let options = RecordOptions {
             chunk_size: 32 * 1024,
             ..RecordOptions::from_scenario(&s)

@@ -24,7 +24,13 @@ const DELTA: f64 = 1e-6;
 fn record(path: &Path, alter: bool) {
     let s = Scenario::builtin("grasp_point_mass").expect("scenario");
     let (mut runner, _) = point_mass_runner(&s).expect("runner");
-    let meta = RecordingMeta::from_scenario(&s, &runner.controller, RobotGlyph::for_scenario(&s));
+    let meta = RecordingMeta::from_scenario(
+        &s,
+        &runner.controller,
+        RobotGlyph::Sphere {
+            diameter: 2.0 * s.point_mass.radius,
+        },
+    );
     let mut rec = Recorder::create(
         path,
         &meta,

@@ -8,10 +8,11 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use isoswarm_core::scenario::{RobotModel, Scenario};
-use isoswarm_core::sim::{PhaseSummary, point_mass_runner};
+use std::sync::atomic::AtomicBool;
+
+use isoswarm_core::scenario::Scenario;
+use isoswarm_core::sim::PhaseSummary;
 use isoswarm_trace::read::TraceReader;
-use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
 use isoswarm_trace::replay::{ReplayOptions, replay};
 
 const GOLDEN: [&str; 3] = ["er1_split_short", "grasp_short", "grasp_point_mass_short"];
@@ -20,51 +21,11 @@ fn traces_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/traces")
 }
 
-/// Records scenario `s` to `path` exactly as `isoswarm run` does (same metadata, rates, glyph
-/// and loop), and returns the summary of every phase.
-fn record_like_the_cli(s: &Scenario, path: &Path) -> Vec<PhaseSummary> {
-    fn go<P: isoswarm_core::sim::Plant>(
-        mut runner: isoswarm_core::sim::Runner<P>,
-        s: &Scenario,
-        glyph: RobotGlyph,
-        path: &Path,
-    ) -> Vec<PhaseSummary> {
-        let meta = RecordingMeta::from_scenario(s, &runner.controller, glyph);
-        let mut rec = Recorder::create(
-            path,
-            &meta,
-            RecordOptions::from_scenario(s),
-            &runner.controller,
-        )
-        .expect("create");
-        let (_, summaries) = record::run_recorded(
-            &mut runner,
-            &mut rec,
-            s.duration_s(),
-            &Default::default(),
-            |_, _| {},
-        )
-        .expect("run");
-        rec.finish().expect("finish");
-        summaries
-    }
-    match s.robots.model {
-        RobotModel::PointMass => {
-            let (runner, _) = point_mass_runner(s).expect("runner");
-            go(runner, s, RobotGlyph::for_scenario(s), path)
-        }
-        RobotModel::Er1 => {
-            let robot = isoswarm_world::Er1Params::default();
-            // src/main.rs `run`: the ER1 footprint, 0.6 m tall.
-            let glyph = RobotGlyph::Box {
-                length: robot.footprint_length,
-                width: robot.footprint_width,
-                height: 0.6,
-            };
-            let (runner, _) = isoswarm_world::er1_runner_with(s, robot).expect("runner");
-            go(runner, s, glyph, path)
-        }
-    }
+/// Runs scenario `s` into `dir` exactly as `isoswarm run` does; returns the trace's path and
+/// the summary of every phase.
+fn record_like_the_cli(s: &Scenario, dir: &Path) -> (PathBuf, Vec<PhaseSummary>) {
+    let run = isoswarm_run::run_in_folder(s, dir, &AtomicBool::new(false), |_| {}).expect("run");
+    (run.trace_path, run.summary.phases)
 }
 
 /// Every message of an MCAP file: (topic, log time, publish time, payload), in file order.
@@ -135,8 +96,7 @@ fn re_running_each_golden_scenario_reproduces_its_trace() {
             s.source_text, embedded,
             "{name}.toml differs from the scenario in {name}.mcap: re-record with tests/traces/bless.sh"
         );
-        let fresh = dir.join(format!("{name}.mcap"));
-        let phases = record_like_the_cli(&s, &fresh);
+        let (fresh, phases) = record_like_the_cli(&s, &dir.join(name));
         // The blessed summary is the one of this run (bless.sh writes it from `isoswarm run`).
         let blessed: serde_json::Value = serde_json::from_slice(
             &std::fs::read(traces_dir().join(format!("{name}.summary.json"))).expect("summary"),

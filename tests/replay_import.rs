@@ -14,6 +14,10 @@ fn sample() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/traces/foreign_poses.mcap")
 }
 
+fn glyph(s: &Scenario) -> isoswarm_trace::record::RobotGlyph {
+    isoswarm_run::robot_glyph(s, &isoswarm_world::Er1Params::default())
+}
+
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("isoswarm-import-{}", std::process::id()));
     std::fs::create_dir_all(&d).expect("tmp");
@@ -24,7 +28,7 @@ fn tmp(name: &str) -> PathBuf {
 fn foreign_poses_import_into_a_trace_that_replays() {
     let s = Scenario::builtin("grasp_point_mass").expect("scenario");
     let out = tmp("imported.mcap");
-    let r = import_poses(sample(), None, &s, &out).expect("imports");
+    let r = import_poses(sample(), None, &s, glyph(&s), &out).expect("imports");
     assert_eq!((r.robots, r.steps), (8, 30));
     assert_eq!(r.topic, "/robots/poses");
     assert_eq!(r.schema, "foxglove.PosesInFrame");
@@ -73,7 +77,8 @@ fn foreign_poses_import_into_a_trace_that_replays() {
 fn a_file_without_pose_channels_names_what_it_has() {
     let s = Scenario::builtin("grasp_point_mass").expect("scenario");
     let golden = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/traces/grasp_short.mcap");
-    let e = import_poses(&golden, None, &s, tmp("none.mcap")).expect_err("no pose channel");
+    let e =
+        import_poses(&golden, None, &s, glyph(&s), tmp("none.mcap")).expect_err("no pose channel");
     assert!(matches!(e, ImportError::NoChannel { .. }));
     let m = e.to_string();
     assert!(
@@ -84,6 +89,7 @@ fn a_file_without_pose_channels_names_what_it_has() {
         m.contains("/controller/inputs (isoswarm.ControllerInputs, protobuf)"),
         "{m}"
     );
-    let e = import_poses(sample(), Some("/log"), &s, tmp("log.mcap")).expect_err("no schema");
+    let e = import_poses(sample(), Some("/log"), &s, glyph(&s), tmp("log.mcap"))
+        .expect_err("no schema");
     assert!(e.to_string().contains("channel /log has schema ''"), "{e}");
 }

@@ -208,7 +208,7 @@ pub struct Runner<P> {
 /// Wall time a [`Runner`] spent in each part of its macro steps since it was built (s): where
 /// the time of a run goes. Reading the clock costs well under a microsecond, five times a
 /// macro step.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct StepTimings {
     /// Function switches: selecting the function, extracting its zero contour for the metrics.
     pub switch_s: f64,

@@ -20,11 +20,11 @@ use isoswarm_core::component::{
 };
 use isoswarm_core::implicit::Similarity;
 use isoswarm_core::metrics::StepMetrics;
-use isoswarm_core::scenario::{RobotModel, Scenario};
-use isoswarm_core::sim::{Phase, RunProgress, Runner, settings_of};
+use isoswarm_core::scenario::{Overrides, RobotModel, Scenario};
+use isoswarm_core::sim::{Phase, RunProgress, Runner};
 use isoswarm_core::{ComponentError, LibraryEntry, SwarmController};
-use isoswarm_world::run::{er1_controller_params, world_config};
-use isoswarm_world::{Er1Params, Er1Plant, PhysicsWorld, RobotPose};
+use isoswarm_world::run::er1_runner_over;
+use isoswarm_world::{Er1Params, Er1Plant, PhysicsWorld};
 use serde::{Deserialize, Serialize};
 
 use crate::config::FmuConfig;
@@ -51,8 +51,11 @@ pub fn scenario_for(base: &Scenario, config: &FmuConfig) -> Result<Scenario, Fmu
             s.name
         )));
     }
-    // More robots than the scenario was drawn for keep its density (as `isoswarm run --robots`).
-    s.set_robot_count(config.robots);
+    // The robot count means what `isoswarm run --robots` means.
+    s.apply(&Overrides {
+        robots: Some(config.robots),
+        ..Overrides::default()
+    })?;
     s.sensing.max_neighbours = config.max_neighbours;
     s.schedule.clear();
     Ok(s)
@@ -72,26 +75,10 @@ pub fn base_scenario(resources: Option<&Path>) -> Result<Scenario, FmuError> {
     }
 }
 
-/// The master of a scenario over `library` with an empty schedule: the construction of
-/// `isoswarm_world::er1_runner`, with the FMU's whole library instead of the schedule's shapes.
+/// The master of a scenario over `library` with an empty schedule: the inputs are the schedule.
 fn runner(s: &Scenario, library: Vec<LibraryEntry>) -> Result<Runner<Er1Plant>, ComponentError> {
-    let n = s.robot_count();
-    let robot = Er1Params::default();
-    let bad = |e: String| ComponentError::Plant(format!("scenario {}: {e}", s.name));
-    let poses = s
-        .robots
-        .initial
-        .sample(n, s.seed)
-        .map_err(|e| bad(format!("[robots] {e}")))?;
-    let params = er1_controller_params(s, &robot);
-    let mut world = PhysicsWorld::new(world_config(s, robot)).map_err(|e| bad(e.to_string()))?;
-    for (i, p) in poses.iter().enumerate() {
-        world
-            .add_robot(RobotPose::new(p[0], p[1], p[2]))
-            .map_err(|e| bad(format!("robot {i}: {e}")))?;
-    }
-    let ctrl = SwarmController::new(n, s.sensing.max_neighbours, params, library)?;
-    Runner::new(Er1Plant::new(world), ctrl, settings_of(s), Vec::new())
+    er1_runner_over(s, Er1Params::default(), library, Vec::new())
+        .map_err(|e| ComponentError::Plant(e.to_string()))
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]

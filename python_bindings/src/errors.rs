@@ -90,6 +90,18 @@ impl IntoPyErr for isoswarm_trace::record::RecordError {
     }
 }
 
+impl IntoPyErr for isoswarm_run::RunError {
+    fn into_py_err(self) -> PyErr {
+        use isoswarm_run::RunError as E;
+        match self {
+            E::Scenario(e) => e.into_py_err(),
+            E::Component(e) => e.into_py_err(),
+            E::Record(e) => e.into_py_err(),
+            e @ E::Io { .. } => pyo3::exceptions::PyOSError::new_err(e.to_string()),
+        }
+    }
+}
+
 impl IntoPyErr for CoreScenarioError {
     fn into_py_err(self) -> PyErr {
         ScenarioError::new_err(self.to_string())

@@ -20,6 +20,7 @@ mod convert;
 mod errors;
 mod recorder;
 mod replay;
+mod run;
 mod shape;
 mod sim;
 mod world;
@@ -49,6 +50,7 @@ fn _isoswarm(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<world::PyWorld>()?;
     m.add_class::<recorder::PyRecorder>()?;
     replay::register(m)?;
+    run::register(m)?;
     m.add_function(wrap_pyfunction!(_panic_for_test, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

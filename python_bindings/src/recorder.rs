@@ -107,12 +107,17 @@ impl PyRecorder {
             )));
         }
         let robot_glyph = match robot {
-            "box" => RobotGlyph::Box {
-                length: 0.61,
-                width: 0.41,
-                height: 0.38,
+            "box" => {
+                let er1 = isoswarm_world::Er1Params::default();
+                RobotGlyph::Box {
+                    length: er1.footprint_length,
+                    width: er1.footprint_width,
+                    height: er1.height,
+                }
+            }
+            "sphere" => RobotGlyph::Sphere {
+                diameter: 2.0 * isoswarm_core::pointmass::PointMassParams::default().radius,
             },
-            "sphere" => RobotGlyph::Sphere { diameter: 0.3 },
             other => {
                 return Err(PyValueError::new_err(format!(
                     "robot must be \"box\" or \"sphere\", got {other:?}"

@@ -5,41 +5,24 @@ use std::path::PathBuf;
 use std::sync::Mutex;
 
 use isoswarm_core::metrics::StepMetrics;
-use isoswarm_core::pointmass::PointMassWorld;
 use isoswarm_core::scenario::{Overrides, RobotModel, Scenario};
 use isoswarm_core::shapes::Shape;
-use isoswarm_core::sim::{Phase, PhaseSummary, Runner, point_mass_runner};
+use isoswarm_core::sim::{Phase, PhaseSummary};
 use isoswarm_core::{Component, LibraryEntry, SwarmController};
-use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
+use isoswarm_run::{Coupled, with_runner};
+use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::{PyIndexError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 
 use crate::convert::{from_py, to_py};
-use isoswarm_world::{Er1Plant, RobotPose, er1_runner};
+use isoswarm_world::{Er1Params, RobotPose};
 
 use crate::errors::{PyResultExt, catch, internal};
 use crate::recorder::{finite_rate, summary_dict};
+use crate::run::SignalCheck;
 use crate::shape::{PyImplicitFunction, PyShape, similarity_arg};
-
-/// The coupled run of one plant kind.
-pub enum Coupled {
-    /// Point masses (the core's plant).
-    PointMass(Box<Runner<PointMassWorld>>),
-    /// ER1s in the rapier world.
-    Er1(Box<Runner<Er1Plant>>),
-}
-
-/// Runs `$body` with `$r` bound to the runner, whatever the plant.
-macro_rules! with_runner {
-    ($coupled:expr, $r:ident => $body:expr) => {
-        match $coupled {
-            Coupled::PointMass($r) => $body,
-            Coupled::Er1($r) => $body,
-        }
-    };
-}
 
 /// Applies the overrides as every face does ([`Scenario::apply`]).
 pub fn apply_overrides(
@@ -59,16 +42,7 @@ pub fn apply_overrides(
 }
 
 fn couple(s: &Scenario) -> PyResult<Coupled> {
-    match s.robots.model {
-        RobotModel::PointMass => {
-            let (runner, _shapes) = point_mass_runner(s).py()?;
-            Ok(Coupled::PointMass(Box::new(runner)))
-        }
-        RobotModel::Er1 => {
-            let (runner, _shapes) = er1_runner(s).py()?;
-            Ok(Coupled::Er1(Box::new(runner)))
-        }
-    }
+    Ok(Coupled::new(s).py()?.0)
 }
 
 /// A scenario's robots and controller coupled by the native run loop: sense, switch functions
@@ -376,36 +350,37 @@ impl PySimulation {
         }
         let mut last = self.last;
         let rec = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
+        let mut signals = SignalCheck::new();
+        let stop = std::sync::atomic::AtomicBool::new(false);
         let out = with_runner!(&mut self.coupled, r => {
             let r = &mut **r;
             py.detach(|| catch(|| -> PyResult<_> {
                 let Some(rec) = rec.as_mut() else {
-                    return r.run(until, |_, m| last = Some(m.metrics)).py();
+                    let (out, _) = r
+                        .run_while(until, |_, m| {
+                            last = Some(m.metrics);
+                            signals.keep_going()
+                        })
+                        .py()?;
+                    return Ok(out);
                 };
-                // The same per-step logging as `isoswarm run` (isoswarm_trace::record::run_recorded).
-                let dt = r.settings.control_dt;
-                let mut failed = None;
-                let (out, _) = r
-                    .run_while(until, |r, m| {
-                        last = Some(m.metrics);
-                        match record::log_step(rec, r, m, (r.steps() - 1) as f64 * dt) {
-                            Ok(()) => true,
-                            Err(e) => {
-                                failed = Some(e);
-                                false
-                            }
-                        }
-                    })
-                    .py()?;
-                match failed {
-                    Some(e) => Err(e).py(),
-                    None => Ok(out),
-                }
+                // The same loop and logging as `isoswarm run`.
+                let (_, out) = record::run_recorded(r, rec, until, &stop, |_, m| {
+                    last = Some(m.metrics);
+                    if !signals.keep_going() {
+                        stop.store(true, std::sync::atomic::Ordering::Relaxed);
+                    }
+                })
+                .py()?;
+                Ok(out)
             }))
             .map_err(internal)??
         });
         self.last = last;
         self.summaries.extend(out.iter().cloned());
+        // Stopped between two steps by Ctrl-C (or a signal handler that raised): the state is
+        // consistent and the recording goes on at the next step or run.
+        signals.raise()?;
         to_py(py, &out)
     }
 
@@ -588,7 +563,7 @@ impl PySimulation {
         let rec = with_runner!(&self.coupled, r => {
             let r = &**r;
             py.detach(|| catch(|| -> PyResult<Recorder> {
-                let meta = RecordingMeta::from_scenario(s, &r.controller, RobotGlyph::for_scenario(s));
+                let meta = RecordingMeta::from_scenario(s, &r.controller, isoswarm_run::robot_glyph(s, &Er1Params::default()));
                 let mut rec = Recorder::create(&path, &meta, options, &r.controller).py()?;
                 record::log_start(&mut rec, r).py()?;
                 Ok(rec)

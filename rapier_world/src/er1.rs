@@ -30,6 +30,8 @@ pub struct Er1Params {
     pub footprint_width: f64,
     /// Body-x position of the footprint's centre relative to the axle centre (m).
     pub footprint_center_x: f64,
+    /// Height of the robot (m); only drawn, the physics is planar.
+    pub height: f64,
     /// Drive wheel radius (m).
     pub wheel_radius: f64,
     /// Distance between the two drive-wheel contact patches (m).
@@ -93,6 +95,7 @@ impl Er1Params {
         positive(&f("footprint_length"), self.footprint_length)?;
         positive(&f("footprint_width"), self.footprint_width)?;
         finite(&f("footprint_center_x"), self.footprint_center_x)?;
+        positive(&f("height"), self.height)?;
         positive(&f("wheel_radius"), self.wheel_radius)?;
         positive(&f("track_width"), self.track_width)?;
         finite(&f("caster_x"), self.caster_x)?;

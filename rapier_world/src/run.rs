@@ -1,12 +1,12 @@
 //! The ER1 world as a plant of the core's fixed-step master, and scenario runs on it.
 
 use isoswarm_core::ComponentError;
-use isoswarm_core::SwarmController;
 use isoswarm_core::frame::{ControlOutput, SensorFrame, WheelSpeeds};
 use isoswarm_core::params::{ControllerParams, Limits, RobotKind};
 use isoswarm_core::scenario::{self, Scenario, ScenarioError};
 use isoswarm_core::shapes::Shape;
-use isoswarm_core::sim::{Plant, Runner, Truth, resolve_schedule, settings_of};
+use isoswarm_core::sim::{Phase, Plant, Runner, Truth, resolve_schedule, settings_of};
+use isoswarm_core::{LibraryEntry, SwarmController};
 
 use crate::config::{Arena, Obstacle, OdometryParams, SensingParams, WorldConfig};
 use crate::er1::Er1Params;
@@ -154,13 +154,24 @@ pub fn er1_runner_with(
     s: &Scenario,
     robot: Er1Params,
 ) -> Result<(Runner<Er1Plant>, Vec<Shape>), ScenarioError> {
+    let (library, phases, shapes) = resolve_schedule(s)?;
+    Ok((er1_runner_over(s, robot, library, phases)?, shapes))
+}
+
+/// The ER1 run of a scenario over a given controller library and schedule (instead of the
+/// scenario's own): the swarm FMU's, whose inputs are the schedule.
+pub fn er1_runner_over(
+    s: &Scenario,
+    robot: Er1Params,
+    library: Vec<LibraryEntry>,
+    phases: Vec<Phase>,
+) -> Result<Runner<Er1Plant>, ScenarioError> {
     let n = s.robot_count();
     let poses = s
         .robots
         .initial
         .sample(n, s.seed)
         .map_err(|e| s.error_at(None, format!("[robots] {e}")))?;
-    let (library, phases, shapes) = resolve_schedule(s)?;
     let params = er1_controller_params(s, &robot);
     let mut world =
         PhysicsWorld::new(world_config(s, robot)).map_err(|e| s.error_at(None, e.to_string()))?;
@@ -176,7 +187,6 @@ pub fn er1_runner_with(
     }
     let ctrl = SwarmController::new(n, s.sensing.max_neighbours, params, library)
         .map_err(|e| s.error_at(None, e.to_string()))?;
-    let runner = Runner::new(Er1Plant::new(world), ctrl, settings_of(s), phases)
-        .map_err(|e| s.error_at(None, e.to_string()))?;
-    Ok((runner, shapes))
+    Runner::new(Er1Plant::new(world), ctrl, settings_of(s), phases)
+        .map_err(|e| s.error_at(None, e.to_string()))
 }

@@ -34,7 +34,13 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         .replace("duration = 150.0", &format!("duration = {seconds:?}"));
     let s = Scenario::from_toml_str(&text, "grasp_point_mass (shortened)")?;
     let (mut runner, _) = point_mass_runner(&s)?;
-    let meta = RecordingMeta::from_scenario(&s, &runner.controller, RobotGlyph::for_scenario(&s));
+    let meta = RecordingMeta::from_scenario(
+        &s,
+        &runner.controller,
+        RobotGlyph::Sphere {
+            diameter: 2.0 * s.point_mass.radius,
+        },
+    );
     let mut rec = Recorder::create(
         &path,
         &meta,

@@ -305,6 +305,7 @@ pub fn import_poses(
     input: impl AsRef<Path>,
     topic: Option<&str>,
     scenario: &Scenario,
+    glyph: crate::record::RobotGlyph,
     output: impl AsRef<Path>,
 ) -> Result<ImportSummary, ImportError> {
     let input = input.as_ref();
@@ -402,11 +403,7 @@ pub fn import_poses(
                             library.clone(),
                         )
                         .map_err(|e| ImportError::Controller(e.to_string()))?;
-                        let meta = RecordingMeta::from_scenario(
-                            scenario,
-                            &ctrl,
-                            crate::record::RobotGlyph::for_scenario(scenario),
-                        );
+                        let meta = RecordingMeta::from_scenario(scenario, &ctrl, glyph);
                         let mut rec = Recorder::create(
                             output.as_ref(),
                             &meta,

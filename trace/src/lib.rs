@@ -18,7 +18,7 @@
 //! s.duration = toml::Spanned::new(0..0, 1.0);
 //! let (mut runner, _) = point_mass_runner(&s).unwrap();
 //! let path = std::env::temp_dir().join(format!("isoswarm-doc-{}.mcap", std::process::id()));
-//! let meta = RecordingMeta::from_scenario(&s, &runner.controller, RobotGlyph::for_scenario(&s));
+//! let meta = RecordingMeta::from_scenario(&s, &runner.controller, RobotGlyph::Sphere { diameter: 2.0 * s.point_mass.radius });
 //! let mut rec = Recorder::create(&path, &meta, RecordOptions::from_scenario(&s), &runner.controller)
 //!     .unwrap();
 //! let stop = AtomicBool::new(false);

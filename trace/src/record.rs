@@ -53,7 +53,7 @@
 //!
 //! let s = Scenario::builtin("grasp_point_mass")?;
 //! let (mut runner, _) = point_mass_runner(&s)?;
-//! let meta = RecordingMeta::from_scenario(&s, &runner.controller, RobotGlyph::for_scenario(&s));
+//! let meta = RecordingMeta::from_scenario(&s, &runner.controller, RobotGlyph::Sphere { diameter: 2.0 * s.point_mass.radius });
 //! let mut rec = Recorder::create("run.mcap", &meta, RecordOptions::from_scenario(&s),
 //!     &runner.controller)?;
 //! let stop = std::sync::atomic::AtomicBool::new(false); // set by a signal handler, say
@@ -94,7 +94,7 @@ use isoswarm_core::controller::SwarmController;
 use isoswarm_core::error::ComponentError;
 use isoswarm_core::implicit::ImplicitFunction;
 use isoswarm_core::metrics::StepMetrics;
-use isoswarm_core::scenario::{RobotModel, Scenario};
+use isoswarm_core::scenario::Scenario;
 use isoswarm_core::sim::{PhaseSummary, Plant, Runner, Truth};
 
 /// Version of the trace layout (channels, schemas, metadata). A reader refuses other versions.
@@ -224,23 +224,6 @@ pub enum RobotGlyph {
         /// Height (m).
         height: f64,
     },
-}
-
-impl RobotGlyph {
-    /// A sphere of the point-mass radius for point-mass scenarios; for ER1 scenarios the ER1
-    /// footprint (about 0.61 m × 0.41 m; the world crate may pass its own).
-    pub fn for_scenario(s: &Scenario) -> Self {
-        match s.robots.model {
-            RobotModel::PointMass => Self::Sphere {
-                diameter: 2.0 * s.point_mass.radius,
-            },
-            RobotModel::Er1 => Self::Box {
-                length: 0.61,
-                width: 0.41,
-                height: 0.38,
-            },
-        }
-    }
 }
 
 /// One shape of the controller's library, as stored in the trace.
@@ -932,6 +915,8 @@ pub struct Recorder {
     arena: Bounds,
     next_truth: Option<u64>,
     next_scene: Option<u64>,
+    /// Whether [`log_start`] has recorded the starting state.
+    started: bool,
 }
 
 /// The parts of a robot's scene primitives that are the same for every robot and every
@@ -1243,6 +1228,7 @@ impl Recorder {
             arena: meta.arena,
             next_truth: None,
             next_scene: None,
+            started: false,
         })
     }
 
@@ -1623,8 +1609,8 @@ pub struct RunOutcome {
     pub interrupted: bool,
 }
 
-/// Runs `runner` until `until` (s), recording everything: the parameters (at start and on
-/// change), each function switch, the controller's inputs and outputs every step, truth and
+/// Runs `runner` until `until` (s), recording everything: the starting state (unless
+/// [`log_start`] already did), the parameters on change, each function switch, the controller's inputs and outputs every step, truth and
 /// scene at their rates, and the metrics; `observe` is called after each step. Stops early,
 /// with a complete file still to [`Recorder::finish`], once `stop` is set.
 /// Returns how the run ended and the summary of every phase (as [`Runner::run`]).
@@ -1661,9 +1647,14 @@ pub fn run_recorded<P: Plant>(
 }
 
 /// Records the state a recording starts from: the parameters, truth and scene at the
-/// runner's current time. [`run_recorded`] calls it first; so does anyone who records a
-/// [`Runner`] they step themselves, before their first [`log_step`].
+/// runner's current time, once per recording (later calls do nothing). [`run_recorded`]
+/// calls it first; so does anyone who records a [`Runner`] they step themselves, before their
+/// first [`log_step`].
 pub fn log_start<P: Plant>(rec: &mut Recorder, runner: &Runner<P>) -> Result<(), RecordError> {
+    if rec.started {
+        return Ok(());
+    }
+    rec.started = true;
     let t0 = runner.time();
     rec.log_parameters(t0, &runner.controller)?;
     let truth = runner.plant.truth();

@@ -12,7 +12,13 @@ use trace_support::{short_scenario, temp_path};
 fn a_recording_stopped_by_its_flag_still_finishes_a_valid_file() {
     let s = short_scenario(60.0, 6);
     let (mut runner, _) = point_mass_runner(&s).unwrap();
-    let meta = RecordingMeta::from_scenario(&s, &runner.controller, RobotGlyph::for_scenario(&s));
+    let meta = RecordingMeta::from_scenario(
+        &s,
+        &runner.controller,
+        RobotGlyph::Sphere {
+            diameter: 2.0 * s.point_mass.radius,
+        },
+    );
     let path = temp_path("interrupted.mcap");
     let mut rec = Recorder::create(
         &path,

@@ -16,7 +16,13 @@ fn a_full_disk_is_reported_with_the_file_and_never_panics() {
     }
     let s = Scenario::builtin("grasp_point_mass").unwrap();
     let (mut runner, _) = point_mass_runner(&s).unwrap();
-    let meta = RecordingMeta::from_scenario(&s, &runner.controller, RobotGlyph::for_scenario(&s));
+    let meta = RecordingMeta::from_scenario(
+        &s,
+        &runner.controller,
+        RobotGlyph::Sphere {
+            diameter: 2.0 * s.point_mass.radius,
+        },
+    );
     // Small chunks: the first chunk is written (and fails) after a few messages.
     let options = RecordOptions {
         chunk_size: 4096,

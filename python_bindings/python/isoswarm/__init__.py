@@ -10,6 +10,8 @@ A Rust implementation of *Controlling Swarms of Robots Using Interpolated Implic
 - :class:`World` -- the ER1 world (rapier2d) as a stepping component, same contract;
 - :class:`Simulation` -- a scenario's plant and controller coupled by the native run loop;
 - :class:`Recorder` -- the native MCAP recorder, for loops that step the components themselves.
+- :func:`run_scenario` -- a scenario run into a folder exactly as ``isoswarm run`` does it
+  (trace and ``summary.json``), and :func:`summary_table`, the table it prints;
 - :func:`replay` -- a recorded trace replayed against a fresh controller (:class:`ReplayReport`).
 
 Every error is an :class:`Error` (:class:`FitError`, :class:`ShapeError`,
@@ -39,6 +41,8 @@ from ._isoswarm import (
     World,
     __version__,
     replay,
+    run_scenario,
+    summary_table,
 )
 
 __all__ = [
@@ -62,4 +66,6 @@ __all__ = [
     "World",
     "__version__",
     "replay",
+    "run_scenario",
+    "summary_table",
 ]

@@ -1,22 +1,31 @@
 """``python -m isoswarm run [SCENARIO] [--out DIR] [--seed N] [--robots N] [--duration S]``.
 
-Mirrors the ``isoswarm run`` command line: runs a shipped scenario or a scenario file through
-the native run loop, prints one line per phase and writes ``summary.json`` (same fields as the
-command line's) to the output folder. The command line's PNGs are not drawn here.
+The ``isoswarm run`` command line from Python: the same native run into a folder
+(:func:`isoswarm.run_scenario`), so the same scenario and overrides write the same
+``trace.mcap`` and ``summary.json`` and print the same table. The command line's PNGs are not
+drawn here. Ctrl-C or SIGTERM stops the run and still leaves a valid trace and summary of the
+part it ran (exit status 130 or 143).
 """
 
 from __future__ import annotations
 
 import argparse
-import json
+import signal
 import sys
-import time
 from pathlib import Path
 from typing import Sequence
 
-from . import Error, Simulation
+from . import Error, run_scenario
 
 DEFAULT_SCENARIO = "grasp"
+
+
+class _Terminated(BaseException):
+    """Raised by the SIGTERM handler, so the run stops as for Ctrl-C."""
+
+
+def _on_sigterm(signum, frame):  # noqa: ARG001 (the signal module's signature)
+    raise _Terminated()
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -30,45 +39,36 @@ def _parser() -> argparse.ArgumentParser:
                      help="scenario name (shipped) or path to a scenario TOML file")
     run.add_argument("--out", type=Path, default=None, help="output folder (default out/<scenario>/)")
     run.add_argument("--seed", type=int, default=None, help="override the scenario's seed")
-    run.add_argument("--robots", type=int, default=None, help="override the number of robots")
+    run.add_argument("--robots", type=int, default=None,
+                     help="override the number of robots (more robots grow the start region "
+                          "and arena to keep the scenario's density)")
     run.add_argument("--duration", type=float, default=None, help="override the simulated duration (s)")
     return p
 
 
+def _report(r: dict) -> None:
+    print(f"wrote {r['trace']}")
+    print(r["table"], end="")
+    print(f"wrote {r['summary_path']}")
+
+
 def run(args: argparse.Namespace) -> int:
     """Runs one scenario as ``isoswarm run`` does; returns the exit code."""
-    sim = Simulation.from_scenario(args.scenario, seed=args.seed, robots=args.robots,
-                                   duration=args.duration)
-    out = args.out if args.out is not None else Path("out") / sim.name
-    out.mkdir(parents=True, exist_ok=True)
-    wall = time.perf_counter()
-    phases = sim.run()
-    wall_s = time.perf_counter() - wall
-    rtf = sim.duration / max(wall_s, 1e-9)
-    print(f"{sim.name}: {sim.robots} {'ER1' if sim.model == 'er1' else 'point-mass'} robots, "
-          f"seed {sim.seed}, {sim.duration:.0f} s simulated in {wall_s:.1f} s "
-          f"(real-time factor {rtf:.1f})")
-    print(f"{'shape':<18} {'start s':>8} {'conv. s':>8} {'within δ':>9} {'mean d m':>9} "
-          f"{'spacing':>9} {'coverage':>9}  per contour")
-    for p in phases:
-        conv = "-" if p["convergence_time_s"] is None else f"{p['convergence_time_s']:.1f}"
-        cv = "-" if p["spacing_cv"] is None else f"{p['spacing_cv']:.2f}"
-        print(f"{p['shape']:<18} {p['start_s']:>8.1f} {conv:>8} "
-              f"{100 * p['fraction_within_delta']:>8.1f}% {p['mean_distance_m']:>9.3f} "
-              f"{cv:>9} {100 * p['coverage']:>8.1f}%  {p['robots_per_contour']}")
-    summary = {
-        "scenario": sim.name,
-        "robots": sim.robots,
-        "model": sim.model,
-        "seed": sim.seed,
-        "sim_seconds": sim.duration,
-        "wall_seconds": wall_s,
-        "real_time_factor": rtf,
-        "phases": phases,
-    }
-    path = out / "summary.json"
-    path.write_text(json.dumps(summary, indent=2) + "\n")
-    print(f"wrote {path}")
+    previous = signal.signal(signal.SIGTERM, _on_sigterm)
+    try:
+        r = run_scenario(args.scenario, out=args.out, seed=args.seed, robots=args.robots,
+                         duration=args.duration)
+    except (KeyboardInterrupt, _Terminated) as e:
+        stopped = getattr(e, "run", None)
+        if stopped is None:
+            raise
+        _report(stopped)
+        t = stopped["summary"]["sim_seconds"]
+        print(f"interrupted at t = {t:.1f} s: the trace and summary cover the run so far")
+        return 128 + (signal.SIGINT if isinstance(e, KeyboardInterrupt) else signal.SIGTERM)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    _report(r)
     return 0
 
 
@@ -77,7 +77,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         return run(args)
-    except (Error, ValueError, OSError) as e:
+    except (Error, ValueError, OSError, OverflowError) as e:
         print(f"isoswarm: error: {e}", file=sys.stderr)
         return 1
 

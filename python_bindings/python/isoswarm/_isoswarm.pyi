@@ -410,3 +410,18 @@ class ReplayReport:
 
 def replay(path: StrPath, *, tolerance: float = 0.0, max_listed: int = 20, dt: float | None = None) -> ReplayReport:
     """Replays a trace against a fresh controller: bit for bit at tolerance 0, else within it."""
+
+def run_scenario(
+    scenario: StrPath | None = None,
+    *,
+    out: StrPath | None = None,
+    seed: int | None = None,
+    robots: int | None = None,
+    duration: float | None = None,
+) -> dict[str, Any]:
+    """Runs a scenario into a folder as ``isoswarm run`` does (``trace.mcap``, ``summary.json``);
+    returns ``summary``, ``table``, ``trace`` and ``summary_path``. Ctrl-C stops it, finishes
+    both files and raises ``KeyboardInterrupt`` with the dict as its ``run`` attribute."""
+
+def summary_table(summary: dict[str, Any] | str) -> str:
+    """The table ``isoswarm run`` prints for a run summary (a dict or ``summary.json`` text)."""

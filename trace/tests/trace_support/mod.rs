@@ -38,7 +38,13 @@ pub fn temp_path(name: &str) -> PathBuf {
 pub fn record_short_run(path: &Path, seconds: f64, robots: usize, chunk_size: u64) -> Logged {
     let s = short_scenario(seconds, robots);
     let (mut runner, _) = point_mass_runner(&s).unwrap();
-    let meta = RecordingMeta::from_scenario(&s, &runner.controller, RobotGlyph::for_scenario(&s));
+    let meta = RecordingMeta::from_scenario(
+        &s,
+        &runner.controller,
+        RobotGlyph::Sphere {
+            diameter: 2.0 * s.point_mass.radius,
+        },
+    );
     let options = RecordOptions {
         chunk_size,
         ..RecordOptions::from_scenario(&s)

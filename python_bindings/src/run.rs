@@ -1,0 +1,141 @@
+//! `run_scenario`: a scenario run into a folder exactly as `isoswarm run` does it, and the
+//! table it prints.
+
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use isoswarm_core::scenario::Scenario;
+use isoswarm_run::RunSummary;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::errors::{PyResultExt, catch, internal};
+use crate::sim::apply_overrides;
+
+/// How often a native loop running without the GIL looks for Ctrl-C.
+const SIGNAL_PERIOD: Duration = Duration::from_millis(50);
+
+/// Ctrl-C for native loops that run with the GIL released: every [`SIGNAL_PERIOD`] it takes
+/// the GIL to run Python's signal handlers; an exception they raise stops the loop and is
+/// raised once the loop has stopped cleanly.
+pub struct SignalCheck {
+    next: Instant,
+    raised: Option<PyErr>,
+}
+
+impl SignalCheck {
+    /// A check that looks first after one period.
+    pub fn new() -> Self {
+        Self {
+            next: Instant::now() + SIGNAL_PERIOD,
+            raised: None,
+        }
+    }
+
+    /// False once a signal handler has raised.
+    pub fn keep_going(&mut self) -> bool {
+        if self.raised.is_some() {
+            return false;
+        }
+        let now = Instant::now();
+        if now < self.next {
+            return true;
+        }
+        self.next = now + SIGNAL_PERIOD;
+        if let Err(e) = Python::attach(|py| py.check_signals()) {
+            self.raised = Some(e);
+            return false;
+        }
+        true
+    }
+
+    /// Raises what a signal handler raised, if anything.
+    pub fn raise(self) -> PyResult<()> {
+        self.raised.map_or(Ok(()), Err)
+    }
+}
+
+fn to_dict<'py>(py: Python<'py>, s: &RunSummary) -> PyResult<Bound<'py, PyAny>> {
+    py.import("json")?.call_method1("loads", (s.to_json(),))
+}
+
+/// `run_scenario(scenario="grasp", *, out=None, seed=None, robots=None, duration=None)`:
+/// runs a shipped scenario or a scenario file as `isoswarm run` does, with the same
+/// overrides, into `out` (default `out/<name>/`): `trace.mcap` and `summary.json`, byte for
+/// byte those of the command line apart from wall times (the PNGs are the command line's
+/// own). Returns a dict: `summary` (what `summary.json` holds), `table` (the lines `isoswarm
+/// run` prints), `trace` and `summary_path`. The GIL is released; Ctrl-C stops the run at the
+/// next step, finishes both files (`interrupted` is true in the summary) and raises
+/// `KeyboardInterrupt` with that dict as its `run` attribute.
+#[pyfunction]
+#[pyo3(signature = (scenario = None, *, out = None, seed = None, robots = None, duration = None))]
+pub fn run_scenario<'py>(
+    py: Python<'py>,
+    scenario: Option<PathBuf>,
+    out: Option<PathBuf>,
+    seed: Option<u64>,
+    robots: Option<usize>,
+    duration: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let name = scenario
+        .map(|p| p.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "grasp".to_string());
+    let mut s = py
+        .detach(|| catch(|| Scenario::load(&name)))
+        .map_err(internal)?
+        .py()?;
+    apply_overrides(&mut s, seed, robots, duration)?;
+    let out = out.unwrap_or_else(|| PathBuf::from("out").join(&s.name));
+    let mut signals = SignalCheck::new();
+    let stop = AtomicBool::new(false);
+    let (run, path) = py
+        .detach(|| {
+            catch(|| -> Result<_, isoswarm_run::RunError> {
+                let run = isoswarm_run::run_in_folder(&s, &out, &stop, |_| {
+                    if !signals.keep_going() {
+                        stop.store(true, Ordering::Relaxed);
+                    }
+                })?;
+                let path = run.summary.write(&out)?;
+                Ok((run, path))
+            })
+        })
+        .map_err(internal)?
+        .py()?;
+    let d = PyDict::new(py);
+    d.set_item("summary", to_dict(py, &run.summary)?)?;
+    d.set_item("table", run.summary.table())?;
+    d.set_item("trace", run.trace_path.display().to_string())?;
+    d.set_item("summary_path", path.display().to_string())?;
+    if let Some(e) = signals.raised {
+        // What the stopped run wrote travels with the exception.
+        e.value(py).setattr("run", &d)?;
+        return Err(e);
+    }
+    Ok(d)
+}
+
+/// `summary_table(summary)`: the table `isoswarm run` prints for a summary (a dict as
+/// `run_scenario` returns it, or the text of a `summary.json`).
+#[pyfunction]
+pub fn summary_table(py: Python<'_>, summary: &Bound<'_, PyAny>) -> PyResult<String> {
+    let text: String = match summary.extract::<String>() {
+        Ok(t) => t,
+        Err(_) => py
+            .import("json")?
+            .call_method1("dumps", (summary,))?
+            .extract()?,
+    };
+    let s = RunSummary::from_json(&text)
+        .map_err(|e| PyValueError::new_err(format!("not a run summary: {e}")))?;
+    Ok(s.table())
+}
+
+/// Adds the functions to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(run_scenario, m)?)?;
+    m.add_function(wrap_pyfunction!(summary_table, m)?)?;
+    Ok(())
+}
