@@ -281,7 +281,7 @@ fn run_seeds(args: SeedsArgs) -> Result<()> {
     })?;
     let out = args
         .out
-        .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-seeds", s.name)));
+        .unwrap_or_else(|| isoswarm_run::default_out_dir(&format!("{}-seeds", s.name)));
     let wall = Instant::now();
     let md = seeds::seeds_report(&s, &seeds, &out)?;
     for line in md.lines() {
@@ -303,7 +303,8 @@ fn run(args: RunArgs) -> Result<i32> {
     let out = args
         .out
         .clone()
-        .unwrap_or_else(|| PathBuf::from("out").join(&s.name));
+        .unwrap_or_else(|| isoswarm_run::default_out_dir(&s.name));
+    remove_old_pictures(&out)?;
     let stop =
         interrupt::stop_on_signals().context("cannot register the Ctrl-C/SIGTERM handler")?;
     let bar = indicatif::ProgressBar::new((s.duration_s() * 10.0).round() as u64);
@@ -359,6 +360,29 @@ fn run(args: RunArgs) -> Result<i32> {
         return Ok(stop.exit_code());
     }
     Ok(0)
+}
+
+/// Removes the phase pictures (`NN_<shape>.png`) a previous run left in `out`, so none of them
+/// sits beside this run's files.
+fn remove_old_pictures(out: &std::path::Path) -> Result<()> {
+    let Ok(entries) = std::fs::read_dir(out) else {
+        return Ok(());
+    };
+    for e in entries.flatten() {
+        let name = e.file_name();
+        let name = name.to_string_lossy();
+        let b = name.as_bytes();
+        if b.len() > 7
+            && b[0].is_ascii_digit()
+            && b[1].is_ascii_digit()
+            && b[2] == b'_'
+            && name.ends_with(".png")
+        {
+            std::fs::remove_file(e.path())
+                .with_context(|| format!("cannot remove {}", e.path().display()))?;
+        }
+    }
+    Ok(())
 }
 
 /// Draws each phase as it ended: its function, zero contour and robots, with its figures.
@@ -420,8 +444,16 @@ fn render_gif(
         bail!("--every must be a positive number of seconds");
     }
     let view = scenario.arena;
-    let file =
-        std::fs::File::create(out).with_context(|| format!("cannot create {}", out.display()))?;
+    if isoswarm_trace::output::same_file(out, trace) {
+        bail!(
+            "--out {} is the trace itself: choose another file",
+            out.display()
+        );
+    }
+    // Drawn under a temporary name and renamed once complete: a failure leaves no broken GIF.
+    let partial = isoswarm_trace::output::Partial::new(out);
+    let file = std::fs::File::create(partial.path())
+        .with_context(|| format!("cannot create {}", out.display()))?;
     let mut encoder: Option<gif::Encoder<std::io::BufWriter<std::fs::File>>> = None;
     let mut file = Some(std::io::BufWriter::new(file));
     let mut background: Option<tiny_skia::Pixmap> = None;
@@ -477,7 +509,15 @@ fn render_gif(
             trace.display()
         );
     }
-    drop(encoder);
+    let file = encoder
+        .expect("a frame was written")
+        .into_inner()
+        .with_context(|| format!("cannot write {}", out.display()))?;
+    file.into_inner()
+        .map_err(|e| e.into_error())
+        .and_then(|f| f.sync_all())
+        .and_then(|()| partial.commit().map(|_| ()))
+        .with_context(|| format!("cannot write {}", out.display()))?;
     say!("wrote {} ({frames} frames)", out.display());
     Ok(())
 }
@@ -491,6 +531,14 @@ fn replay_trace(
     dt: Option<f64>,
 ) -> Result<()> {
     use isoswarm_trace::replay::{ReplayOptions, replay};
+    if let Some(p) = report_path
+        && isoswarm_trace::output::same_file(p, trace)
+    {
+        bail!(
+            "--report {} is the trace itself: choose another file",
+            p.display()
+        );
+    }
     let options = ReplayOptions {
         tolerance,
         max_listed,
@@ -508,7 +556,8 @@ fn replay_trace(
         );
     }
     if let Some(p) = report_path {
-        std::fs::write(p, serde_json::to_string_pretty(&report)? + "\n")
+        let json = serde_json::to_string_pretty(&report)? + "\n";
+        isoswarm_trace::output::write_atomically(p, json.as_bytes())
             .with_context(|| format!("cannot write {}", p.display()))?;
         say!("wrote {}", p.display());
     }

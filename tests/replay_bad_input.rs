@@ -198,6 +198,53 @@ fn a_truncated_trace_replays_up_to_its_last_complete_chunk_and_says_so() {
 }
 
 #[test]
+fn a_trace_cut_anywhere_replays_up_to_where_it_was_cut() {
+    // A run killed outright, or a full disk, cuts the file at any byte: inside a chunk's
+    // header, its compressed records, or the summary. Every such cut is a truncation.
+    let full = tmp("cut_anywhere.mcap");
+    {
+        use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
+        let mut s = isoswarm_core::scenario::Scenario::builtin("grasp_point_mass").expect("s");
+        s.duration = toml::Spanned::new(0..0, 2.0);
+        let (mut runner, _) = isoswarm_core::sim::point_mass_runner(&s).expect("runner");
+        let glyph = RobotGlyph::Sphere { diameter: 0.4 };
+        let meta = RecordingMeta::from_scenario(&s, &runner.controller, glyph);
+        let options = RecordOptions {
+            chunk_size: 16 * 1024,
+            ..RecordOptions::from_scenario(&s)
+        };
+        let mut rec = Recorder::create(&full, &meta, options, &runner.controller).expect("create");
+        record::run_recorded(&mut runner, &mut rec, 2.0, &Default::default(), |_, _| {})
+            .expect("run");
+        rec.finish().expect("finish");
+    }
+    let bytes = std::fs::read(&full).expect("trace");
+    let whole = replay(&full, &ReplayOptions::default()).expect("replay");
+    let p = tmp("cut_here.mcap");
+    let mut replayed = 0;
+    // Cuts from a third of the file to its last byte, at 97 offsets that fall everywhere in
+    // the chunks (97 is prime to the chunk size).
+    for k in 0..97 {
+        let cut = bytes.len() / 3 + k * (bytes.len() * 2 / 3 - 1) / 96;
+        std::fs::write(&p, &bytes[..cut]).expect("write");
+        match replay(&p, &ReplayOptions::default()) {
+            Ok(r) => {
+                // Cut after the data section ends: every step is there, the index is not.
+                assert!(
+                    r.truncated.is_some() || r.steps_compared == whole.steps_compared,
+                    "cut at {cut}: not reported truncated"
+                );
+                assert!(r.passed(), "cut at {cut}: {}", r.summary());
+                assert!(r.steps_compared <= whole.steps_compared);
+                replayed += 1;
+            }
+            Err(e) => panic!("cut at {cut} of {}: {e}", bytes.len()),
+        }
+    }
+    assert_eq!(replayed, 97);
+}
+
+#[test]
 fn a_golden_trace_cut_inside_its_first_chunk_names_the_byte_offset() {
     // The channels are declared inside the first chunk: cut there, nothing can be replayed.
     let bytes = std::fs::read(golden("grasp_short")).expect("golden");

@@ -355,6 +355,22 @@ impl SwarmController {
         library: Vec<LibraryEntry>,
     ) -> Result<Self, ComponentError> {
         params.validate()?;
+        // Before anything sized by the counts is allocated. No robots is fine: the controller
+        // grows with its plant.
+        if robots > 0 {
+            crate::limits::check_robots("robots", robots).map_err(|message| {
+                ComponentError::InvalidParameter {
+                    field: "robots",
+                    message,
+                }
+            })?;
+        }
+        crate::limits::check_neighbours("max_neighbours", max_neighbours, robots).map_err(
+            |message| ComponentError::InvalidParameter {
+                field: "max_neighbours",
+                message,
+            },
+        )?;
         if library.is_empty() {
             return Err(ComponentError::InvalidParameter {
                 field: "library",

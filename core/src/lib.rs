@@ -33,6 +33,7 @@ pub mod fastmath;
 pub mod frame;
 pub mod grid;
 pub mod implicit;
+pub mod limits;
 pub mod metrics;
 pub mod params;
 pub mod pointmass;

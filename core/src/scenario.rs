@@ -33,6 +33,7 @@ use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
 use crate::implicit::Similarity;
+use crate::limits;
 use crate::params::{ControllerParams, RobotKind};
 use crate::pointmass::{Bounds, InitialDistribution, PointMassParams};
 
@@ -410,9 +411,35 @@ impl Scenario {
         self.controller
             .validate()
             .map_err(|e| self.error_at(None, format!("[controller] {e}")))?;
+        limits::check_robots("[robots] count", self.robot_count())
+            .map_err(|e| self.error_at(Some(self.robots.count.span()), e))?;
+        limits::check_neighbours(
+            "[sensing] max_neighbours",
+            self.sensing.max_neighbours,
+            self.robot_count(),
+        )
+        .map_err(|e| self.error_at(None, e))?;
         let r = self.rates;
         if !(r.physics_hz > 0.0 && r.controller_hz > 0.0 && r.physics_hz.is_finite()) {
             return Err(self.error_at(None, "[rates] physics_hz and controller_hz must be > 0"));
+        }
+        if r.physics_hz / r.controller_hz > limits::MAX_SUBSTEPS as f64 {
+            return Err(self.error_at(
+                None,
+                format!(
+                    "[rates] physics_hz ({}) is more than {} physics steps per controller period",
+                    r.physics_hz,
+                    limits::MAX_SUBSTEPS
+                ),
+            ));
+        }
+        self.check_steps("duration")?;
+        if self.robots.model == RobotModel::PointMass && !self.obstacles.is_empty() {
+            return Err(self.error_at(
+                None,
+                "[[obstacles]] are walls for ER1 robots in the rapier world; point masses \
+                 ignore them: remove them or set [robots] model = \"er1\"",
+            ));
         }
         let ratio = r.physics_hz / r.controller_hz;
         if (ratio - ratio.round()).abs() > 1e-9 || ratio.round() < 1.0 {
@@ -475,6 +502,35 @@ impl Scenario {
         Ok(())
     }
 
+    /// Refuses a run of no controller step, or of more than [`limits::MAX_STEPS`]; `what`
+    /// names the input that set the duration.
+    fn check_steps(&self, what: &str) -> Result<(), ScenarioError> {
+        let steps = self.duration_s() * self.rates.controller_hz;
+        if steps < 1.0 - 1e-9 {
+            return Err(self.error_at(
+                Some(self.duration.span()),
+                format!(
+                    "{what} {} s holds no controller step at controller_hz {}",
+                    self.duration_s(),
+                    self.rates.controller_hz
+                ),
+            ));
+        }
+        if steps > limits::MAX_STEPS {
+            return Err(self.error_at(
+                Some(self.duration.span()),
+                format!(
+                    "{what} {} s at controller_hz {} makes {steps:.3e} controller steps, above \
+                     the limit of {:.0e}",
+                    self.duration_s(),
+                    self.rates.controller_hz,
+                    limits::MAX_STEPS
+                ),
+            ));
+        }
+        Ok(())
+    }
+
     /// Sensing range: `[sensing] range`, or the repulsion range.
     pub fn sensing_range(&self) -> f64 {
         self.sensing
@@ -526,8 +582,10 @@ impl Scenario {
             column: None,
             message,
         };
-        if o.robots == Some(0) {
-            return Err(bad("robots must be at least 1".into()));
+        if let Some(n) = o.robots {
+            limits::check_robots("robots", n).map_err(bad)?;
+            limits::check_neighbours("max_neighbours", self.sensing.max_neighbours, n)
+                .map_err(|e| bad(format!("robots {n}: {e}")))?;
         }
         if let Some(d) = o.duration
             && !(d.is_finite() && d > 0.0)
@@ -541,6 +599,7 @@ impl Scenario {
         }
         if let Some(d) = o.duration {
             self.duration = Spanned::new(0..0, d);
+            self.check_steps("duration").map_err(|e| bad(e.message))?;
         }
         Ok(o.robots.and_then(|n| self.set_robot_count(n)))
     }

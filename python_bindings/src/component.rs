@@ -171,7 +171,14 @@ fn count_for(v: &Variable, start: usize, count: Option<usize>) -> PyResult<usize
             v.name
         )));
     }
-    Ok(count.unwrap_or(len - start))
+    let n = count.unwrap_or(len - start);
+    if n > len - start {
+        return Err(PyValueError::new_err(format!(
+            "count {n} from start {start} runs past the end of '{}' ({len} elements)",
+            v.name
+        )));
+    }
+    Ok(n)
 }
 
 /// Reads a variable: a Python scalar for a scalar, a new NumPy array (shaped like the
@@ -245,7 +252,10 @@ pub fn get_into(
             if !a.is_c_contiguous() {
                 return Err(PyValueError::new_err("out must be a C-contiguous array"));
             }
-            let mut w = a.readwrite();
+            // A read-only or borrowed array is refused, not a panic.
+            let mut w = a
+                .try_readwrite()
+                .map_err(|e| PyValueError::new_err(format!("out cannot be written: {e}")))?;
             let s = w.as_slice_mut()?;
             c.$get(v.value_reference, start, s).py()
         }};

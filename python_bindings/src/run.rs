@@ -87,7 +87,7 @@ pub fn run_scenario<'py>(
         .map_err(internal)?
         .py()?;
     apply_overrides(&mut s, seed, robots, duration)?;
-    let out = out.unwrap_or_else(|| PathBuf::from("out").join(&s.name));
+    let out = out.unwrap_or_else(|| isoswarm_run::default_out_dir(&s.name));
     let mut signals = SignalCheck::new();
     let stop = AtomicBool::new(false);
     let (run, path) = py

@@ -490,6 +490,17 @@ impl PySimulation {
                 "the pose ({x}, {y}, {theta}) must be finite"
             )));
         }
+        let recording = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
+        if recording.is_some() {
+            // A trace holds one robot count: only a free slot can take a robot while recording.
+            let free = with_runner!(&self.coupled, r => isoswarm_core::sim::Plant::truth(&r.plant).active.iter().any(|a| !a));
+            if !free {
+                return Err(crate::errors::RecordError::new_err(
+                    "no free slot: a new robot would change the recorded robot count; \
+                     call finish_recording() first, or remove a robot to free its slot",
+                ));
+            }
+        }
         Ok(match &mut self.coupled {
             Coupled::PointMass(r) => {
                 let slot = r.plant.add_robot(x, y);

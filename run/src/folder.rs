@@ -67,6 +67,17 @@ pub fn run_in_folder(
         path: out.to_path_buf(),
         source,
     })?;
+    // A previous run's summary beside this run's trace would claim a finished run.
+    let old = out.join("summary.json");
+    match std::fs::remove_file(&old) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+            return Err(RunError::Io {
+                path: old,
+                source: e,
+            });
+        }
+        _ => {}
+    }
     let robot = Er1Params::default();
     let (coupled, _shapes) = Coupled::with_robot(s, robot.clone())?;
     let glyph = robot_glyph(s, &robot);

@@ -31,7 +31,6 @@ mod coupled;
 mod folder;
 mod summary;
 
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 pub use coupled::{Coupled, robot_glyph};
@@ -60,22 +59,42 @@ pub enum RunError {
     },
 }
 
-/// Writes `bytes` to `path` through a temporary file in the same folder, renamed into place.
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
-    let io = |source| RunError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    let mut name = path.file_name().unwrap_or_default().to_os_string();
-    name.push(format!(".{}.tmp", std::process::id()));
-    let tmp = path.with_file_name(name);
-    let written = std::fs::File::create(&tmp).and_then(|mut f| {
-        f.write_all(bytes)?;
-        f.sync_all()
-    });
-    if let Err(e) = written.and_then(|()| std::fs::rename(&tmp, path)) {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(io(e));
+/// The folder a run writes to when none is given: `out/` and the scenario's name, made safe
+/// (any character but letters, digits, `-`, `_` and inner dots becomes `_`), so that no name
+/// can lead outside `out/`.
+pub fn default_out_dir(name: &str) -> PathBuf {
+    let safe: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.') {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    let safe = safe.trim_start_matches('.');
+    Path::new("out").join(if safe.is_empty() { "run" } else { safe })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_folders_never_leave_out() {
+        for (name, want) in [
+            ("grasp", "out/grasp"),
+            ("../../../x", "out/_.._.._x"),
+            ("/etc/passwd", "out/_etc_passwd"),
+            ("..", "out/run"),
+            ("", "out/run"),
+            ("a b/c", "out/a_b_c"),
+            ("v1.2", "out/v1.2"),
+        ] {
+            let d = default_out_dir(name);
+            assert_eq!(d, Path::new(want), "{name:?}");
+            assert_eq!(d.components().count(), 2, "{name:?}");
+        }
     }
-    Ok(())
 }

@@ -64,7 +64,12 @@ impl RunSummary {
     /// reader never sees half a summary.
     pub fn write(&self, dir: &Path) -> Result<std::path::PathBuf, RunError> {
         let path = dir.join("summary.json");
-        crate::write_atomically(&path, self.to_json().as_bytes())?;
+        isoswarm_trace::output::write_atomically(&path, self.to_json().as_bytes()).map_err(
+            |source| RunError::Io {
+                path: path.clone(),
+                source,
+            },
+        )?;
         Ok(path)
     }
 

@@ -309,12 +309,25 @@ pub fn import_poses(
     output: impl AsRef<Path>,
 ) -> Result<ImportSummary, ImportError> {
     let input = input.as_ref();
+    let output = output.as_ref();
     let shown = input.display().to_string();
     let io = |source| ImportError::Io {
         path: shown.clone(),
         source,
     };
+    if crate::output::same_file(input, output) {
+        return Err(ImportError::Io {
+            path: output.display().to_string(),
+            source: std::io::Error::new(
+                std::io::ErrorKind::InvalidInput,
+                "the output would overwrite the input: choose another --out",
+            ),
+        });
+    }
     let file = File::open(input).map_err(io)?;
+    // Written under a temporary name and renamed once complete: an input that turns bad half
+    // way leaves an existing output as it was.
+    let partial = crate::output::Partial::new(output);
     let mut source = Source::new(file);
     let mut schemas: HashMap<u16, (String, String)> = HashMap::new();
     let mut channels: Vec<(u16, String, String, String)> = Vec::new();
@@ -405,7 +418,7 @@ pub fn import_poses(
                         .map_err(|e| ImportError::Controller(e.to_string()))?;
                         let meta = RecordingMeta::from_scenario(scenario, &ctrl, glyph);
                         let mut rec = Recorder::create(
-                            output.as_ref(),
+                            partial.path(),
                             &meta,
                             RecordOptions::from_scenario(scenario),
                             &ctrl,
@@ -483,7 +496,11 @@ pub fn import_poses(
             message: format!("no message on {}", c.topic),
         });
     };
-    let recording = run.rec.finish()?;
+    let mut recording = run.rec.finish()?;
+    recording.path = partial.commit().map_err(|source| ImportError::Io {
+        path: output.display().to_string(),
+        source,
+    })?;
     Ok(ImportSummary {
         topic: c.topic,
         schema: c.schema,

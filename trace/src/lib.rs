@@ -31,6 +31,7 @@
 #![warn(missing_docs)]
 
 pub mod import;
+pub mod output;
 mod proto;
 pub mod read;
 pub mod record;

@@ -202,6 +202,30 @@ pub enum RecordError {
         /// The component's error.
         source: ComponentError,
     },
+    /// A message earlier than the last one on its channel.
+    #[error("{topic}: time {t} s is before the last message's {last} s: time cannot go backwards")]
+    BackInTime {
+        /// The channel.
+        topic: &'static str,
+        /// The message's time (s).
+        t: f64,
+        /// The last message's time on that channel (s).
+        last: f64,
+    },
+    /// A component whose variables differ from those of the one the recording was created for.
+    #[error(
+        "{topic}: the component's variable {name} holds {got} values, the recording was created for {want}"
+    )]
+    WrongComponent {
+        /// The channel.
+        topic: &'static str,
+        /// The first variable that differs.
+        name: String,
+        /// Its length now.
+        got: usize,
+        /// Its length when the recording was created.
+        want: usize,
+    },
     /// A step of the run failed.
     #[error("run step failed: {0}")]
     Step(#[from] ComponentError),
@@ -902,7 +926,10 @@ pub struct Recorder {
     sink: Sink,
     path: PathBuf,
     ids: ChannelIds,
-    sequence: BTreeMap<u16, u32>,
+    /// Per channel: the next sequence number and the last log time (ns).
+    sequence: BTreeMap<u16, (u32, u64)>,
+    /// The length of each variable of the component the recording was created for.
+    lengths: Vec<usize>,
     inputs: Vec<PlanField>,
     outputs: Vec<PlanField>,
     parameters: Vec<PlanField>,
@@ -1216,6 +1243,7 @@ impl Recorder {
                 metrics,
             },
             sequence: BTreeMap::new(),
+            lengths: table.variables().iter().map(|v| v.len()).collect(),
             inputs,
             outputs,
             parameters,
@@ -1232,6 +1260,39 @@ impl Recorder {
         })
     }
 
+    /// Refuses a component whose variables do not have the lengths the recording was created
+    /// for (another robot count, another component).
+    fn check_component<C: Component + ?Sized>(
+        &self,
+        c: &C,
+        topic: &'static str,
+    ) -> Result<(), RecordError> {
+        let vars = c.table().variables();
+        let differs = vars.len() != self.lengths.len()
+            || vars.iter().zip(&self.lengths).any(|(v, &n)| v.len() != n);
+        if !differs {
+            return Ok(());
+        }
+        let (name, got, want) = vars
+            .iter()
+            .zip(&self.lengths)
+            .find(|(v, n)| v.len() != **n)
+            .map_or(
+                (
+                    "(the variable count)".to_string(),
+                    vars.len(),
+                    self.lengths.len(),
+                ),
+                |(v, &n)| (v.name.clone(), v.len(), n),
+            );
+        Err(RecordError::WrongComponent {
+            topic,
+            name,
+            got,
+            want,
+        })
+    }
+
     /// The file being written.
     pub fn path(&self) -> &Path {
         &self.path
@@ -1240,7 +1301,15 @@ impl Recorder {
     /// Queues the message in `self.buf` for the writer thread, leaving a cleared buffer in its
     /// place. A write that failed on the thread is reported here, at the next message.
     fn emit(&mut self, id: u16, ns: u64, context: &'static str) -> Result<(), RecordError> {
-        let seq = self.sequence.entry(id).or_insert(0);
+        let (seq, last) = self.sequence.entry(id).or_insert((0, 0));
+        if ns < *last {
+            return Err(RecordError::BackInTime {
+                topic: context,
+                t: ns as f64 * 1e-9,
+                last: *last as f64 * 1e-9,
+            });
+        }
+        *last = ns;
         let header = MessageHeader {
             channel_id: id,
             sequence: *seq,
@@ -1284,6 +1353,7 @@ impl Recorder {
         c: &C,
     ) -> Result<bool, RecordError> {
         let ns = time_ns(t, topics::PARAMETERS)?;
+        self.check_component(c, topics::PARAMETERS)?;
         self.buf.clear();
         put_double(&mut self.buf, 1, t); // 9 bytes: tag and value
         encode_vars(
@@ -1311,6 +1381,7 @@ impl Recorder {
         c: &C,
     ) -> Result<(), RecordError> {
         let ns = time_ns(t, topics::INPUTS)?;
+        self.check_component(c, topics::INPUTS)?;
         self.buf.clear();
         put_double(&mut self.buf, 1, t);
         encode_vars(

@@ -39,6 +39,22 @@ pub(crate) struct Source {
     reader: LinearReader,
     /// Bytes read from the file so far.
     pub(crate) offset: u64,
+    /// Whether the file ends with the closing magic. A file without it was cut while being
+    /// written (a killed run, a full disk): an incomplete last record there is its end, not
+    /// damage.
+    finished: bool,
+}
+
+/// The magic an MCAP file opens and closes with.
+const MAGIC: &[u8; 8] = b"\x89MCAP0\r\n";
+
+/// Whether `file` ends with the closing magic; leaves it at its start.
+fn ends_with_magic(file: &mut File) -> bool {
+    use std::io::{Seek, SeekFrom};
+    let mut tail = [0u8; 8];
+    let ok = file.seek(SeekFrom::End(-8)).is_ok() && file.read_exact(&mut tail).is_ok();
+    let rewound = file.seek(SeekFrom::Start(0)).is_ok();
+    ok && rewound && &tail == MAGIC
 }
 
 /// Largest single read (bytes): memory grows with data actually present, not with a length
@@ -49,7 +65,8 @@ pub(crate) const MAX_READ: usize = 1 << 20;
 pub(crate) const RECORD_LIMIT: usize = 512 << 20;
 
 impl Source {
-    pub(crate) fn new(file: File) -> Self {
+    pub(crate) fn new(mut file: File) -> Self {
+        let finished = ends_with_magic(&mut file);
         let options = LinearReaderOptions::default()
             .with_prevalidate_chunk_crcs(true)
             .with_record_length_limit(RECORD_LIMIT);
@@ -57,6 +74,7 @@ impl Source {
             file: BufReader::with_capacity(1 << 16, file),
             reader: LinearReader::new_with_options(options),
             offset: 0,
+            finished,
         }
     }
 
@@ -66,6 +84,7 @@ impl Source {
             let event = match self.reader.next_event() {
                 None => return Ok(None),
                 Some(Err(mcap::McapError::UnexpectedEof)) => return Err(SourceError::Eof),
+                Some(Err(_)) if !self.finished => return Err(SourceError::Eof),
                 Some(Err(e)) => return Err(SourceError::Mcap(e)),
                 Some(Ok(e)) => e,
             };
@@ -83,7 +102,11 @@ impl Source {
                     self.offset += n as u64;
                 }
                 LinearReadEvent::Record { opcode, data } => {
-                    let rec = mcap::parse_record(opcode, data).map_err(SourceError::Mcap)?;
+                    let rec = match mcap::parse_record(opcode, data) {
+                        Ok(rec) => rec,
+                        Err(_) if !self.finished => return Err(SourceError::Eof),
+                        Err(e) => return Err(SourceError::Mcap(e)),
+                    };
                     return Ok(Some(match rec {
                         Record::Schema { header, data } => Rec::Schema {
                             id: header.id,

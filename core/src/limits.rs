@@ -1,0 +1,78 @@
+//! The largest inputs isoswarm accepts, checked before anything is allocated, so that a
+//! mistyped count is one clear error instead of an aborted process (in an FMU or in Python, the
+//! host's).
+//!
+//! | input | limit | where it is checked |
+//! |---|---|---|
+//! | robots | [`MAX_ROBOTS`] | scenarios, `--robots`, controller and world construction |
+//! | neighbours per robot | [`MAX_NEIGHBOURS`] | `[sensing] max_neighbours`, the controller |
+//! | neighbour slots, robots × neighbours | [`MAX_NEIGHBOUR_SLOTS`] | the controller |
+//! | physics steps per controller period | [`MAX_SUBSTEPS`] | `[rates]` |
+//! | controller steps per run | [`MAX_STEPS`] | duration × `controller_hz` |
+//!
+//! Each limit is far above any run that finishes in a day on one machine; the error says which
+//! value broke which limit, and where the value came from.
+
+/// Most robots in one swarm: about 2 GB of controller, world and metric state.
+pub const MAX_ROBOTS: usize = 1_000_000;
+
+/// Most neighbours each robot senses.
+pub const MAX_NEIGHBOURS: usize = 1024;
+
+/// Most neighbour slots (robots × neighbours) of a controller: 16 bytes each, 1 GiB.
+pub const MAX_NEIGHBOUR_SLOTS: usize = 1 << 26;
+
+/// Most physics steps per controller period.
+pub const MAX_SUBSTEPS: usize = 10_000;
+
+/// Most controller steps in one run (a year of simulated time at 10 Hz is 3.2·10⁸).
+pub const MAX_STEPS: f64 = 1e9;
+
+/// Checks a robot count; `what` names where it came from (e.g. `[robots] count`).
+pub fn check_robots(what: &str, n: usize) -> Result<(), String> {
+    if n == 0 {
+        return Err(format!("{what} must be at least 1, got 0"));
+    }
+    if n > MAX_ROBOTS {
+        return Err(format!(
+            "{what} {n} is above the limit of {MAX_ROBOTS} robots"
+        ));
+    }
+    Ok(())
+}
+
+/// Checks a neighbour count per robot and the slots it makes for `robots` robots.
+pub fn check_neighbours(what: &str, k: usize, robots: usize) -> Result<(), String> {
+    if k > MAX_NEIGHBOURS {
+        return Err(format!(
+            "{what} {k} is above the limit of {MAX_NEIGHBOURS} neighbours per robot"
+        ));
+    }
+    if robots.saturating_mul(k) > MAX_NEIGHBOUR_SLOTS {
+        return Err(format!(
+            "{what} {k} for {robots} robots makes {} neighbour slots, above the limit of \
+             {MAX_NEIGHBOUR_SLOTS}",
+            robots as u128 * k as u128
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn limits_refuse_what_would_not_fit_and_name_the_input() {
+        assert!(check_robots("count", 55).is_ok());
+        assert!(check_robots("count", MAX_ROBOTS).is_ok());
+        let e = check_robots("[robots] count", 1_000_000_000).unwrap_err();
+        assert!(e.contains("[robots] count 1000000000") && e.contains("1000000"), "{e}");
+        assert!(check_robots("count", 0).unwrap_err().contains("at least 1"));
+        assert!(check_neighbours("k", 8, 1000).is_ok());
+        let e = check_neighbours("max_neighbours", usize::MAX, 55).unwrap_err();
+        assert!(e.contains("18446744073709551615"), "{e}");
+        let e = check_neighbours("max_neighbours", 1000, MAX_ROBOTS).unwrap_err();
+        assert!(e.contains("neighbour slots"), "{e}");
+    }
+}
