@@ -14,9 +14,9 @@ use crate::component::{
     Causality, Component, TableBuilder, ValueType, Variability, VariableTable, check_access,
 };
 use crate::control;
+use crate::disjoint::DisjointSlice;
 use crate::error::ComponentError;
 use crate::frame::{ControlOutput, SensorFrame};
-use crate::grid::DisjointSlice;
 use crate::implicit::{ImplicitFunction, Similarity};
 use crate::params::{ControllerParams, RobotKind};
 

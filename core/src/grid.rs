@@ -2,6 +2,10 @@
 //! sort into cells), O(1) expected per query at bounded density, and no allocation once its
 //! buffers have grown to the robot count.
 
+/// The writes of [`UniformGrid::par_for_each_indexed`]'s visitors go through it (each robot is
+/// visited once, so each writes only its own elements).
+pub use crate::disjoint::DisjointSlice;
+
 /// The dense layout (an array over every cell of the bounding box) is used while it has at
 /// most this many cells per robot; a swarm spread thinner gets the sparse layout (occupied
 /// cells only), so memory stays O(N) however far apart robots are, and the cell stays the
@@ -659,47 +663,6 @@ fn insert_nearest(
     out_dy[p] = dy;
     if *count < k {
         *count += 1;
-    }
-}
-
-/// A mutable slice that parallel visitors write through at indices they own: each robot is
-/// visited exactly once by [`UniformGrid::par_for_each_indexed`], so the writes of different
-/// visitors never overlap.
-pub struct DisjointSlice<'a, T> {
-    ptr: *mut T,
-    len: usize,
-    _borrow: std::marker::PhantomData<&'a mut [T]>,
-}
-
-// SAFETY: it hands out `&mut` to disjoint ranges only (the callers' contract on `range_mut`),
-// so sharing it between threads is like splitting the slice.
-unsafe impl<T: Send> Send for DisjointSlice<'_, T> {}
-// SAFETY: as above.
-unsafe impl<T: Send> Sync for DisjointSlice<'_, T> {}
-
-impl<'a, T> DisjointSlice<'a, T> {
-    /// Borrows `s` for disjoint writes.
-    pub fn new(s: &'a mut [T]) -> Self {
-        Self {
-            ptr: s.as_mut_ptr(),
-            len: s.len(),
-            _borrow: std::marker::PhantomData,
-        }
-    }
-
-    /// The elements `start..start + len`.
-    ///
-    /// # Safety
-    /// No other live reference obtained from this `DisjointSlice` may overlap the range.
-    #[allow(clippy::mut_from_ref)]
-    #[inline]
-    pub unsafe fn range_mut(&self, start: usize, len: usize) -> &mut [T] {
-        assert!(
-            start <= self.len && len <= self.len - start,
-            "range out of bounds"
-        );
-        // SAFETY: in bounds (checked) and not aliased (the caller's contract).
-        unsafe { std::slice::from_raw_parts_mut(self.ptr.add(start), len) }
     }
 }
 

@@ -28,6 +28,7 @@ pub mod component;
 pub mod contour;
 pub mod control;
 pub mod controller;
+pub mod disjoint;
 pub mod error;
 pub mod fastmath;
 pub mod frame;

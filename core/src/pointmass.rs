@@ -12,9 +12,10 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 pub use crate::contour::Bounds;
+use crate::disjoint::DisjointSlice;
 use crate::error::ComponentError;
 use crate::frame::SensorFrame;
-use crate::grid::{DisjointSlice, UniformGrid, k_nearest_in_with};
+use crate::grid::{UniformGrid, k_nearest_in_with};
 
 /// Most neighbours the point-mass sensor reports per robot (its scratch lives on the stack).
 pub const MAX_NEIGHBOURS: usize = 64;
