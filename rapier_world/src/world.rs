@@ -3,6 +3,7 @@
 
 use std::collections::BTreeSet;
 
+use isoswarm_core::disjoint::DisjointSlice;
 use isoswarm_core::grid::UniformGrid;
 use isoswarm_core::{SensorFrame, WheelSpeeds};
 use rand::SeedableRng;
@@ -721,14 +722,14 @@ impl PhysicsWorld {
     fn before_solve_by_region(&mut self) {
         let n = self.bodies.len();
         let ctx = step_inputs!(self);
-        let scratch = RegionSlots::new(&mut self.scratch);
-        let todo = RegionSlots::new(&mut self.todo);
-        let pushes = RegionSlots::new(&mut self.pushes);
+        let scratch = DisjointSlice::new(&mut self.scratch);
+        let todo = DisjointSlice::new(&mut self.todo);
+        let pushes = DisjointSlice::new(&mut self.pushes);
         let pass = |r: usize, rapier: &mut RapierWorld| {
             for i in (0..n).filter(|&i| ctx.region[i] as usize == r) {
                 // SAFETY: slot `i` is region `r`'s, and only this closure works on region `r`;
                 // `region` does not change during the join, and each slot is taken once.
-                let (s, t, p) = unsafe { (scratch.slot(i), todo.slot(i), pushes.slot(i)) };
+                let (s, t, p) = unsafe { (scratch.at_mut(i), todo.at_mut(i), pushes.at_mut(i)) };
                 *t = match ctx.body(i, &rapier.bodies) {
                     Some(body) => ctx.before_solve(i, body, s, p),
                     None => Todo::Skip,
@@ -753,9 +754,9 @@ impl PhysicsWorld {
     fn solve_by_region(&mut self, noisy: bool) -> [Vec<usize>; 2] {
         let n = self.bodies.len();
         let ctx = step_inputs!(self);
-        let scratch = RegionSlots::new(&mut self.scratch);
-        let todo = RegionSlots::new(&mut self.todo);
-        let ground = RegionSlots::new(&mut self.wheel_ground_speeds);
+        let scratch = DisjointSlice::new(&mut self.scratch);
+        let todo = DisjointSlice::new(&mut self.todo);
+        let ground = DisjointSlice::new(&mut self.wheel_ground_speeds);
         let truth = RegionKinematics::new(&mut self.truth);
         let estimate = RegionKinematics::new(&mut self.estimate);
         let pass = |r: usize, rapier: &mut RapierWorld| -> Vec<usize> {
@@ -777,7 +778,7 @@ impl PhysicsWorld {
             }
             for i in (0..n).filter(|&i| ctx.region[i] as usize == r) {
                 // SAFETY: as in `before_solve_by_region`.
-                let (s, t, g) = unsafe { (scratch.slot(i), todo.slot(i), ground.slot(i)) };
+                let (s, t, g) = unsafe { (scratch.at_mut(i), todo.at_mut(i), ground.at_mut(i)) };
                 let body = if !newly.is_empty() && newly.contains(&i) {
                     None
                 } else {
@@ -1905,92 +1906,58 @@ fn kinematics_chunks(
         .map(|(x, y, theta, vx, vy, omega)| KinematicsMut::new([x, y, theta, vx, vy, omega]))
 }
 
-/// A slot-indexed array shared by the threads of a split step, one per region. Each slot is
+/// [`Kinematics`]' arrays shared by the threads of a split step, one per region. Each slot is
 /// owned by one region for the whole join (`PhysicsWorld::region` does not change inside it),
-/// and a region's thread only takes its own slots, one at a time: no slot is ever reached from
-/// two places at once. Robots of the two regions are interleaved in slot order, which is why
-/// this is not a pair of `split_at_mut` halves.
-struct RegionSlots<'a, T> {
-    ptr: *mut T,
-    len: usize,
-    _borrow: std::marker::PhantomData<&'a mut [T]>,
-}
-
-// SAFETY: sharing it hands out `&mut T` to distinct slots on distinct threads (see
-// `RegionSlots::slot`), which is what `T: Send` allows.
-unsafe impl<T: Send> Sync for RegionSlots<'_, T> {}
-
-impl<'a, T> RegionSlots<'a, T> {
-    fn new(slots: &'a mut [T]) -> Self {
-        Self {
-            ptr: slots.as_mut_ptr(),
-            len: slots.len(),
-            _borrow: std::marker::PhantomData,
-        }
-    }
-
-    /// Slot `i` (bounds-checked).
-    ///
-    /// # Safety
-    /// No other reference to slot `i` may be live while the returned one is: the caller takes
-    /// only its own region's slots, and each of them once at a time.
-    #[allow(clippy::mut_from_ref)] // the point of the type; see its safety contract
-    unsafe fn slot(&self, i: usize) -> &mut T {
-        assert!(i < self.len, "slot {i} of {}", self.len);
-        // SAFETY: in bounds; exclusive by the caller's contract.
-        unsafe { &mut *self.ptr.add(i) }
-    }
-}
-
-/// [`Kinematics`]' arrays as [`RegionSlots`].
+/// and a region's thread takes only its own slots, one at a time: the [`DisjointSlice`]
+/// contract. The regions' robots are interleaved in slot order, so the arrays cannot be split.
 struct RegionKinematics<'a> {
-    x: RegionSlots<'a, f64>,
-    y: RegionSlots<'a, f64>,
-    theta: RegionSlots<'a, f64>,
-    vx: RegionSlots<'a, f64>,
-    vy: RegionSlots<'a, f64>,
-    omega: RegionSlots<'a, f64>,
+    x: DisjointSlice<'a, f64>,
+    y: DisjointSlice<'a, f64>,
+    theta: DisjointSlice<'a, f64>,
+    vx: DisjointSlice<'a, f64>,
+    vy: DisjointSlice<'a, f64>,
+    omega: DisjointSlice<'a, f64>,
 }
 
 impl<'a> RegionKinematics<'a> {
     fn new(k: &'a mut Kinematics) -> Self {
         Self {
-            x: RegionSlots::new(&mut k.x),
-            y: RegionSlots::new(&mut k.y),
-            theta: RegionSlots::new(&mut k.theta),
-            vx: RegionSlots::new(&mut k.vx),
-            vy: RegionSlots::new(&mut k.vy),
-            omega: RegionSlots::new(&mut k.omega),
+            x: DisjointSlice::new(&mut k.x),
+            y: DisjointSlice::new(&mut k.y),
+            theta: DisjointSlice::new(&mut k.theta),
+            vx: DisjointSlice::new(&mut k.vx),
+            vy: DisjointSlice::new(&mut k.vy),
+            omega: DisjointSlice::new(&mut k.omega),
         }
     }
 
     /// # Safety
-    /// As [`RegionSlots::slot`].
+    /// As [`DisjointSlice::at_mut`].
     unsafe fn get(&self, i: usize) -> Kin {
         // SAFETY: the caller's contract.
         unsafe {
             Kin {
-                x: *self.x.slot(i),
-                y: *self.y.slot(i),
-                theta: *self.theta.slot(i),
-                vx: *self.vx.slot(i),
-                vy: *self.vy.slot(i),
-                omega: *self.omega.slot(i),
+                x: *self.x.at_mut(i),
+                y: *self.y.at_mut(i),
+                theta: *self.theta.at_mut(i),
+                vx: *self.vx.at_mut(i),
+                vy: *self.vy.at_mut(i),
+                omega: *self.omega.at_mut(i),
             }
         }
     }
 
     /// # Safety
-    /// As [`RegionSlots::slot`].
+    /// As [`DisjointSlice::at_mut`].
     unsafe fn set(&self, i: usize, v: Kin) {
         // SAFETY: the caller's contract.
         unsafe {
-            *self.x.slot(i) = v.x;
-            *self.y.slot(i) = v.y;
-            *self.theta.slot(i) = v.theta;
-            *self.vx.slot(i) = v.vx;
-            *self.vy.slot(i) = v.vy;
-            *self.omega.slot(i) = v.omega;
+            *self.x.at_mut(i) = v.x;
+            *self.y.at_mut(i) = v.y;
+            *self.theta.at_mut(i) = v.theta;
+            *self.vx.at_mut(i) = v.vx;
+            *self.vy.at_mut(i) = v.vy;
+            *self.omega.at_mut(i) = v.omega;
         }
     }
 }
