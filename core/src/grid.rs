@@ -449,9 +449,38 @@ pub fn k_nearest(
     out_dy: &mut [f64],
     out_d2: &mut [f64],
 ) -> usize {
+    k_nearest_with(
+        grid,
+        xs,
+        ys,
+        i,
+        radius,
+        out_dx,
+        out_dy,
+        out_d2,
+        |_, _, _, _| {},
+    )
+}
+
+/// [`k_nearest`] that also hands every robot within `radius` (itself included) to
+/// `also(j, dx, dy, d²)`, as [`k_nearest_in_with`] does for a neighbourhood.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn k_nearest_with(
+    grid: &UniformGrid,
+    xs: &[f64],
+    ys: &[f64],
+    i: usize,
+    radius: f64,
+    out_dx: &mut [f64],
+    out_dy: &mut [f64],
+    out_d2: &mut [f64],
+    mut also: impl FnMut(usize, f64, f64, f64),
+) -> usize {
     let k = out_dx.len();
     let mut count = 0usize;
     grid.for_each_within(xs[i], ys[i], radius, |j, dx, dy, d2| {
+        also(j, dx, dy, d2);
         insert_nearest(j, i, dx, dy, d2, k, &mut count, out_dx, out_dy, out_d2)
     });
     count

@@ -15,10 +15,12 @@ pub use crate::contour::Bounds;
 use crate::disjoint::DisjointSlice;
 use crate::error::ComponentError;
 use crate::frame::SensorFrame;
-use crate::grid::{UniformGrid, k_nearest_in_with};
+use crate::grid::UniformGrid;
+use crate::sensing::{Alongside, NearestNeighbours, Neighbours, Swarm, Walk};
 
-/// Most neighbours the point-mass sensor reports per robot (its scratch lives on the stack).
-pub const MAX_NEIGHBOURS: usize = 64;
+/// Most neighbours the point-mass sensor reports per robot: its walk is parallel, with its
+/// scratch on the stack.
+pub const MAX_NEIGHBOURS: usize = crate::sensing::MAX_PARALLEL_NEIGHBOURS;
 
 /// Parameters of the point-mass plant.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -210,6 +212,7 @@ pub struct PointMassWorld {
     pub active: Vec<bool>,
     zeros: Vec<f64>,
     grid: UniformGrid,
+    nearest: NearestNeighbours,
     /// Contact forces; valid for the state in `contacts_for` when `contacts_valid`.
     fx: Vec<f64>,
     fy: Vec<f64>,
@@ -276,6 +279,70 @@ fn contact_force(
     (mag * nx, mag * ny)
 }
 
+/// The contact forces computed on the sensing walk (see [`PointMassWorld::sense`]): robot i's
+/// force is summed over the robots within the contact distance in the walk's order, then
+/// written into its own slot of `fx`, `fy`.
+struct ContactsAlongside<'a> {
+    on: bool,
+    p: PointMassParams,
+    reach: f64,
+    reach2: f64,
+    vx: &'a [f64],
+    vy: &'a [f64],
+    fx: DisjointSlice<'a, f64>,
+    fy: DisjointSlice<'a, f64>,
+}
+
+/// One robot's contact force under way: its slot, velocity and the sum so far.
+struct ContactSum {
+    i: usize,
+    v: (f64, f64),
+    fx: f64,
+    fy: f64,
+}
+
+impl Alongside for ContactsAlongside<'_> {
+    type Robot = ContactSum;
+
+    #[inline(always)]
+    fn begin(&self, i: usize) -> ContactSum {
+        ContactSum {
+            i,
+            v: (self.vx[i], self.vy[i]),
+            fx: 0.0,
+            fy: 0.0,
+        }
+    }
+
+    #[inline(always)]
+    fn visit(&self, r: &mut ContactSum, j: usize, dx: f64, dy: f64, d2: f64) {
+        if self.on && d2 < self.reach2 && j != r.i && d2 > 0.0 {
+            let (cx, cy) = contact_force(
+                &self.p,
+                self.reach,
+                r.v,
+                (self.vx[j], self.vy[j]),
+                dx,
+                dy,
+                d2,
+            );
+            r.fx += cx;
+            r.fy += cy;
+        }
+    }
+
+    #[inline(always)]
+    fn end(&self, i: usize, r: ContactSum) {
+        if self.on {
+            // SAFETY: the walk ends each robot once, and robot i's force is its own.
+            unsafe {
+                *self.fx.at_mut(i) = r.fx;
+                *self.fy.at_mut(i) = r.fy;
+            }
+        }
+    }
+}
+
 /// Holds one coordinate inside [lo, hi]: a robot at a wall stops there and keeps only the
 /// velocity that leads back in.
 #[inline(always)]
@@ -303,6 +370,7 @@ impl PointMassWorld {
             active: vec![true; n],
             zeros: vec![0.0; n],
             grid: UniformGrid::new(1.0),
+            nearest: NearestNeighbours::default(),
             fx: vec![0.0; n],
             fy: vec![0.0; n],
             contacts_for: StateCopy::default(),
@@ -386,54 +454,25 @@ impl PointMassWorld {
         self.fy.resize(n, 0.0);
         self.fx.fill(0.0);
         self.fy.fill(0.0);
-        // Cell by cell (see `UniformGrid::par_for_each_indexed`): each robot's query reads only
-        // the grid and writes only its own slots, so the result is that of a serial loop.
-        frame.neighbour_count.fill(0);
-        let counts = DisjointSlice::new(&mut frame.neighbour_count);
-        let ndx = DisjointSlice::new(&mut frame.neighbour_dx);
-        let ndy = DisjointSlice::new(&mut frame.neighbour_dy);
-        let fxs = DisjointSlice::new(&mut self.fx);
-        let fys = DisjointSlice::new(&mut self.fy);
-        let (vxs, vys) = (&self.vx, &self.vy);
-        let reach2 = reach * reach;
-        self.grid.par_for_each_indexed(|i, x, y, nb| {
-            // Scratch for the squared distances of the kept neighbours. Zeroing all
-            // MAX_NEIGHBOURS slots per robot was a 512-byte memset each (5% of a 10,000-robot
-            // step); the usual k fits a 16-slot array, zeroed in two vector stores.
-            let mut small = [0.0; 16];
-            let mut large;
-            let d2: &mut [f64] = if k <= small.len() {
-                &mut small[..k]
-            } else {
-                large = [0.0; MAX_NEIGHBOURS];
-                &mut large[..k]
-            };
-            // SAFETY: robot i is visited once; its count, its `stride` slots and its force
-            // are its own.
-            let (count, dx, dy) = unsafe {
-                (
-                    &mut counts.range_mut(i, 1)[0],
-                    ndx.range_mut(i * stride, k),
-                    ndy.range_mut(i * stride, k),
-                )
-            };
-            let v = (vxs[i], vys[i]);
-            let (mut fx, mut fy) = (0.0, 0.0);
-            *count = k_nearest_in_with(nb, i, x, y, range, dx, dy, d2, |j, ex, ey, e2| {
-                if contacts && e2 < reach2 && j != i && e2 > 0.0 {
-                    let (cx, cy) = contact_force(&p, reach, v, (vxs[j], vys[j]), ex, ey, e2);
-                    fx += cx;
-                    fy += cy;
-                }
-            }) as u32;
-            if contacts {
-                // SAFETY: as above.
-                unsafe {
-                    fxs.range_mut(i, 1)[0] = fx;
-                    fys.range_mut(i, 1)[0] = fy;
-                }
-            }
-        });
+        let along = ContactsAlongside {
+            on: contacts,
+            p,
+            reach,
+            reach2: reach * reach,
+            vx: &self.vx,
+            vy: &self.vy,
+            fx: DisjointSlice::new(&mut self.fx),
+            fy: DisjointSlice::new(&mut self.fy),
+        };
+        let at = Swarm {
+            x: &self.x,
+            y: &self.y,
+            active: &self.active,
+            theta: None,
+        };
+        let out = Neighbours::of(frame);
+        self.nearest
+            .sense_with(&self.grid, at, range, k, out, Walk::Parallel, &along);
         if contacts {
             let mut copy = std::mem::take(&mut self.contacts_for);
             copy.copy_from(self);

@@ -2,11 +2,13 @@
 //!
 //! An importer couples only poses and velocities; each robot's neighbours within the sensing
 //! range R (the repulsion range) are found here as a local sensor would report them: with the
-//! core's uniform grid and `k_nearest`, nearest first, rotated into the robot's own frame. The
-//! neighbour variables of the inner controller are therefore not part of this table.
+//! core's exact neighbour sensing (`isoswarm_core::sensing`), nearest first, turned into the
+//! robot's own frame. The neighbour variables of the inner controller are therefore not part of
+//! this table.
 
 use isoswarm_core::component::{Causality, Component, Variable, VariableTable};
-use isoswarm_core::grid::{UniformGrid, k_nearest};
+use isoswarm_core::grid::UniformGrid;
+use isoswarm_core::sensing::{NearestNeighbours, Neighbours, Swarm, Walk};
 use isoswarm_core::{ComponentError, ControllerParams, LibraryEntry, RobotKind, SwarmController};
 
 const HIDDEN: &[&str] = &["neighbour_count", "neighbour_dx", "neighbour_dy"];
@@ -20,7 +22,7 @@ pub struct SensedController {
     inner_vr: Vec<u32>,
     initial: ControllerParams,
     grid: UniformGrid,
-    d2: Vec<f64>,
+    nearest: NearestNeighbours,
 }
 
 impl SensedController {
@@ -71,7 +73,7 @@ impl SensedController {
             inner_vr,
             initial: params,
             grid: UniformGrid::new(params.repulsion.range),
-            d2: vec![0.0; max_neighbours],
+            nearest: NearestNeighbours::default(),
         })
     }
 
@@ -105,33 +107,21 @@ impl SensedController {
     fn sense(&mut self) {
         let r = self.inner.params().repulsion.range;
         let fr = &mut self.inner.inputs;
-        let k = fr.max_neighbours;
         self.grid.rebuild(r, &fr.x, &fr.y, &fr.active);
-        for i in 0..fr.x.len() {
-            if !fr.active[i] || k == 0 {
-                fr.neighbour_count[i] = 0;
-                continue;
-            }
-            let slots = i * k..(i + 1) * k;
-            let c = k_nearest(
-                &self.grid,
-                &fr.x,
-                &fr.y,
-                i,
-                r,
-                &mut fr.neighbour_dx[slots.clone()],
-                &mut fr.neighbour_dy[slots.clone()],
-                &mut self.d2[..k],
-            );
-            fr.neighbour_count[i] = c as u32;
-            // World-frame offsets into robot i's frame (x forward, y left).
-            let (s, co) = fr.theta[i].sin_cos();
-            for j in slots.start..slots.start + c {
-                let (dx, dy) = (fr.neighbour_dx[j], fr.neighbour_dy[j]);
-                fr.neighbour_dx[j] = co * dx + s * dy;
-                fr.neighbour_dy[j] = -s * dx + co * dy;
-            }
-        }
+        let at = Swarm {
+            x: &fr.x,
+            y: &fr.y,
+            active: &fr.active,
+            theta: Some(&fr.theta),
+        };
+        let out = Neighbours {
+            stride: fr.max_neighbours,
+            count: &mut fr.neighbour_count,
+            dx: &mut fr.neighbour_dx,
+            dy: &mut fr.neighbour_dy,
+        };
+        self.nearest
+            .sense(&self.grid, at, r, fr.max_neighbours, out, Walk::Serial);
     }
 }
 

@@ -1,8 +1,13 @@
 //! What each robot senses: its reported pose and the neighbours within range, as a real
 //! range-and-bearing sensor would report them (noise, dropout, nearest as measured first).
+//!
+//! Unlike core's exact sensor (`isoswarm_core::sensing`), it ranks the readings, noise
+//! included, and counts the range as reached at d = R; the two share the turn into the
+//! robot's frame.
 
 use isoswarm_core::SensorFrame;
 use isoswarm_core::grid::UniformGrid;
+use isoswarm_core::sensing::to_robot_frame;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
@@ -178,8 +183,7 @@ impl SenseInputs<'_> {
             let dx = truth.x[n] - x;
             let dy = truth.y[n] - y;
             // Into the robot's own frame (x forward, y left), where its sensor is mounted.
-            let mut rx = c * dx + s * dy;
-            let mut ry = -s * dx + c * dy;
+            let (mut rx, mut ry) = to_robot_frame((s, c), dx, dy);
             if self.noise_std > 0.0
                 && let Some(r) = rng.as_deref_mut()
             {
