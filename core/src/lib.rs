@@ -28,6 +28,7 @@ pub mod component;
 pub mod contour;
 pub mod control;
 pub mod controller;
+pub mod disjoint;
 pub mod error;
 pub mod fastmath;
 pub mod frame;
@@ -38,6 +39,7 @@ pub mod metrics;
 pub mod params;
 pub mod pointmass;
 pub mod scenario;
+pub mod sensing;
 pub mod shapes;
 pub mod sim;
 
