@@ -4,16 +4,17 @@
 // The entry points are the standard's functions, documented there.
 
 use std::ffi::c_char;
-use std::ptr;
 
 use crate::bindings::fmi2::*;
 
 use crate::config::FmiVersion;
 use crate::error::FmuError;
 use crate::instance::{
-    Instance, Logger, SavedState, State, States, Status, c_str, guard, resource_dir, slice,
-    slice_mut,
+    self, Call, Instance, Logger, Status, c_str, guard, resource_dir, slice, slice_mut,
 };
+
+/// How FMI 2 spells the FMU-state argument in its messages.
+const FMU_STATE: &str = "FMUstate";
 
 fn st(s: Status) -> fmi2Status {
     s as fmi2Status
@@ -37,7 +38,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     _categories: *const fmi2String,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2SetDebugLogging", States::ANY, |i| {
+        guard(c, "fmi2SetDebugLogging", Call::Anywhere, |i| {
             i.debug = loggingOn != 0;
             Ok(Status::Ok)
         })
@@ -79,7 +80,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
-    let result = std::panic::catch_unwind(|| -> Result<Box<Instance>, FmuError> {
+    let build = || -> Result<Instance, FmuError> {
         let name = unsafe { c_str(instanceName) }.ok_or(FmuError::BadArgument {
             function: "fmi2Instantiate",
             message: "instanceName is null".into(),
@@ -104,35 +105,23 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 env: f.componentEnvironment,
             }
         };
-        Ok(Box::new(Instance::new(
+        Instance::new(
             &name,
             &guid,
             &resource_dir(&loc),
             FmiVersion::Fmi2,
             logger,
             loggingOn != 0,
-        )?))
-    });
-    match result {
-        Ok(Ok(inst)) => Box::into_raw(inst) as fmi2Component,
-        Ok(Err(e)) => {
-            unsafe { log_early(functions, instanceName, &e.to_string()) };
-            ptr::null_mut()
-        }
-        Err(_) => {
-            unsafe { log_early(functions, instanceName, "internal error (panic)") };
-            ptr::null_mut()
-        }
-    }
+        )
+    };
+    instance::instantiate(build, |msg| unsafe {
+        log_early(functions, instanceName, msg)
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    let s = unsafe { guard(c, "fmi2FreeInstance", States::ANY, |_| Ok(Status::Ok)) };
-    if s == Status::Ok {
-        // SAFETY: the guard checked this is a live instance of ours.
-        drop(unsafe { Box::from_raw(c as *mut Instance) });
-    }
+    unsafe { instance::free(c, "fmi2FreeInstance") }
 }
 
 #[unsafe(no_mangle)]
@@ -145,14 +134,8 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     _stopTime: fmi2Real,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2SetupExperiment", States::INSTANTIATED, |i| {
-            if !startTime.is_finite() {
-                return Err(FmuError::BadArgument {
-                    function: "fmi2SetupExperiment",
-                    message: format!("startTime {startTime} is not finite"),
-                });
-            }
-            i.time = startTime;
+        guard(c, "fmi2SetupExperiment", Call::SetupExperiment, |i| {
+            i.set_start_time("fmi2SetupExperiment", startTime)?;
             Ok(Status::Ok)
         })
     })
@@ -161,14 +144,10 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
     st(unsafe {
-        guard(
+        instance::transition(
             c,
             "fmi2EnterInitializationMode",
-            States::INSTANTIATED,
-            |i| {
-                i.state = State::InitializationMode;
-                Ok(Status::Ok)
-            },
+            Call::EnterInitializationMode,
         )
     })
 }
@@ -176,27 +155,23 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2ExitInitializationMode", States::INIT, |i| {
-            i.state = State::StepMode;
-            Ok(Status::Ok)
-        })
+        instance::transition(
+            c,
+            "fmi2ExitInitializationMode",
+            Call::ExitInitializationMode,
+        )
     })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    st(unsafe {
-        guard(c, "fmi2Terminate", States::STEP, |i| {
-            i.state = State::Terminated;
-            Ok(Status::Ok)
-        })
-    })
+    st(unsafe { instance::transition(c, "fmi2Terminate", Call::Terminate) })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2Reset", States::ANY, |i| {
+        guard(c, "fmi2Reset", Call::Reset, |i| {
             i.reset();
             Ok(Status::Ok)
         })
@@ -213,7 +188,7 @@ macro_rules! getter {
             value: *mut $cty,
         ) -> fmi2Status {
             st(unsafe {
-                guard(c, stringify!($fname), States::READABLE, |i| {
+                guard(c, stringify!($fname), Call::GetValues, |i| {
                     let vrs = slice(vr, nvr, stringify!($fname), "vr")?;
                     let out = slice_mut(value, nvr, stringify!($fname), "value")?;
                     let mut buf: Vec<$native> = vec![Default::default(); nvr];
@@ -238,7 +213,7 @@ macro_rules! setter {
             value: *const $cty,
         ) -> fmi2Status {
             st(unsafe {
-                guard(c, stringify!($fname), States::SETTABLE, |i| {
+                guard(c, stringify!($fname), Call::SetValues, |i| {
                     let vrs = slice(vr, nvr, stringify!($fname), "vr")?;
                     let vals = slice(value, nvr, stringify!($fname), "value")?;
                     let buf: Vec<$native> = vals.iter().map(|&v| $from_c(v)).collect();
@@ -267,7 +242,7 @@ pub unsafe extern "C" fn fmi2GetString(
     _value: *mut fmi2String,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2GetString", States::READABLE, |_| {
+        guard(c, "fmi2GetString", Call::GetValues, |_| {
             if nvr == 0 {
                 Ok(Status::Ok)
             } else {
@@ -287,7 +262,7 @@ pub unsafe extern "C" fn fmi2SetString(
     _value: *const fmi2String,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2SetString", States::SETTABLE, |_| {
+        guard(c, "fmi2SetString", Call::SetValues, |_| {
             if nvr == 0 {
                 Ok(Status::Ok)
             } else {
@@ -301,40 +276,12 @@ pub unsafe extern "C" fn fmi2SetString(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    st(unsafe {
-        guard(c, "fmi2GetFMUstate", States::ANY, |i| {
-            if state.is_null() {
-                return Err(FmuError::BadArgument {
-                    function: "fmi2GetFMUstate",
-                    message: "FMUstate is null".into(),
-                });
-            }
-            let saved = i.save();
-            let slot = &mut *state;
-            if slot.is_null() {
-                *slot = Box::into_raw(Box::new(saved)) as fmi2FMUstate;
-            } else {
-                *(*slot as *mut SavedState) = saved;
-            }
-            Ok(Status::Ok)
-        })
-    })
+    st(unsafe { instance::get_fmu_state(c, "fmi2GetFMUstate", FMU_STATE, state) })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    st(unsafe {
-        guard(c, "fmi2SetFMUstate", States::ANY, |i| {
-            if state.is_null() {
-                return Err(FmuError::BadArgument {
-                    function: "fmi2SetFMUstate",
-                    message: "FMUstate is null".into(),
-                });
-            }
-            i.load(&*(state as *const SavedState))?;
-            Ok(Status::Ok)
-        })
-    })
+    st(unsafe { instance::set_fmu_state(c, "fmi2SetFMUstate", FMU_STATE, state) })
 }
 
 #[unsafe(no_mangle)]
@@ -342,15 +289,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    st(unsafe {
-        guard(c, "fmi2FreeFMUstate", States::ANY, |_| {
-            if !state.is_null() && !(*state).is_null() {
-                drop(Box::from_raw(*state as *mut SavedState));
-                *state = ptr::null_mut();
-            }
-            Ok(Status::Ok)
-        })
-    })
+    st(unsafe { instance::free_fmu_state(c, "fmi2FreeFMUstate", state) })
 }
 
 #[unsafe(no_mangle)]
@@ -360,16 +299,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     size: *mut usize,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2SerializedFMUstateSize", States::ANY, |_| {
-            if state.is_null() || size.is_null() {
-                return Err(FmuError::BadArgument {
-                    function: "fmi2SerializedFMUstateSize",
-                    message: "FMUstate or size is null".into(),
-                });
-            }
-            *size = (*(state as *const SavedState)).serialize().len();
-            Ok(Status::Ok)
-        })
+        instance::serialized_fmu_state_size(c, "fmi2SerializedFMUstateSize", FMU_STATE, state, size)
     })
 }
 
@@ -380,30 +310,16 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
+    // fmi2Byte is C's char: the same bytes as u8.
     st(unsafe {
-        guard(c, "fmi2SerializeFMUstate", States::ANY, |_| {
-            if state.is_null() {
-                return Err(FmuError::BadArgument {
-                    function: "fmi2SerializeFMUstate",
-                    message: "FMUstate is null".into(),
-                });
-            }
-            let bytes = (*(state as *const SavedState)).serialize();
-            if size < bytes.len() {
-                return Err(FmuError::BadArgument {
-                    function: "fmi2SerializeFMUstate",
-                    message: format!("buffer of {size} bytes, the state needs {}", bytes.len()),
-                });
-            }
-            let out = slice_mut(
-                serializedState as *mut u8,
-                bytes.len(),
-                "fmi2SerializeFMUstate",
-                "serializedState",
-            )?;
-            out.copy_from_slice(&bytes);
-            Ok(Status::Ok)
-        })
+        instance::serialize_fmu_state(
+            c,
+            "fmi2SerializeFMUstate",
+            FMU_STATE,
+            state,
+            serializedState.cast(),
+            size,
+        )
     })
 }
 
@@ -415,27 +331,14 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2DeSerializeFMUstate", States::ANY, |_| {
-            if state.is_null() {
-                return Err(FmuError::BadArgument {
-                    function: "fmi2DeSerializeFMUstate",
-                    message: "FMUstate is null".into(),
-                });
-            }
-            let bytes = slice(
-                serializedState as *const u8,
-                size,
-                "fmi2DeSerializeFMUstate",
-                "serializedState",
-            )?;
-            let saved = SavedState::deserialize(bytes)?;
-            if (*state).is_null() {
-                *state = Box::into_raw(Box::new(saved)) as fmi2FMUstate;
-            } else {
-                *(*state as *mut SavedState) = saved;
-            }
-            Ok(Status::Ok)
-        })
+        instance::deserialize_fmu_state(
+            c,
+            "fmi2DeSerializeFMUstate",
+            FMU_STATE,
+            serializedState.cast(),
+            size,
+            state,
+        )
     })
 }
 
@@ -450,7 +353,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2GetDirectionalDerivative", States::ANY, |_| {
+        guard(c, "fmi2GetDirectionalDerivative", Call::Anywhere, |_| {
             Err(FmuError::Unsupported("fmi2GetDirectionalDerivative"))
         })
     })
@@ -465,7 +368,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _value: *const fmi2Real,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2SetRealInputDerivatives", States::ANY, |_| {
+        guard(c, "fmi2SetRealInputDerivatives", Call::Anywhere, |_| {
             Err(FmuError::Unsupported(
                 "fmi2SetRealInputDerivatives (canInterpolateInputs=\"false\")",
             ))
@@ -482,7 +385,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _value: *mut fmi2Real,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2GetRealOutputDerivatives", States::ANY, |_| {
+        guard(c, "fmi2GetRealOutputDerivatives", Call::Anywhere, |_| {
             Err(FmuError::Unsupported(
                 "fmi2GetRealOutputDerivatives (maxOutputDerivativeOrder=0)",
             ))
@@ -498,7 +401,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2DoStep", States::STEP, |i| {
+        guard(c, "fmi2DoStep", Call::DoStep, |i| {
             i.step(currentCommunicationPoint, communicationStepSize)?;
             Ok(Status::Ok)
         })
@@ -508,7 +411,7 @@ pub unsafe extern "C" fn fmi2DoStep(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2CancelStep", States::STEP, |_| {
+        guard(c, "fmi2CancelStep", Call::CancelStep, |_| {
             Err(FmuError::Unsupported(
                 "fmi2CancelStep (steps are synchronous: nothing to cancel)",
             ))
@@ -527,7 +430,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
     value: *mut fmi2Status,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2GetStatus", States::ANY, |_| {
+        guard(c, "fmi2GetStatus", Call::Anywhere, |_| {
             // Steps complete synchronously: a DoStep is never pending.
             if s == fmi2StatusKind_fmi2DoStepStatus && !value.is_null() {
                 *value = fmi2Status_fmi2OK;
@@ -545,7 +448,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2GetRealStatus", States::ANY, |i| {
+        guard(c, "fmi2GetRealStatus", Call::Anywhere, |i| {
             if s == fmi2StatusKind_fmi2LastSuccessfulTime && !value.is_null() {
                 *value = i.time;
                 return Ok(Status::Ok);
@@ -562,7 +465,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2GetIntegerStatus", States::ANY, |_| {
+        guard(c, "fmi2GetIntegerStatus", Call::Anywhere, |_| {
             no_status("fmi2GetIntegerStatus")
         })
     })
@@ -575,7 +478,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2GetBooleanStatus", States::ANY, |_| {
+        guard(c, "fmi2GetBooleanStatus", Call::Anywhere, |_| {
             if s == fmi2StatusKind_fmi2Terminated && !value.is_null() {
                 *value = 0;
                 return Ok(Status::Ok);
@@ -592,7 +495,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     _value: *mut fmi2String,
 ) -> fmi2Status {
     st(unsafe {
-        guard(c, "fmi2GetStringStatus", States::ANY, |_| {
+        guard(c, "fmi2GetStringStatus", Call::Anywhere, |_| {
             no_status("fmi2GetStringStatus")
         })
     })

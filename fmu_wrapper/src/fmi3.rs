@@ -16,9 +16,11 @@ use crate::bindings::fmi3::*;
 use crate::config::FmiVersion;
 use crate::error::FmuError;
 use crate::instance::{
-    Instance, Logger, SavedState, State, States, Status, c_str, guard, resource_dir, slice,
-    slice_mut,
+    self, Call, Instance, Logger, Status, c_str, guard, resource_dir, slice, slice_mut,
 };
+
+/// How FMI 3 spells the FMU-state argument in its messages.
+const FMU_STATE: &str = "FMUState";
 
 fn st(s: Status) -> fmi3Status {
     s as fmi3Status
@@ -37,7 +39,7 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     _categories: *const fmi3String,
 ) -> fmi3Status {
     st(unsafe {
-        guard(instance, "fmi3SetDebugLogging", States::ANY, |i| {
+        guard(instance, "fmi3SetDebugLogging", Call::Anywhere, |i| {
             i.debug = loggingOn;
             Ok(Status::Ok)
         })
@@ -75,7 +77,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     logMessage: fmi3LogMessageCallback,
     _intermediateUpdate: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
-    let result = std::panic::catch_unwind(|| -> Result<Box<Instance>, FmuError> {
+    let build = || -> Result<Instance, FmuError> {
         let bad = |message: &str| FmuError::BadArgument {
             function: "fmi3InstantiateCoSimulation",
             message: message.into(),
@@ -88,7 +90,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         if eventModeUsed {
             return Err(FmuError::Unsupported("event mode (hasEventMode=\"false\")"));
         }
-        Ok(Box::new(Instance::new(
+        Instance::new(
             &name,
             &token,
             &resource_dir(&path),
@@ -98,19 +100,9 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
                 env: instanceEnvironment,
             },
             loggingOn,
-        )?))
-    });
-    match result {
-        Ok(Ok(inst)) => Box::into_raw(inst) as fmi3Instance,
-        Ok(Err(e)) => {
-            log_early(logMessage, instanceEnvironment, &e.to_string());
-            ptr::null_mut()
-        }
-        Err(_) => {
-            log_early(logMessage, instanceEnvironment, "internal error (panic)");
-            ptr::null_mut()
-        }
-    }
+        )
+    };
+    instance::instantiate(build, |msg| log_early(logMessage, instanceEnvironment, msg))
 }
 
 #[unsafe(no_mangle)]
@@ -154,15 +146,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-    let s = unsafe {
-        guard(instance, "fmi3FreeInstance", States::ANY, |_| {
-            Ok(Status::Ok)
-        })
-    };
-    if s == Status::Ok {
-        // SAFETY: the guard checked this is a live instance of ours.
-        drop(unsafe { Box::from_raw(instance as *mut Instance) });
-    }
+    unsafe { instance::free(instance, "fmi3FreeInstance") }
 }
 
 #[unsafe(no_mangle)]
@@ -178,16 +162,9 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
         guard(
             instance,
             "fmi3EnterInitializationMode",
-            States::INSTANTIATED,
+            Call::EnterInitializationMode,
             |i| {
-                if !startTime.is_finite() {
-                    return Err(FmuError::BadArgument {
-                        function: "fmi3EnterInitializationMode",
-                        message: format!("startTime {startTime} is not finite"),
-                    });
-                }
-                i.time = startTime;
-                i.state = State::InitializationMode;
+                i.set_start_time("fmi3EnterInitializationMode", startTime)?;
                 Ok(Status::Ok)
             },
         )
@@ -197,37 +174,28 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
     st(unsafe {
-        guard(instance, "fmi3ExitInitializationMode", States::INIT, |i| {
-            i.state = State::StepMode;
-            Ok(Status::Ok)
-        })
+        instance::transition(
+            instance,
+            "fmi3ExitInitializationMode",
+            Call::ExitInitializationMode,
+        )
     })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
-    // Without event mode the instance is in step mode right after initialisation.
-    st(unsafe {
-        guard(instance, "fmi3EnterStepMode", States::STEP, |_| {
-            Ok(Status::Ok)
-        })
-    })
+    st(unsafe { instance::transition(instance, "fmi3EnterStepMode", Call::EnterStepMode) })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
-    st(unsafe {
-        guard(instance, "fmi3Terminate", States::STEP, |i| {
-            i.state = State::Terminated;
-            Ok(Status::Ok)
-        })
-    })
+    st(unsafe { instance::transition(instance, "fmi3Terminate", Call::Terminate) })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
     st(unsafe {
-        guard(instance, "fmi3Reset", States::ANY, |i| {
+        guard(instance, "fmi3Reset", Call::Reset, |i| {
             i.reset();
             Ok(Status::Ok)
         })
@@ -246,7 +214,7 @@ pub unsafe extern "C" fn fmi3DoStep(
     lastSuccessfulTime: *mut fmi3Float64,
 ) -> fmi3Status {
     st(unsafe {
-        guard(instance, "fmi3DoStep", States::STEP, |i| {
+        guard(instance, "fmi3DoStep", Call::DoStep, |i| {
             let r = i.step(currentCommunicationPoint, communicationStepSize);
             for p in [eventHandlingNeeded, terminateSimulation, earlyReturn] {
                 if !p.is_null() {
@@ -272,7 +240,7 @@ macro_rules! access {
             nValues: usize,
         ) -> fmi3Status {
             st(unsafe {
-                guard(instance, stringify!($get), States::READABLE, |i| {
+                guard(instance, stringify!($get), Call::GetValues, |i| {
                     let vrs = slice(
                         valueReferences,
                         nValueReferences,
@@ -299,7 +267,7 @@ macro_rules! access {
             nValues: usize,
         ) -> fmi3Status {
             st(unsafe {
-                guard(instance, stringify!($set), States::SETTABLE, |i| {
+                guard(instance, stringify!($set), Call::SetValues, |i| {
                     let vrs = slice(
                         valueReferences,
                         nValueReferences,
@@ -377,7 +345,7 @@ macro_rules! no_type {
             _nValues: usize,
         ) -> fmi3Status {
             st(unsafe {
-                guard(instance, stringify!($get), States::READABLE, |_| {
+                guard(instance, stringify!($get), Call::GetValues, |_| {
                     none_of(nValueReferences, stringify!($get))
                 })
             })
@@ -392,7 +360,7 @@ macro_rules! no_type {
             _nValues: usize,
         ) -> fmi3Status {
             st(unsafe {
-                guard(instance, stringify!($set), States::SETTABLE, |_| {
+                guard(instance, stringify!($set), Call::SetValues, |_| {
                     none_of(nValueReferences, stringify!($set))
                 })
             })
@@ -432,7 +400,7 @@ pub unsafe extern "C" fn fmi3GetBinary(
     _nValues: usize,
 ) -> fmi3Status {
     st(unsafe {
-        guard(instance, "fmi3GetBinary", States::READABLE, |_| {
+        guard(instance, "fmi3GetBinary", Call::GetValues, |_| {
             none_of(nValueReferences, "fmi3GetBinary")
         })
     })
@@ -448,7 +416,7 @@ pub unsafe extern "C" fn fmi3SetBinary(
     _nValues: usize,
 ) -> fmi3Status {
     st(unsafe {
-        guard(instance, "fmi3SetBinary", States::SETTABLE, |_| {
+        guard(instance, "fmi3SetBinary", Call::SetValues, |_| {
             none_of(nValueReferences, "fmi3SetBinary")
         })
     })
@@ -462,7 +430,7 @@ pub unsafe extern "C" fn fmi3GetClock(
     _values: *mut fmi3Clock,
 ) -> fmi3Status {
     st(unsafe {
-        guard(instance, "fmi3GetClock", States::ANY, |_| {
+        guard(instance, "fmi3GetClock", Call::Anywhere, |_| {
             none_of(nValueReferences, "fmi3GetClock")
         })
     })
@@ -476,7 +444,7 @@ pub unsafe extern "C" fn fmi3SetClock(
     _values: *const fmi3Clock,
 ) -> fmi3Status {
     st(unsafe {
-        guard(instance, "fmi3SetClock", States::ANY, |_| {
+        guard(instance, "fmi3SetClock", Call::Anywhere, |_| {
             none_of(nValueReferences, "fmi3SetClock")
         })
     })
@@ -487,23 +455,7 @@ pub unsafe extern "C" fn fmi3GetFMUState(
     instance: fmi3Instance,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    st(unsafe {
-        guard(instance, "fmi3GetFMUState", States::ANY, |i| {
-            if FMUState.is_null() {
-                return Err(FmuError::BadArgument {
-                    function: "fmi3GetFMUState",
-                    message: "FMUState is null".into(),
-                });
-            }
-            let saved = i.save();
-            if (*FMUState).is_null() {
-                *FMUState = Box::into_raw(Box::new(saved)) as fmi3FMUState;
-            } else {
-                *(*FMUState as *mut SavedState) = saved;
-            }
-            Ok(Status::Ok)
-        })
-    })
+    st(unsafe { instance::get_fmu_state(instance, "fmi3GetFMUState", FMU_STATE, FMUState) })
 }
 
 #[unsafe(no_mangle)]
@@ -511,18 +463,7 @@ pub unsafe extern "C" fn fmi3SetFMUState(
     instance: fmi3Instance,
     FMUState: fmi3FMUState,
 ) -> fmi3Status {
-    st(unsafe {
-        guard(instance, "fmi3SetFMUState", States::ANY, |i| {
-            if FMUState.is_null() {
-                return Err(FmuError::BadArgument {
-                    function: "fmi3SetFMUState",
-                    message: "FMUState is null".into(),
-                });
-            }
-            i.load(&*(FMUState as *const SavedState))?;
-            Ok(Status::Ok)
-        })
-    })
+    st(unsafe { instance::set_fmu_state(instance, "fmi3SetFMUState", FMU_STATE, FMUState) })
 }
 
 #[unsafe(no_mangle)]
@@ -530,15 +471,7 @@ pub unsafe extern "C" fn fmi3FreeFMUState(
     instance: fmi3Instance,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    st(unsafe {
-        guard(instance, "fmi3FreeFMUState", States::ANY, |_| {
-            if !FMUState.is_null() && !(*FMUState).is_null() {
-                drop(Box::from_raw(*FMUState as *mut SavedState));
-                *FMUState = ptr::null_mut();
-            }
-            Ok(Status::Ok)
-        })
-    })
+    st(unsafe { instance::free_fmu_state(instance, "fmi3FreeFMUState", FMUState) })
 }
 
 #[unsafe(no_mangle)]
@@ -548,16 +481,13 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     size: *mut usize,
 ) -> fmi3Status {
     st(unsafe {
-        guard(instance, "fmi3SerializedFMUStateSize", States::ANY, |_| {
-            if FMUState.is_null() || size.is_null() {
-                return Err(FmuError::BadArgument {
-                    function: "fmi3SerializedFMUStateSize",
-                    message: "FMUState or size is null".into(),
-                });
-            }
-            *size = (*(FMUState as *const SavedState)).serialize().len();
-            Ok(Status::Ok)
-        })
+        instance::serialized_fmu_state_size(
+            instance,
+            "fmi3SerializedFMUStateSize",
+            FMU_STATE,
+            FMUState,
+            size,
+        )
     })
 }
 
@@ -569,29 +499,14 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     size: usize,
 ) -> fmi3Status {
     st(unsafe {
-        guard(instance, "fmi3SerializeFMUState", States::ANY, |_| {
-            if FMUState.is_null() {
-                return Err(FmuError::BadArgument {
-                    function: "fmi3SerializeFMUState",
-                    message: "FMUState is null".into(),
-                });
-            }
-            let bytes = (*(FMUState as *const SavedState)).serialize();
-            if size < bytes.len() {
-                return Err(FmuError::BadArgument {
-                    function: "fmi3SerializeFMUState",
-                    message: format!("buffer of {size} bytes, the state needs {}", bytes.len()),
-                });
-            }
-            slice_mut(
-                serializedState,
-                bytes.len(),
-                "fmi3SerializeFMUState",
-                "serializedState",
-            )?
-            .copy_from_slice(&bytes);
-            Ok(Status::Ok)
-        })
+        instance::serialize_fmu_state(
+            instance,
+            "fmi3SerializeFMUState",
+            FMU_STATE,
+            FMUState,
+            serializedState,
+            size,
+        )
     })
 }
 
@@ -603,27 +518,14 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
     st(unsafe {
-        guard(instance, "fmi3DeserializeFMUState", States::ANY, |_| {
-            if FMUState.is_null() {
-                return Err(FmuError::BadArgument {
-                    function: "fmi3DeserializeFMUState",
-                    message: "FMUState is null".into(),
-                });
-            }
-            let bytes = slice(
-                serializedState,
-                size,
-                "fmi3DeserializeFMUState",
-                "serializedState",
-            )?;
-            let saved = SavedState::deserialize(bytes)?;
-            if (*FMUState).is_null() {
-                *FMUState = Box::into_raw(Box::new(saved)) as fmi3FMUState;
-            } else {
-                *(*FMUState as *mut SavedState) = saved;
-            }
-            Ok(Status::Ok)
-        })
+        instance::deserialize_fmu_state(
+            instance,
+            "fmi3DeserializeFMUState",
+            FMU_STATE,
+            serializedState,
+            size,
+            FMUState,
+        )
     })
 }
 
@@ -634,7 +536,7 @@ macro_rules! unsupported {
         pub unsafe extern "C" fn $name(instance: fmi3Instance, $($arg: $ty),*) -> fmi3Status {
             $(let _ = $arg;)*
             st(unsafe {
-                guard(instance, stringify!($name), States::ANY, |_| {
+                guard(instance, stringify!($name), Call::Anywhere, |_| {
                     Err(FmuError::Unsupported(concat!(stringify!($name), " (", $why, ")")))
                 })
             })

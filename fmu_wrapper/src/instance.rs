@@ -1,9 +1,10 @@
-//! What every FMI entry point shares: the instance, its state machine, the logger, the one
-//! guard every `extern "C"` function goes through, value access by reference, and FMU states.
+//! The FMU instance behind both standards' C API: its state machine, the one guard every
+//! `extern "C"` function goes through, value access by reference, and FMU states.
 
 use std::ffi::{CString, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::{Path, PathBuf};
+use std::ptr;
 
 use isoswarm_core::component::{Causality, Component, ValueType, Variability, Variable};
 use isoswarm_core::{ComponentError, VariableTable};
@@ -95,6 +96,66 @@ impl States {
         .map(|s| s.name())
         .collect::<Vec<_>>()
         .join(", ")
+    }
+}
+
+/// An FMI function as the state machine sees it; both standards map theirs onto these. This FMU
+/// has neither FMI 3's event mode nor its configuration mode, so FMI 3 goes from initialisation
+/// straight to step mode as FMI 2 does, and its mode-changing extras are [`Call::Anywhere`]
+/// calls that answer "not supported".
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Call {
+    /// Allowed in every state and changes none: logging, freeing, FMU states, status queries,
+    /// and the functions this FMU does not support.
+    Anywhere,
+    /// FMI 2's experiment setup (FMI 3 passes the start time on entering initialisation).
+    SetupExperiment,
+    /// Enter initialisation mode.
+    EnterInitializationMode,
+    /// Exit initialisation mode, into step mode.
+    ExitInitializationMode,
+    /// FMI 3's enter step mode: without event mode the instance is in step mode already.
+    EnterStepMode,
+    /// A communication step.
+    DoStep,
+    /// FMI 2's cancel step.
+    CancelStep,
+    /// Terminate.
+    Terminate,
+    /// Back to instantiated, from any state.
+    Reset,
+    /// Reading values.
+    GetValues,
+    /// Writing values (which variable may be set in which state is checked per variable).
+    SetValues,
+}
+
+impl Call {
+    /// The state machine: where each call is allowed and where a successful one leads.
+    const fn rule(self) -> (States, Option<State>) {
+        match self {
+            Self::Anywhere => (States::ANY, None),
+            Self::SetupExperiment => (States::INSTANTIATED, None),
+            Self::EnterInitializationMode => {
+                (States::INSTANTIATED, Some(State::InitializationMode))
+            }
+            Self::ExitInitializationMode => (States::INIT, Some(State::StepMode)),
+            Self::EnterStepMode | Self::DoStep | Self::CancelStep => (States::STEP, None),
+            Self::Terminate => (States::STEP, Some(State::Terminated)),
+            Self::Reset => (States::ANY, Some(State::Instantiated)),
+            Self::GetValues => (States::READABLE, None),
+            Self::SetValues => (States::SETTABLE, None),
+        }
+    }
+
+    /// The states in which the call is allowed.
+    pub const fn allowed(self) -> States {
+        self.rule().0
+    }
+
+    /// The state a successful call leads to, if it changes the state.
+    pub const fn next(self) -> Option<State> {
+        self.rule().1
     }
 }
 
@@ -485,6 +546,18 @@ impl Instance {
         Ok(())
     }
 
+    /// Sets the start time (FMI 2 at experiment setup, FMI 3 on entering initialisation mode).
+    pub fn set_start_time(&mut self, function: &'static str, start: f64) -> Result<(), FmuError> {
+        if !start.is_finite() {
+            return Err(FmuError::BadArgument {
+                function,
+                message: format!("startTime {start} is not finite"),
+            });
+        }
+        self.time = start;
+        Ok(())
+    }
+
     /// Advances the model by one communication step.
     pub fn step(&mut self, t: f64, h: f64) -> Result<(), FmuError> {
         self.component.do_step(t, h)?;
@@ -492,11 +565,10 @@ impl Instance {
         Ok(())
     }
 
-    /// Back to the instantiated state.
+    /// The model and time as after instantiation ([`Call::Reset`] sets the state).
     pub fn reset(&mut self) {
         self.component.reset();
         self.time = 0.0;
-        self.state = State::Instantiated;
     }
 
     /// The current FMU state.
@@ -605,7 +677,8 @@ fn run_length(vrs: &[u32], i: usize, var: &Variable, e: usize) -> usize {
 }
 
 /// The one guard of every `extern "C"` entry: null and identity checks of the instance, the
-/// state machine, `catch_unwind`, error to status, and the message to the importer's logger.
+/// state machine (whether `call` is allowed, and its transition once `f` succeeds),
+/// `catch_unwind`, error to status, and the message to the importer's logger.
 ///
 /// # Safety
 /// `ptr` is null or a pointer this library returned from an instantiate function and has not
@@ -613,9 +686,10 @@ fn run_length(vrs: &[u32], i: usize, var: &Variable, e: usize) -> usize {
 pub unsafe fn guard(
     ptr: *mut c_void,
     function: &'static str,
-    allowed: States,
+    call: Call,
     f: impl FnOnce(&mut Instance) -> Result<Status, FmuError>,
 ) -> Status {
+    let allowed = call.allowed();
     if ptr.is_null() {
         eprintln!("isoswarm-fmu: {function} called with a null instance");
         return Status::Error;
@@ -636,7 +710,12 @@ pub unsafe fn guard(
         return Status::Error;
     }
     match catch_unwind(AssertUnwindSafe(|| f(inst))) {
-        Ok(Ok(s)) => s,
+        Ok(Ok(s)) => {
+            if let Some(next) = call.next() {
+                inst.state = next;
+            }
+            s
+        }
         Ok(Err(e)) => {
             inst.log(Status::Error, &format!("{function}: {e}"));
             Status::Error
@@ -654,6 +733,208 @@ pub unsafe fn guard(
             );
             Status::Error
         }
+    }
+}
+
+/// A call that only moves the state machine ([`Call::next`]), after the guard's checks.
+///
+/// # Safety
+/// As for [`guard`].
+pub unsafe fn transition(ptr: *mut c_void, function: &'static str, call: Call) -> Status {
+    unsafe { guard(ptr, function, call, |_| Ok(Status::Ok)) }
+}
+
+/// Instantiation's common part: `build` runs without letting a panic out; a failure goes to
+/// `log_early` (the importer's logger, as no instance exists) and gives a null instance.
+pub fn instantiate(
+    build: impl FnOnce() -> Result<Instance, FmuError>,
+    log_early: impl FnOnce(&str),
+) -> *mut c_void {
+    match catch_unwind(AssertUnwindSafe(build)) {
+        Ok(Ok(inst)) => Box::into_raw(Box::new(inst)).cast(),
+        Ok(Err(e)) => {
+            log_early(&e.to_string());
+            ptr::null_mut()
+        }
+        Err(_) => {
+            log_early("internal error (panic)");
+            ptr::null_mut()
+        }
+    }
+}
+
+/// Frees an instance [`instantiate`] made; anything else is reported and left alone.
+///
+/// # Safety
+/// As for [`guard`].
+pub unsafe fn free(ptr: *mut c_void, function: &'static str) {
+    let s = unsafe { guard(ptr, function, Call::Anywhere, |_| Ok(Status::Ok)) };
+    if s == Status::Ok {
+        // SAFETY: the guard checked this is a live instance of ours.
+        drop(unsafe { Box::from_raw(ptr as *mut Instance) });
+    }
+}
+
+// The FMU-state functions of both standards. They differ only in names: `function` is the
+// entry point's, `arg` the standard's spelling of its state argument ("FMUstate", "FMUState").
+
+fn null_state(function: &'static str, what: String) -> FmuError {
+    FmuError::BadArgument {
+        function,
+        message: format!("{what} is null"),
+    }
+}
+
+/// Stores a saved state into `*slot`: a new one if it is null, else over the one it holds.
+///
+/// # Safety
+/// `*slot` is null or a state this library made and has not freed.
+unsafe fn put_state(slot: &mut *mut c_void, saved: SavedState) {
+    if slot.is_null() {
+        *slot = Box::into_raw(Box::new(saved)).cast();
+    } else {
+        // SAFETY: by the caller.
+        unsafe { *slot.cast::<SavedState>() = saved };
+    }
+}
+
+/// Get FMU state: saves the instance into `*slot`.
+///
+/// # Safety
+/// As for [`guard`]; `slot` is null or points to null or to a state this library made.
+pub unsafe fn get_fmu_state(
+    ptr: *mut c_void,
+    function: &'static str,
+    arg: &'static str,
+    slot: *mut *mut c_void,
+) -> Status {
+    unsafe {
+        guard(ptr, function, Call::Anywhere, |i| {
+            if slot.is_null() {
+                return Err(null_state(function, arg.into()));
+            }
+            put_state(&mut *slot, i.save());
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// Set FMU state: restores the instance from `state`.
+///
+/// # Safety
+/// As for [`guard`]; `state` is null or a state this library made.
+pub unsafe fn set_fmu_state(
+    ptr: *mut c_void,
+    function: &'static str,
+    arg: &'static str,
+    state: *mut c_void,
+) -> Status {
+    unsafe {
+        guard(ptr, function, Call::Anywhere, |i| {
+            if state.is_null() {
+                return Err(null_state(function, arg.into()));
+            }
+            i.load(&*(state as *const SavedState))?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// Free FMU state: frees `*slot` (if any) and nulls it.
+///
+/// # Safety
+/// As for [`guard`]; `slot` is null or points to null or to a state this library made.
+pub unsafe fn free_fmu_state(
+    ptr: *mut c_void,
+    function: &'static str,
+    slot: *mut *mut c_void,
+) -> Status {
+    unsafe {
+        guard(ptr, function, Call::Anywhere, |_| {
+            if !slot.is_null() && !(*slot).is_null() {
+                drop(Box::from_raw(*slot as *mut SavedState));
+                *slot = ptr::null_mut();
+            }
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// Serialized FMU state size: the byte count of `state` serialised.
+///
+/// # Safety
+/// As for [`guard`]; `state` is null or a state this library made; `size` is null or writable.
+pub unsafe fn serialized_fmu_state_size(
+    ptr: *mut c_void,
+    function: &'static str,
+    arg: &'static str,
+    state: *mut c_void,
+    size: *mut usize,
+) -> Status {
+    unsafe {
+        guard(ptr, function, Call::Anywhere, |_| {
+            if state.is_null() || size.is_null() {
+                return Err(null_state(function, format!("{arg} or size")));
+            }
+            *size = (*(state as *const SavedState)).serialize().len();
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// Serialize FMU state: writes `state` into the importer's buffer of `size` bytes.
+///
+/// # Safety
+/// As for [`guard`]; `state` is null or a state this library made; a non-null `out` has `size`
+/// writable bytes.
+pub unsafe fn serialize_fmu_state(
+    ptr: *mut c_void,
+    function: &'static str,
+    arg: &'static str,
+    state: *mut c_void,
+    out: *mut u8,
+    size: usize,
+) -> Status {
+    unsafe {
+        guard(ptr, function, Call::Anywhere, |_| {
+            if state.is_null() {
+                return Err(null_state(function, arg.into()));
+            }
+            let bytes = (*(state as *const SavedState)).serialize();
+            if size < bytes.len() {
+                return Err(FmuError::BadArgument {
+                    function,
+                    message: format!("buffer of {size} bytes, the state needs {}", bytes.len()),
+                });
+            }
+            slice_mut(out, bytes.len(), function, "serializedState")?.copy_from_slice(&bytes);
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// Deserialize FMU state: reads `size` bytes into `*slot`.
+///
+/// # Safety
+/// As for [`guard`]; a non-null `bytes` has `size` readable bytes; `slot` is null or points to
+/// null or to a state this library made.
+pub unsafe fn deserialize_fmu_state(
+    ptr: *mut c_void,
+    function: &'static str,
+    arg: &'static str,
+    bytes: *const u8,
+    size: usize,
+    slot: *mut *mut c_void,
+) -> Status {
+    unsafe {
+        guard(ptr, function, Call::Anywhere, |_| {
+            if slot.is_null() {
+                return Err(null_state(function, arg.into()));
+            }
+            let bytes = slice(bytes, size, function, "serializedState")?;
+            put_state(&mut *slot, SavedState::deserialize(bytes)?);
+            Ok(Status::Ok)
+        })
     }
 }
 
