@@ -297,6 +297,127 @@ pub struct Scenario {
     pub origin: String,
 }
 
+/// Set from `robots.model`, never by a value.
+const SET_BY_MODEL: &str = "controller.robot";
+
+/// The parts of a dotted key.
+fn split_key(key: &str) -> Vec<&str> {
+    key.split('.').collect()
+}
+
+/// A value as TOML writes it inline.
+fn inline(v: &toml::Value) -> String {
+    v.to_string()
+}
+
+fn check_key_in(known: &serde_json::Value, key: &str) -> Result<(), String> {
+    let parts = split_key(key);
+    if parts.iter().any(|p| p.is_empty()) {
+        return Err(format!("`{key}` is not a dotted key (empty part)"));
+    }
+    let mut here = known;
+    for (i, part) in parts.iter().enumerate() {
+        let next = match here {
+            serde_json::Value::Object(m) => m.get(*part),
+            serde_json::Value::Array(a) => part.parse::<usize>().ok().and_then(|i| a.get(i)),
+            _ => None,
+        };
+        let Some(next) = next else {
+            let table = if i == 0 {
+                "the scenario".to_string()
+            } else {
+                format!("`{}`", parts[..i].join("."))
+            };
+            let has = match here {
+                serde_json::Value::Object(m) => {
+                    let names: Vec<&str> = m
+                        .keys()
+                        .map(String::as_str)
+                        .filter(|k| format!("{}.{k}", parts[..i].join(".")) != SET_BY_MODEL)
+                        .collect();
+                    format!("{table} has {}", names.join(", "))
+                }
+                serde_json::Value::Array(a) => {
+                    format!("{table} has entries 0 to {}", a.len().saturating_sub(1))
+                }
+                _ => format!("{table} is a value, not a table"),
+            };
+            return Err(format!("unknown key `{key}`: {has}"));
+        };
+        here = next;
+    }
+    Ok(())
+}
+
+/// Sets `value` at `path` (the rest of `full`) in a parsed document, creating the tables on
+/// the way.
+fn set_in(
+    here: &mut toml::Value,
+    path: &[&str],
+    full: &[&str],
+    value: toml::Value,
+) -> Result<(), String> {
+    let (first, rest) = path.split_first().ok_or("empty key")?;
+    let depth = full.len() - path.len();
+    let above = || full[..depth].join(".");
+    let slot = match here {
+        toml::Value::Table(t) => {
+            if rest.is_empty() {
+                t.insert(first.to_string(), value);
+                return Ok(());
+            }
+            t.entry(first.to_string())
+                .or_insert_with(|| toml::Value::Table(toml::Table::new()))
+        }
+        toml::Value::Array(a) => {
+            let len = a.len();
+            let e = first
+                .parse::<usize>()
+                .ok()
+                .and_then(|i| a.get_mut(i))
+                .ok_or_else(|| {
+                    format!("`{}` has entries 0 to {}", above(), len.saturating_sub(1))
+                })?;
+            if rest.is_empty() {
+                *e = value;
+                return Ok(());
+            }
+            e
+        }
+        _ => return Err(format!("`{}` is a value, not a table", above())),
+    };
+    set_in(slot, rest, full, value)
+}
+
+/// Line and column (1-based) of `path`'s key in TOML `text`: the last part's key, or for an
+/// index into an array, its element. `None` when the text does not set it.
+pub fn locate_key(text: &str, path: &[&str]) -> Option<(usize, usize)> {
+    use toml::de::{DeTable, DeValue};
+    type Found<'a, 'i> = (std::ops::Range<usize>, &'a DeValue<'i>);
+    fn find<'a, 'i>(t: &'a DeTable<'i>, part: &str) -> Option<Found<'a, 'i>> {
+        t.iter()
+            .find(|(k, _)| k.get_ref().as_ref() == part)
+            .map(|(k, v)| (k.span(), v.get_ref()))
+    }
+    let doc = DeTable::parse(text).ok()?;
+    let mut span = None;
+    let mut here: Option<&DeValue<'_>> = None;
+    for part in path {
+        let (s, v) = match here {
+            None => find(doc.get_ref(), part)?,
+            Some(DeValue::Table(t)) => find(t, part)?,
+            Some(DeValue::Array(a)) => {
+                let v = a.get(part.parse::<usize>().ok()?)?;
+                (v.span(), v.get_ref())
+            }
+            Some(_) => return None,
+        };
+        span = Some(s);
+        here = Some(v);
+    }
+    span.map(|s| line_col(text, s.start))
+}
+
 fn line_col(text: &str, offset: usize) -> (usize, usize) {
     let before = &text[..offset.min(text.len())];
     let line = before.matches('\n').count() + 1;
@@ -545,6 +666,147 @@ impl Scenario {
         Ok(o.robots.and_then(|n| self.set_robot_count(n)))
     }
 
+    /// The dotted keys ([`Self::with_values`]) this scenario has a value for, its defaults
+    /// included: `controller.k`, `robots.initial.region.min_x`, `schedule.1.shape`, … (one per
+    /// leaf; an array of tables is indexed from 0, an array of numbers is one leaf).
+    pub fn keys(&self) -> Vec<String> {
+        fn walk(prefix: &str, v: &serde_json::Value, out: &mut Vec<String>) {
+            let join = |k: &str| {
+                if prefix.is_empty() {
+                    k.to_string()
+                } else {
+                    format!("{prefix}.{k}")
+                }
+            };
+            match v {
+                serde_json::Value::Object(m) => {
+                    for (k, v) in m {
+                        walk(&join(k), v, out);
+                    }
+                }
+                serde_json::Value::Array(a) if a.iter().all(|e| e.is_object()) && !a.is_empty() => {
+                    for (i, v) in a.iter().enumerate() {
+                        walk(&join(&i.to_string()), v, out);
+                    }
+                }
+                _ => out.push(prefix.to_string()),
+            }
+        }
+        let mut out = Vec::new();
+        walk("", &self.as_json(), &mut out);
+        out.retain(|k| k != SET_BY_MODEL);
+        out
+    }
+
+    /// The scenario as JSON, defaults filled in: what [`Self::keys`] and
+    /// [`Self::check_key`] look keys up in.
+    fn as_json(&self) -> serde_json::Value {
+        // Plain numbers, strings, options and tagged enums: serialising cannot fail.
+        serde_json::to_value(self).expect("a scenario is plain data")
+    }
+
+    /// Checks that `key` (dotted, see [`Self::keys`]) names a setting of this scenario or a
+    /// table of settings; the error says which part is unknown and what its table has.
+    pub fn check_key(&self, key: &str) -> Result<(), String> {
+        check_key_in(&self.as_json(), key)
+    }
+
+    /// A copy of this scenario with values set by dotted key (`controller.k`,
+    /// `controller.repulsion.range`, `odometry.encoder_noise_std`, `schedule.1.at`, …), as
+    /// if they had been written in its file: the scenario's parsed source text is edited and
+    /// parsed again, so every value meets the same rules as in a file (an unknown key or a
+    /// value of the wrong type or range is refused with the key's name and value).
+    ///
+    /// `robots.count` means what `--robots` means ([`Self::apply`]): more robots than the file
+    /// has grow the start region and the arena to keep the density. `seed` and `duration`
+    /// mean what they do in [`Overrides`]. Overrides already applied to `self` are kept
+    /// unless `values` sets the same key. The copy keeps `self`'s origin; its
+    /// [`Self::source_text`] is the edited text (what a trace records).
+    pub fn with_values(&self, values: &[(&str, toml::Value)]) -> Result<Scenario, ScenarioError> {
+        let bad = |key: &str, value: Option<&toml::Value>, message: String| {
+            let (line, column) = locate_key(&self.source_text, &split_key(key))
+                .map_or((None, None), |(l, c)| (Some(l), Some(c)));
+            let shown = value.map_or(String::new(), |v| format!(" = {}", inline(v)));
+            ScenarioError {
+                origin: self.origin.clone(),
+                line,
+                column,
+                message: format!("{key}{shown}: {message}"),
+            }
+        };
+        let known = self.as_json();
+        let doc: toml::Table = self
+            .source_text
+            .parse()
+            .map_err(|e: toml::de::Error| self.error_at(e.span(), e.message().trim()))?;
+        let doc = toml::Value::Table(doc);
+        let mut robots = None;
+        for (key, value) in values {
+            if *key == SET_BY_MODEL {
+                return Err(bad(key, None, "is set by robots.model".into()));
+            }
+            check_key_in(&known, key).map_err(|m| bad(key, None, m))?;
+            let path = split_key(key);
+            set_in(&mut doc.clone(), &path, &path, value.clone())
+                .map_err(|m| bad(key, Some(value), m))?;
+            if *key == "robots.count" {
+                robots = match value.as_integer() {
+                    Some(n) if n >= 1 => Some(n as usize),
+                    _ => {
+                        return Err(bad(key, Some(value), "must be a whole number >= 1".into()));
+                    }
+                };
+            }
+        }
+        let read = Scenario::from_toml_str(&self.source_text, &self.origin)?;
+        let set = |k: &str| values.iter().any(|(key, _)| *key == k);
+        let carried = Overrides {
+            robots: robots
+                .or_else(|| (self.robot_count() != read.robot_count()).then(|| self.robot_count())),
+            duration: (!set("duration") && self.duration_s() != read.duration_s())
+                .then(|| self.duration_s()),
+            seed: (!set("seed") && self.seed != read.seed).then_some(self.seed),
+        };
+        let edited = |values: &[&(&str, toml::Value)]| -> Result<Scenario, ScenarioError> {
+            let mut doc = doc.clone();
+            for (key, value) in values {
+                if *key != "robots.count" {
+                    let path = split_key(key);
+                    set_in(&mut doc, &path, &path, (*value).clone())
+                        .map_err(|m| bad(key, Some(value), m))?;
+                }
+            }
+            let text = toml::to_string(&doc).map_err(|e| self.error_at(None, e.to_string()))?;
+            Scenario::from_toml_str(&text, &self.origin)
+        };
+        let all: Vec<_> = values.iter().collect();
+        let mut s = match edited(&all) {
+            Ok(s) => s,
+            Err(e) => {
+                // The message of a value refused alone names its key; one refused only with
+                // the others gets them all.
+                for v in values {
+                    if let Err(alone) = edited(&[v]) {
+                        return Err(bad(v.0, Some(&v.1), alone.message));
+                    }
+                }
+                let with: Vec<String> = values
+                    .iter()
+                    .map(|(k, v)| format!("{k} = {}", inline(v)))
+                    .collect();
+                return Err(ScenarioError {
+                    message: format!("with {}: {}", with.join(", "), e.message),
+                    line: None,
+                    column: None,
+                    ..e
+                });
+            }
+        };
+        s.apply(&carried)
+            .map_err(|e| bad("robots.count", None, e.message))?;
+        Ok(s)
+    }
+
     /// Duration (s).
     pub fn duration_s(&self) -> f64 {
         *self.duration.get_ref()
@@ -566,5 +828,227 @@ impl Scenario {
             out.push((start, stop, e));
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn split() -> Scenario {
+        Scenario::builtin("er1_split").unwrap()
+    }
+
+    fn float(v: f64) -> toml::Value {
+        toml::Value::Float(v)
+    }
+
+    #[test]
+    fn values_by_dotted_key_are_set_as_if_written_in_the_file() {
+        let base = split();
+        let s = base
+            .with_values(&[
+                ("controller.k", float(3.5)),
+                ("controller.repulsion.range", float(0.9)),
+                ("odometry.encoder_noise_std", float(0.01)),
+                ("schedule.1.at", float(40.0)),
+                ("sensing.range", float(2.0)),
+            ])
+            .unwrap();
+        assert_eq!(s.controller.k, 3.5);
+        assert_eq!(s.controller.repulsion.range, 0.9);
+        assert!(
+            !s.controller.repulsion.enabled,
+            "the file's other values stay"
+        );
+        assert_eq!(s.odometry.encoder_noise_std, 0.01);
+        assert_eq!(s.odometry.scale_error_std, base.odometry.scale_error_std);
+        assert_eq!(*s.schedule[1].at.get_ref(), 40.0);
+        assert_eq!(s.sensing.range, Some(2.0));
+        assert_eq!(s.origin, base.origin);
+        assert_eq!(s.controller.robot, base.controller.robot);
+        let again = Scenario::from_toml_str(&s.source_text, &s.origin).unwrap();
+        assert_eq!(again, s, "the source text is what ran");
+        let same = base.with_values(&[]).unwrap();
+        assert_eq!(
+            Scenario {
+                source_text: base.source_text.clone(),
+                ..same
+            },
+            base
+        );
+    }
+
+    #[test]
+    fn an_integer_is_taken_for_a_number_of_seconds_or_a_gain() {
+        let s = split()
+            .with_values(&[
+                ("controller.k", toml::Value::Integer(3)),
+                ("duration", toml::Value::Integer(12)),
+            ])
+            .unwrap();
+        assert_eq!((s.controller.k, s.duration_s()), (3.0, 12.0));
+    }
+
+    #[test]
+    fn an_unknown_key_is_refused_with_what_its_table_has() {
+        let e = split()
+            .with_values(&[("controller.kk", float(1.0))])
+            .unwrap_err();
+        let m = e.to_string();
+        assert!(
+            m.contains("controller.kk: unknown key `controller.kk`"),
+            "{m}"
+        );
+        let has = m.split("`controller` has ").nth(1).unwrap();
+        let has: Vec<&str> = has.split(", ").collect();
+        assert!(has.contains(&"k") && has.contains(&"repulsion"), "{m}");
+        assert!(
+            !has.contains(&"robot"),
+            "controller.robot is not offered: {m}"
+        );
+        for key in [
+            "odometry.noise",
+            "nonsense",
+            "duration.x",
+            "schedule.2.at",
+            "controller..k",
+        ] {
+            let e = split().with_values(&[(key, float(1.0))]).unwrap_err();
+            assert!(e.message.starts_with(&format!("{key}: ")), "{e}");
+        }
+        let e = split()
+            .with_values(&[("controller.robot", toml::Value::String("point-mass".into()))])
+            .unwrap_err();
+        assert!(e.message.contains("set by robots.model"), "{e}");
+    }
+
+    #[test]
+    fn a_bad_value_is_refused_with_its_key_value_and_where_the_file_sets_it() {
+        let base = split();
+        let e = base
+            .with_values(&[("controller.k", float(2.0)), ("metrics.delta", float(-1.0))])
+            .unwrap_err();
+        assert!(e.message.starts_with("metrics.delta = -1.0: "), "{e}");
+        assert!(e.message.contains("delta -1 must be > 0"), "{e}");
+        let (line, col) = locate_key(&base.source_text, &["metrics", "delta"]).unwrap();
+        assert_eq!(
+            (e.origin.as_str(), e.line, e.column),
+            (base.origin.as_str(), Some(line), Some(col))
+        );
+        assert_eq!(
+            &base.source_text.lines().nth(line - 1).unwrap()[col - 1..],
+            "delta = 0.2"
+        );
+
+        let e = base
+            .with_values(&[("controller.k", toml::Value::String("fast".into()))])
+            .unwrap_err();
+        assert!(
+            e.message
+                .starts_with("controller.k = \"fast\": invalid type"),
+            "{e}"
+        );
+        assert_eq!(e.line, None, "er1_split does not set controller.k");
+
+        let e = base
+            .with_values(&[("controller.repulsion.range", float(-0.5))])
+            .unwrap_err();
+        assert!(e.message.contains("repulsion.range"), "{e}");
+        for bad in [toml::Value::Integer(0), float(3.0)] {
+            let e = base.with_values(&[("robots.count", bad)]).unwrap_err();
+            assert!(e.message.contains("whole number >= 1"), "{e}");
+        }
+    }
+
+    #[test]
+    fn values_refused_only_together_are_named_together() {
+        // 50 Hz over 10 Hz and 60 Hz over 20 Hz are whole multiples; 50 over 20 is not.
+        let e = split()
+            .with_values(&[
+                ("rates.physics_hz", float(50.0)),
+                ("rates.controller_hz", float(20.0)),
+            ])
+            .unwrap_err();
+        assert!(
+            e.message
+                .starts_with("with rates.physics_hz = 50.0, rates.controller_hz = 20.0: [rates]"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn robots_count_means_what_the_robots_override_means() {
+        let base = Scenario::builtin("grasp").unwrap();
+        let n = 4 * base.robot_count();
+        let by_value = base
+            .with_values(&[("robots.count", toml::Value::Integer(n as i64))])
+            .unwrap();
+        let mut by_override = base.clone();
+        by_override
+            .apply(&Overrides {
+                robots: Some(n),
+                ..Overrides::default()
+            })
+            .unwrap();
+        assert_eq!(by_value.robot_count(), n);
+        assert_eq!(by_value.arena, by_override.arena);
+        assert_eq!(by_value.robots.initial, by_override.robots.initial);
+        assert!((by_value.arena.width() - 2.0 * base.arena.width()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn overrides_applied_before_are_kept_unless_a_value_sets_them() {
+        let mut s = split();
+        s.apply(&Overrides {
+            seed: Some(9),
+            duration: Some(7.0),
+            robots: Some(12),
+        })
+        .unwrap();
+        let v = s.with_values(&[("controller.k", float(1.0))]).unwrap();
+        assert_eq!((v.seed, v.duration_s(), v.robot_count()), (9, 7.0, 12));
+        assert_eq!(v.arena, s.arena);
+        let v = s
+            .with_values(&[("seed", toml::Value::Integer(4)), ("duration", float(3.0))])
+            .unwrap();
+        assert_eq!((v.seed, v.duration_s(), v.robot_count()), (4, 3.0, 12));
+    }
+
+    #[test]
+    fn keys_list_every_setting_with_its_defaults() {
+        let keys = split().keys();
+        for k in [
+            "seed",
+            "duration",
+            "robots.count",
+            "robots.initial.region.min_x",
+            "controller.k",
+            "controller.repulsion.range",
+            "odometry.encoder_noise_std",
+            "sensing.range",
+            "schedule.1.shape",
+            "schedule.1.transform.rotation",
+        ] {
+            assert!(keys.iter().any(|x| x == k), "{k} in {keys:?}");
+            split().check_key(k).unwrap();
+        }
+        assert!(!keys.iter().any(|x| x == "controller.robot"));
+        split().check_key("controller.repulsion").unwrap();
+    }
+
+    #[test]
+    fn keys_are_located_however_the_file_writes_them() {
+        let text = "a = 1\n[b]\nc = 2\nd.e = 3\n[b.f]\ng = { h = 4 }\n[[s]]\nat = 0\n[[s]]\nat = 5\n\"q.r\" = 6\n";
+        let at = |p: &[&str]| locate_key(text, p);
+        assert_eq!(at(&["a"]), Some((1, 1)));
+        assert_eq!(at(&["b", "c"]), Some((3, 1)));
+        assert_eq!(at(&["b", "d", "e"]), Some((4, 3)));
+        assert_eq!(at(&["b", "f", "g", "h"]), Some((6, 7)));
+        assert_eq!(at(&["s", "1", "at"]), Some((10, 1)));
+        assert_eq!(at(&["s", "1", "q.r"]), Some((11, 1)));
+        assert_eq!(at(&["b", "x"]), None);
+        assert_eq!(at(&["s", "2"]), None);
+        assert_eq!(locate_key("not = [toml", &["not"]), None);
     }
 }
