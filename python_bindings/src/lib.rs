@@ -8,7 +8,9 @@
 //! - `SwarmController` (and the ER1 world, once merged): the component contract, variable
 //!   table, get/set, `do_step`, `reset`, `snapshot`/`restore`;
 //! - `Simulation`: a scenario coupled by the native run loop;
-//! - `replay`: a recorded trace replayed against a fresh controller (`ReplayReport`).
+//! - `replay`: a recorded trace replayed against a fresh controller (`ReplayReport`);
+//! - `run_row`: one row of a sweep (a scenario with values by dotted key and a seed), the
+//!   native half of `isoswarm.Sweep`.
 //!
 //! Errors map to a hierarchy rooted at `isoswarm.Error` with the Rust message; no panic reaches
 //! Python; the GIL is released while stepping and evaluating.
@@ -23,6 +25,7 @@ mod replay;
 mod run;
 mod shape;
 mod sim;
+mod sweep;
 mod world;
 
 use pyo3::prelude::*;
@@ -51,6 +54,7 @@ fn _isoswarm(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<recorder::PyRecorder>()?;
     replay::register(m)?;
     run::register(m)?;
+    sweep::register(m)?;
     m.add_function(wrap_pyfunction!(_panic_for_test, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

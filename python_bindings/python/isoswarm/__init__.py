@@ -12,7 +12,10 @@ A Rust implementation of *Controlling Swarms of Robots Using Interpolated Implic
 - :class:`Recorder` -- the native MCAP recorder, for loops that step the components themselves.
 - :func:`run_scenario` -- a scenario run into a folder exactly as ``isoswarm run`` does it
   (trace and ``summary.json``), and :func:`summary_table`, the table it prints;
-- :func:`replay` -- a recorded trace replayed against a fresh controller (:class:`ReplayReport`).
+- :func:`replay` -- a recorded trace replayed against a fresh controller (:class:`ReplayReport`);
+- :class:`Sweep` -- a grid of a scenario's values times seeds, run on Dask distributed
+  (``isoswarm.sweep``; needs the ``sweep`` extra), each row through :func:`run_row`, the
+  scenario with values set by dotted key and a seed.
 
 Every error is an :class:`Error` (:class:`FitError`, :class:`ShapeError`,
 :class:`ComponentError`, :class:`ScenarioError`, :class:`RecordError`, :class:`TraceError`,
@@ -41,9 +44,12 @@ from ._isoswarm import (
     World,
     __version__,
     replay,
+    run_row,
     run_scenario,
+    scenario_source,
     summary_table,
 )
+from .sweep import Sweep, SweepError
 
 __all__ = [
     "ComponentError",
@@ -66,6 +72,10 @@ __all__ = [
     "World",
     "__version__",
     "replay",
+    "Sweep",
+    "SweepError",
+    "run_row",
     "run_scenario",
+    "scenario_source",
     "summary_table",
 ]

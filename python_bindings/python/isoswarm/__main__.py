@@ -1,10 +1,17 @@
-"""``python -m isoswarm run [SCENARIO] [--out DIR] [--seed N] [--robots N] [--duration S]``.
+"""``python -m isoswarm run [SCENARIO] [--out DIR] [--seed N] [--robots N] [--duration S]``
+and ``python -m isoswarm sweep FILE --out DIR [--scheduler ADDRESS] [--workers N]``.
 
-The ``isoswarm run`` command line from Python: the same native run into a folder
+``run`` is the ``isoswarm run`` command line from Python: the same native run into a folder
 (:func:`isoswarm.run_scenario`), so the same scenario and overrides write the same
 ``trace.mcap`` and ``summary.json`` and print the same table. The command line's PNGs are not
 drawn here. Ctrl-C or SIGTERM stops the run and still leaves a valid trace and summary of the
 part it ran (exit status 130 or 143).
+
+``sweep`` runs a sweep file (:class:`isoswarm.Sweep`) on Dask distributed: a local cluster of
+one worker process per core, or ``--scheduler``'s workers. It writes ``DIR/runs/`` (each run
+as it finishes), ``DIR/sweep.json`` (the resolved grid and the versions),
+``DIR/results.parquet`` and ``DIR/plots/`` (each metric against each varied key). Run again
+after Ctrl-C or SIGTERM, the same command runs only what is not finished.
 """
 
 from __future__ import annotations
@@ -43,6 +50,15 @@ def _parser() -> argparse.ArgumentParser:
                      help="override the number of robots (more robots grow the start region "
                           "and arena to keep the scenario's density)")
     run.add_argument("--duration", type=float, default=None, help="override the simulated duration (s)")
+    sw = sub.add_parser("sweep", help="run a sweep file on Dask distributed (needs isoswarm[sweep])")
+    sw.add_argument("file", type=Path, help="sweep file (TOML)")
+    sw.add_argument("--out", type=Path, required=True,
+                    help="output folder: runs/, sweep.json, results.parquet, plots/")
+    sw.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                    help="a Dask scheduler's address (tcp://HOST:PORT); default: a local cluster")
+    sw.add_argument("--workers", type=int, default=None, metavar="N",
+                    help="local cluster: N worker processes (default one per core); "
+                         "with --scheduler: wait until N workers have joined")
     return p
 
 
@@ -72,12 +88,47 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+def sweep(args: argparse.Namespace) -> int:
+    """Runs a sweep file; returns the exit code."""
+    from .sweep import Sweep, plot
+
+    if args.workers is not None and args.workers < 1:
+        raise ValueError(f"--workers must be at least 1, got {args.workers}")
+    s = Sweep.from_file(args.file)
+    out: Path = args.out
+    runs = s.runs()
+    finished = sum((out / "runs" / f"{r.run_id}.json").is_file() for r in runs)
+    where = args.scheduler or "a local cluster"
+    print(f"{args.file}: {len(runs)} runs of {s.scenario}"
+          + (f", {finished} already finished in {out}" if finished else "") + f", on {where}")
+    previous = signal.signal(signal.SIGTERM, _on_sigterm)
+    try:
+        table = s.run(args.scheduler, out=out, workers=args.workers, progress=True)
+    except (KeyboardInterrupt, _Terminated) as e:
+        done = sum((out / "runs" / f"{r.run_id}.json").is_file() for r in runs)
+        print(f"interrupted: {done} of {len(runs)} runs are finished in {out / 'runs'}; "
+              "the same command runs the rest", file=sys.stderr)
+        return 128 + (signal.SIGINT if isinstance(e, KeyboardInterrupt) else signal.SIGTERM)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    failed = table.loc[table["error"].notna(), "run"].nunique()
+    print(f"wrote {out / 'results.parquet'}: {len(table)} rows (runs x phases)"
+          + (f", {failed} failed runs (see the error column)" if failed else ""))
+    print(f"wrote {out / 'sweep.json'}")
+    plots = plot(table, s, out / "plots")
+    if plots:
+        print(f"wrote {len(plots)} plots in {out / 'plots'}")
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``python -m isoswarm``; errors print one line and exit with 1."""
     args = _parser().parse_args(argv)
     try:
+        if args.command == "sweep":
+            return sweep(args)
         return run(args)
-    except (Error, ValueError, OSError, OverflowError) as e:
+    except (Error, ValueError, OSError, OverflowError, ImportError) as e:
         print(f"isoswarm: error: {e}", file=sys.stderr)
         return 1
 

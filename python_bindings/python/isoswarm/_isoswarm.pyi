@@ -425,3 +425,33 @@ def run_scenario(
 
 def summary_table(summary: dict[str, Any] | str) -> str:
     """The table ``isoswarm run`` prints for a run summary (a dict or ``summary.json`` text)."""
+
+def scenario_source(scenario: StrPath) -> tuple[str, str]:
+    """The text and origin of a shipped scenario (by name) or a scenario file, validated
+    (raises ScenarioError naming file, line and column)."""
+
+def scenario_keys(text: str, origin: str) -> list[str]:
+    """Every dotted key the scenario of TOML ``text`` has a value for, defaults included
+    (``controller.k``, ``odometry.encoder_noise_std``, ``schedule.1.at``, …)."""
+
+def scenario_key_error(text: str, origin: str, key: str) -> str | None:
+    """``None`` when ``key`` names a setting (or a table of settings) of the scenario of TOML
+    ``text``, else why not (the unknown part and what its table has)."""
+
+def toml_key_position(text: str, path: Sequence[str]) -> tuple[int, int] | None:
+    """(line, column), 1-based, of the key at ``path`` (its parts; an array's entries by index)
+    in TOML ``text``, however it is written; ``None`` when the text does not set it."""
+
+def run_row(
+    text: str,
+    origin: str,
+    values: Sequence[tuple[str, Any]] | None = None,
+    *,
+    seed: int | None = None,
+    trace: StrPath | None = None,
+) -> dict[str, Any]:
+    """Runs the scenario of TOML ``text`` with ``values`` (dotted key, value) set as if written
+    in its file and ``seed`` for every random draw; with ``trace`` (a folder) records
+    ``trace.mcap`` and ``summary.json`` there. Returns the run summary as ``summary.json`` holds
+    it (``phases``: every phase's figures). Raises ScenarioError naming a refused key or value.
+    Releases the GIL; Ctrl-C stops the run and raises KeyboardInterrupt."""

@@ -1,0 +1,827 @@
+"""Parameter sweeps and Monte Carlo runs of a scenario on Dask distributed.
+
+A sweep is a base scenario (a shipped name or a file), values to vary by the scenario's own
+dotted keys (``controller.k``, ``controller.repulsion.range``, ``robots.count``,
+``odometry.encoder_noise_std``, ``schedule.1.at``, …) combined as a grid (some keys optionally
+zipped, moving together), and seeds. Each row of the grid, times each seed, is one run: the
+scenario with those values set as if written in its file (:func:`isoswarm.run_row`, the same
+run as ``isoswarm run``), seeded from the row, so a row's results do not depend on where or
+with what else it ran.
+
+The runs go to a Dask ``distributed`` cluster: a :class:`distributed.LocalCluster` sized to
+the machine by default, or any scheduler by its address. With an output folder every finished
+run is written there as it completes (``runs/<run id>.json``, atomically), so a sweep run again
+after an interruption skips what is finished; a run that fails is a row with its error; a
+worker lost mid-run has its runs rescheduled by Dask.
+
+Sweep file (TOML)::
+
+    description = "er1_split over 50 seeds and three odometry noise levels"
+    scenario = "er1_split"              # shipped name, or a path relative to this file
+    seeds = { from = 1, to = 50 }       # or a list: [1, 2, 3]; default: the scenario's seed
+    zip = [["odometry.encoder_noise_std", "odometry.scale_error_std"]]
+
+    [fixed]                             # values every run gets (not columns of the table)
+    duration = 120.0
+
+    [vary]                              # a list of values, or a range, per dotted key
+    "odometry.encoder_noise_std" = [0.002, 0.01, 0.03]
+    "odometry.scale_error_std" = [0.002, 0.01, 0.03]
+    "controller.k" = { from = 1.0, to = 3.0, steps = 5 }   # 1.0, 1.5, … 3.0
+    "robots.count" = { from = 4, to = 8, step = 2 }         # 4, 6, 8
+
+    [keep]
+    trace = false                       # true: each run's trace.mcap in traces/<run id>.mcap
+
+Keys may be quoted (``"controller.k" = …``) or written as TOML's own dotted keys and tables
+(``[vary.controller] k = …``). ``robots.count`` means what ``--robots`` means: more robots than
+the scenario has grow its start region and arena to keep the density. Errors in the file name
+its path, line, column and key (:class:`SweepError`); a value the scenario refuses (a negative
+gain, a string for a number) is not an error of the file but of its runs: each such run is a
+row whose ``error`` column says why.
+
+Needs the ``sweep`` extra (``pip install 'isoswarm[sweep]'``: dask, distributed, pandas,
+pyarrow, matplotlib, tqdm); they are imported when a sweep runs, not with ``isoswarm``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+import math
+import os
+import sys
+import tempfile
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping, Sequence
+
+from . import _isoswarm
+from ._isoswarm import ScenarioError, __version__
+
+if TYPE_CHECKING:  # pragma: no cover
+    import pandas
+
+__all__ = ["PHASE_FIELDS", "METRICS", "Run", "Sweep", "SweepError", "plot"]
+
+#: Every field of a phase summary, in the order the results table has them.
+PHASE_FIELDS = (
+    "shape",
+    "start_s",
+    "end_s",
+    "convergence_time_s",
+    "fraction_within_delta",
+    "delta_m",
+    "spacing_cv",
+    "coverage",
+    "mean_distance_m",
+    "max_distance_m",
+    "robots_per_contour",
+    "energy",
+)
+#: The phase figures plotted against each varied key.
+METRICS = (
+    "convergence_time_s",
+    "fraction_within_delta",
+    "spacing_cv",
+    "coverage",
+    "mean_distance_m",
+    "max_distance_m",
+    "energy",
+)
+_TOP_KEYS = ("description", "scenario", "seeds", "zip", "fixed", "vary", "keep")
+_KEEP_KEYS = ("trace",)
+_RANGE_KEYS = {"from", "to", "steps", "step"}
+# Columns of the table besides the varied keys; a varied key may not take one of their names.
+_FIXED_COLUMNS = ("run", "seed", "run_id", "phase", *PHASE_FIELDS, "error")
+_EXTRA = "pip install 'isoswarm[sweep]'"
+
+
+class SweepError(ScenarioError):
+    """A sweep was refused; the message names the file, line, column and key when known."""
+
+    def __init__(self, message: str, *, origin: str, key: str | None = None,
+                 line: int | None = None, column: int | None = None) -> None:
+        where = origin + (f":{line}:{column}" if line is not None else "")
+        super().__init__(f"{where}: {key + ': ' if key else ''}{message}")
+        self.origin, self.key, self.line, self.column = origin, key, line, column
+
+
+def _missing_extra(e: ImportError) -> ImportError:
+    return ImportError(f"sweeps need {e.name or 'the sweep extra'}: {_EXTRA}")
+
+
+@dataclass(frozen=True)
+class Run:
+    """One run of a sweep: a row of the grid with one seed."""
+
+    #: Position in the sweep (grid order, seeds innermost): the table's ``run`` column.
+    index: int
+    #: The varied values, by dotted key, in the order the sweep names them.
+    values: tuple[tuple[str, Any], ...]
+    #: The seed of every random draw of the run.
+    seed: int
+    #: Hash of the scenario text, every value set (fixed and varied), the seed and the
+    #: isoswarm version: the name of the run's files in the output folder.
+    run_id: str
+
+
+class _Where:
+    """Where a sweep came from, to locate its errors."""
+
+    def __init__(self, origin: str, text: str | None) -> None:
+        self.origin, self.text = origin, text
+
+    def error(self, message: str, path: Sequence[str] = (), key: str | None = None) -> SweepError:
+        line = column = None
+        if self.text is not None and path:
+            # The deepest part of the path the file writes.
+            for n in range(len(path), 0, -1):
+                found = _isoswarm.toml_key_position(self.text, [str(p) for p in path[:n]])
+                if found is not None:
+                    line, column = found
+                    break
+        return SweepError(message, origin=self.origin, key=key, line=line, column=column)
+
+
+def _is_number(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _canonical(v: Any) -> str:
+    return json.dumps(v, sort_keys=True, separators=(",", ":"), allow_nan=False)
+
+
+def _expand_range(spec: Mapping[str, Any], where: _Where, path: Sequence[str], key: str) -> list:
+    unknown = sorted(set(spec) - _RANGE_KEYS)
+    if unknown:
+        raise where.error(f"a range has from, to and steps (or step), not {', '.join(unknown)}",
+                          [*path, unknown[0]], key)
+    for k in ("from", "to"):
+        if k not in spec:
+            raise where.error(f"a range needs `{k}`", path, key)
+        if not _is_number(spec[k]) or not math.isfinite(spec[k]):
+            raise where.error(f"range `{k}` must be a finite number, got {spec[k]!r}", [*path, k], key)
+    a, b = spec["from"], spec["to"]
+    if ("steps" in spec) == ("step" in spec):
+        raise where.error("a range needs exactly one of `steps` (how many values) and `step`", path, key)
+    if "steps" in spec:
+        n = spec["steps"]
+        if not isinstance(n, int) or isinstance(n, bool) or n < 1:
+            raise where.error(f"range `steps` must be a whole number >= 1, got {n!r}", [*path, "steps"], key)
+        if n == 1:
+            if a != b:
+                raise where.error("a range of 1 step must have from = to", [*path, "steps"], key)
+            return [a]
+        if isinstance(a, int) and isinstance(b, int) and (b - a) % (n - 1) == 0:
+            return [a + (b - a) // (n - 1) * i for i in range(n)]
+        return [a + (b - a) * i / (n - 1) if i < n - 1 else float(b) for i in range(n)]
+    step = spec["step"]
+    if not _is_number(step) or not (math.isfinite(step) and step > 0):
+        raise where.error(f"range `step` must be a number > 0, got {step!r}", [*path, "step"], key)
+    if b < a:
+        raise where.error(f"range `to` ({b}) is below `from` ({a})", [*path, "to"], key)
+    if all(isinstance(x, int) for x in (a, b, step)):
+        return list(range(a, b + 1, step))
+    n = int(math.floor((b - a) / step * (1 + 1e-12) + 1e-9)) + 1
+    return [a + i * step for i in range(n)]
+
+
+def _flatten_vary(vary: Mapping[str, Any], where: _Where, path: list[str], prefix: str,
+                  out: dict[str, tuple[list, list[str]]]) -> None:
+    for k, v in vary.items():
+        key = f"{prefix}{k}"
+        here = [*path, k]
+        if isinstance(v, Mapping) and v and set(v) <= _RANGE_KEYS:
+            values = _expand_range(v, where, here, key)
+        elif isinstance(v, Mapping) and v:
+            _flatten_vary(v, where, here, key + ".", out)
+            continue
+        elif isinstance(v, list):
+            values = v
+        else:
+            raise where.error(f"give a list of values or a range {{ from, to, steps }}, not {v!r}",
+                              here, key)
+        if not values:
+            raise where.error("the list of values is empty", here, key)
+        seen = set()
+        for i, x in enumerate(values):
+            try:
+                c = _canonical(x)
+            except (TypeError, ValueError):
+                raise where.error(f"value {x!r} is not a number, string, bool, list or table",
+                                  [*here, str(i)], key) from None
+            if c in seen:
+                raise where.error(f"value {x!r} is listed twice", [*here, str(i)], key)
+            seen.add(c)
+        out[key] = (values, here)
+
+
+def _flatten_fixed(fixed: Mapping[str, Any], path: list[str], prefix: str,
+                   out: dict[str, tuple[Any, list[str]]]) -> None:
+    for k, v in fixed.items():
+        if isinstance(v, Mapping) and v:
+            # A table in [fixed] is a table of keys; a whole table of settings as one value
+            # would be written as an inline table under its own key in [vary].
+            _flatten_fixed(v, [*path, k], f"{prefix}{k}.", out)
+        else:
+            out[f"{prefix}{k}"] = (v, [*path, k])
+
+
+def _seeds(spec: Any, where: _Where) -> list[int] | None:
+    if spec is None:
+        return None
+    if isinstance(spec, Mapping):
+        unknown = sorted(set(spec) - {"from", "to"})
+        if unknown or not {"from", "to"} <= set(spec):
+            raise where.error("seeds as a range is { from = A, to = B } (both included)",
+                              ["seeds", *unknown[:1]], "seeds")
+        a, b = spec["from"], spec["to"]
+        if not all(isinstance(x, int) and not isinstance(x, bool) for x in (a, b)) or b < a:
+            raise where.error(f"seeds from {a!r} to {b!r}: whole numbers, from <= to", ["seeds"], "seeds")
+        seeds = list(range(a, b + 1))
+    elif isinstance(spec, list):
+        seeds = spec
+    else:
+        raise where.error(f"give a list of seeds or {{ from = A, to = B }}, not {spec!r}", ["seeds"], "seeds")
+    if not seeds:
+        raise where.error("the list of seeds is empty", ["seeds"], "seeds")
+    for i, s in enumerate(seeds):
+        if not isinstance(s, int) or isinstance(s, bool) or not 0 <= s < 2**64:
+            raise where.error(f"seed {s!r} is not a whole number in [0, 2^64)", ["seeds", str(i)], "seeds")
+    if len(set(seeds)) != len(seeds):
+        dup = next(s for i, s in enumerate(seeds) if s in seeds[:i])
+        raise where.error(f"seed {dup} is listed twice", ["seeds"], "seeds")
+    return seeds
+
+
+class Sweep:
+    """A grid of values of a scenario's keys, times seeds; :meth:`run` runs it on Dask.
+
+    ``Sweep(scenario, vary={"controller.k": [1.0, 2.0]}, seeds=range(1, 11))``, or
+    :meth:`from_file`. ``scenario`` is a shipped name or a scenario file. ``vary`` maps dotted
+    keys to lists of values or ranges (``{"from": 1.0, "to": 3.0, "steps": 5}``); ``zip``
+    lists groups of its keys that move together (same number of values) instead of spanning
+    the grid; ``fixed`` maps keys to one value for every run; ``seeds`` defaults to the
+    scenario's own seed; ``keep_trace`` keeps every run's trace (needs an output folder).
+    """
+
+    def __init__(self, scenario: str | os.PathLike[str], vary: Mapping[str, Any] | None = None,
+                 seeds: Iterable[int] | Mapping[str, int] | None = None, *,
+                 zip: Sequence[Sequence[str]] = (), fixed: Mapping[str, Any] | None = None,
+                 keep_trace: bool = False, description: str = "") -> None:
+        spec = {"scenario": os.fspath(scenario), "vary": dict(vary or {}), "zip": [list(g) for g in zip],
+                "fixed": dict(fixed or {}), "keep": {"trace": keep_trace}, "description": description}
+        if seeds is not None:
+            spec["seeds"] = dict(seeds) if isinstance(seeds, Mapping) else list(seeds)
+        self._init(spec, _Where("Sweep(...)", None), base_dir=Path.cwd())
+
+    @classmethod
+    def from_file(cls, path: str | os.PathLike[str]) -> Sweep:
+        """A sweep file (TOML, see the module's documentation). Raises :class:`SweepError`
+        naming the file, line, column and key of what is wrong."""
+        path = Path(path)
+        origin = os.fspath(path)
+        try:
+            text = path.read_text(encoding="utf-8")
+        except OSError as e:
+            raise SweepError(f"cannot read: {e.strerror or e}", origin=origin) from None
+        try:
+            spec = tomllib.loads(text)
+        except tomllib.TOMLDecodeError as e:
+            line, col = getattr(e, "lineno", None), getattr(e, "colno", None)
+            msg = getattr(e, "msg", str(e))
+            raise SweepError(f"TOML syntax: {msg}", origin=origin, line=line, column=col) from None
+        self = cls.__new__(cls)
+        self._init(spec, _Where(origin, text), base_dir=path.parent)
+        return self
+
+    def _init(self, spec: dict, where: _Where, base_dir: Path) -> None:
+        self.origin = where.origin
+        for k in spec:
+            if k not in _TOP_KEYS:
+                raise where.error(f"unknown key (a sweep file has {', '.join(_TOP_KEYS)})", [k], k)
+        if "scenario" not in spec:
+            raise where.error("no `scenario`: name a shipped scenario or a scenario file")
+        scenario = spec["scenario"]
+        if not isinstance(scenario, str):
+            raise where.error(f"must be a shipped name or a path, not {scenario!r}", ["scenario"], "scenario")
+        self.description = spec.get("description", "")
+        if not isinstance(self.description, str):
+            raise where.error("must be a string", ["description"], "description")
+        shipped = scenario in _isoswarm.Simulation.scenario_names()
+        scenario_path = scenario if shipped else os.fspath(base_dir / scenario)
+        try:
+            self.scenario_text, self.scenario_origin = _isoswarm.scenario_source(scenario_path)
+        except ScenarioError as e:
+            raise where.error(f"the scenario is refused: {e}", ["scenario"], "scenario") from None
+        self.scenario = scenario
+
+        keep = spec.get("keep", {})
+        if not isinstance(keep, Mapping):
+            raise where.error("must be a table: [keep] trace = true", ["keep"], "keep")
+        for k, v in keep.items():
+            if k not in _KEEP_KEYS:
+                raise where.error(f"unknown key (keep has {', '.join(_KEEP_KEYS)}; the per-phase "
+                                  "figures are always kept)", ["keep", k], f"keep.{k}")
+            if not isinstance(v, bool):
+                raise where.error("must be true or false", ["keep", k], f"keep.{k}")
+        self.keep_trace = bool(keep.get("trace", False))
+
+        vary = spec.get("vary", {})
+        if not isinstance(vary, Mapping):
+            raise where.error("must be a table of dotted keys", ["vary"], "vary")
+        flat: dict[str, tuple[list, list[str]]] = {}
+        _flatten_vary(vary, where, ["vary"], "", flat)
+        fixed = spec.get("fixed", {})
+        if not isinstance(fixed, Mapping):
+            raise where.error("must be a table of dotted keys", ["fixed"], "fixed")
+        fixed_flat: dict[str, tuple[Any, list[str]]] = {}
+        _flatten_fixed(fixed, ["fixed"], "", fixed_flat)
+        for key, (_, path) in [*flat.items(), *fixed_flat.items()]:
+            if key == "seed":
+                raise where.error("the seed of each run comes from `seeds`", path, key)
+            if key in _FIXED_COLUMNS:
+                raise where.error(f"`{key}` is a column of the results table", path, key)
+            problem = _isoswarm.scenario_key_error(self.scenario_text, self.scenario_origin, key)
+            if problem is not None:
+                raise where.error(f"not a key of scenario {scenario!r}: {problem}", path, key)
+            if key in flat and key in fixed_flat:
+                raise where.error("is both fixed and varied", path, key)
+        for key, (v, path) in fixed_flat.items():
+            try:
+                _canonical(v)
+            except (TypeError, ValueError):
+                raise where.error(f"value {v!r} is not a number, string, bool, list or table", path, key) from None
+        self.fixed = {k: v for k, (v, _) in fixed_flat.items()}
+        self.vary = {k: list(v) for k, (v, _) in flat.items()}
+
+        groups = spec.get("zip", [])
+        if not isinstance(groups, list) or not all(isinstance(g, list) for g in groups):
+            raise where.error('give groups of keys: zip = [["a.b", "c.d"]]', ["zip"], "zip")
+        grouped: dict[str, int] = {}
+        for gi, g in enumerate(groups):
+            if len(g) < 2:
+                raise where.error("a group zips two keys or more", ["zip", str(gi)], "zip")
+            for key in g:
+                if key not in flat:
+                    raise where.error(f"{key!r} is not a key of [vary]", ["zip", str(gi)], "zip")
+                if key in grouped:
+                    raise where.error(f"{key!r} is in two groups", ["zip", str(gi)], "zip")
+                grouped[key] = gi
+            lengths = {len(flat[k][0]) for k in g}
+            if len(lengths) > 1:
+                sizes = ", ".join(f"{k} has {len(flat[k][0])}" for k in g)
+                raise where.error(f"zipped keys need as many values each ({sizes})", ["zip", str(gi)], "zip")
+        self.zip = [list(g) for g in groups]
+        # Axes of the grid in the order [vary] names their first key.
+        self.axes: list[tuple[str, ...]] = []
+        for key in flat:
+            if key in grouped:
+                g = tuple(self.zip[grouped[key]])
+                if g not in self.axes:
+                    self.axes.append(g)
+            else:
+                self.axes.append((key,))
+        self.seeds = _seeds(spec.get("seeds"), where)
+        self._where = where
+
+    # The grid.
+
+    @property
+    def keys(self) -> list[str]:
+        """The varied keys, in order: columns of the results table."""
+        return list(self.vary)
+
+    def default_seed(self) -> int:
+        """The scenario's own seed: every run's when the sweep names no seeds."""
+        return int(tomllib.loads(self.scenario_text).get("seed", 0))
+
+    def runs(self) -> list[Run]:
+        """Every run, in table order: the grid (first axis slowest), seeds innermost."""
+        scenario_hash = hashlib.sha256(self.scenario_text.encode()).hexdigest()
+        axis_values = []
+        for axis in self.axes:
+            n = len(self.vary[axis[0]])
+            axis_values.append([tuple((k, self.vary[k][i]) for k in axis) for i in range(n)])
+        seeds = self.seeds if self.seeds is not None else [self.default_seed()]
+        out = []
+        for point in itertools.product(*axis_values):
+            by_key = dict(kv for part in point for kv in part)
+            values = tuple((k, by_key[k]) for k in self.vary)
+            for seed in seeds:
+                ident = _canonical({
+                    "scenario": scenario_hash,
+                    "values": [[k, v] for k, v in [*self.fixed.items(), *values]],
+                    "seed": seed,
+                    "isoswarm": __version__,
+                })
+                run_id = hashlib.sha256(ident.encode()).hexdigest()[:20]
+                out.append(Run(len(out), values, seed, run_id))
+        return out
+
+    def __len__(self) -> int:
+        n = 1
+        for axis in self.axes:
+            n *= len(self.vary[axis[0]])
+        return n * (len(self.seeds) if self.seeds is not None else 1)
+
+    def __repr__(self) -> str:
+        return (f"Sweep({self.scenario!r}, {len(self.axes)} axes, "
+                f"{len(self.seeds) if self.seeds else 1} seeds: {len(self)} runs)")
+
+    def resolved(self) -> dict[str, Any]:
+        """The resolved grid and the versions (what ``sweep.json`` holds)."""
+        versions = {"isoswarm": __version__, "python": sys.version.split()[0]}
+        for name in ("dask", "distributed", "pandas", "pyarrow", "numpy", "matplotlib"):
+            try:
+                versions[name] = __import__(name).__version__
+            except ImportError:
+                pass
+        return {
+            "sweep": self.origin,
+            "description": self.description,
+            "scenario": {
+                "name": self.scenario,
+                "origin": self.scenario_origin,
+                "sha256": hashlib.sha256(self.scenario_text.encode()).hexdigest(),
+            },
+            "fixed": self.fixed,
+            "vary": self.vary,
+            "zip": self.zip,
+            "seeds": self.seeds if self.seeds is not None else [self.default_seed()],
+            "keep": {"trace": self.keep_trace},
+            "runs": [{"run": r.index, "run_id": r.run_id, "values": dict(r.values), "seed": r.seed}
+                     for r in self.runs()],
+            "versions": versions,
+        }
+
+    # Running.
+
+    def run(self, client: Any = None, *, out: str | os.PathLike[str] | None = None,
+            workers: int | None = None, progress: bool = False,
+            on_result: Callable[[Run, dict], None] | None = None) -> pandas.DataFrame:
+        """Runs every run not finished yet and returns the results table.
+
+        ``client``: a :class:`distributed.Client`, or a scheduler's address
+        (``"tcp://host:8786"``), or ``None`` for a :class:`distributed.LocalCluster` of
+        ``workers`` processes (default: one per core) started for this sweep and closed after.
+        With a scheduler, ``workers`` waits until that many workers have joined.
+
+        ``out``: a folder. Each finished run is written there as it completes
+        (``runs/<run id>.json``; with ``keep_trace`` its ``traces/<run id>.mcap``), runs
+        already there are not run again, ``sweep.json`` holds the resolved grid and the
+        versions, and ``results.parquet`` the table once every run has finished.
+
+        ``progress`` shows a progress bar; ``on_result(run, record)`` is called after each
+        run that finishes (and is written).
+
+        The table has one row per run and phase: ``run``, each varied key, ``seed``,
+        ``run_id``, ``phase`` and every field of the phase summary (:data:`PHASE_FIELDS`),
+        then ``error`` (``None``, or why the run failed: its only row, with no phase).
+        """
+        try:
+            import pandas  # noqa: F401 (checks the extra before any run starts)
+            from distributed import as_completed
+        except ImportError as e:
+            raise _missing_extra(e) from None
+        runs = self.runs()
+        if self.keep_trace and out is None:
+            raise ValueError("keeping each run's trace needs an output folder (out=...)")
+        folder = Path(out) if out is not None else None
+        records: dict[str, dict] = {}
+        if folder is not None:
+            (folder / "runs").mkdir(parents=True, exist_ok=True)
+            if self.keep_trace:
+                (folder / "traces").mkdir(exist_ok=True)
+            _write_atomically(folder / "sweep.json",
+                              (json.dumps(self.resolved(), indent=2) + "\n").encode())
+            for r in runs:
+                rec = _read_record(folder, r, self.keep_trace)
+                if rec is not None:
+                    records[r.run_id] = rec
+        todo = [r for r in runs if r.run_id not in records]
+        bar = None
+        if progress:
+            from tqdm.auto import tqdm
+
+            bar = tqdm(total=len(runs), initial=len(runs) - len(todo), unit="run",
+                       desc="sweep", dynamic_ncols=True, file=sys.stderr)
+        try:
+            if todo:
+                with _Cluster(client, workers) as c:
+                    payloads = [(self.scenario_text, self.scenario_origin,
+                                 [*self.fixed.items(), *r.values], r.seed, self.keep_trace)
+                                for r in todo]
+                    futures = c.map(_run_task, payloads, key=[f"isoswarm-run-{r.run_id}" for r in todo],
+                                    pure=False)
+                    by_key = {f.key: r for f, r in zip(futures, todo)}
+                    try:
+                        self._collect(as_completed(futures), by_key, folder, records, bar, on_result)
+                    finally:
+                        # Stopped early (Ctrl-C, a callback that raised): what is written stays.
+                        c.cancel([f for f in futures if not f.done()])
+        finally:
+            if bar is not None:
+                bar.close()
+        table = self.table(records)
+        if folder is not None:
+            tmp = folder / f"results.parquet.{os.getpid()}.tmp"
+            table.to_parquet(tmp, index=False)
+            os.replace(tmp, folder / "results.parquet")
+        return table
+
+    def _collect(self, completed, by_key, folder, records, bar, on_result) -> None:
+        for fut in completed:
+            r = by_key[fut.key]
+            rec = _result_or_lost(fut)
+            rec.update(run_id=r.run_id, values=[[k, v] for k, v in r.values], seed=r.seed)
+            trace = rec.pop("trace_bytes", None)
+            if folder is not None:
+                if trace is not None:
+                    name = f"traces/{r.run_id}.mcap"
+                    _write_atomically(folder / name, trace)
+                    rec["trace"] = name
+                _write_atomically(folder / "runs" / f"{r.run_id}.json",
+                                  (json.dumps(rec, indent=1) + "\n").encode())
+            records[r.run_id] = rec
+            fut.release()
+            if bar is not None:
+                bar.update()
+            if on_result is not None:
+                on_result(r, rec)
+
+    def table(self, records: Mapping[str, dict]) -> pandas.DataFrame:
+        """The results table of finished runs (by run id), in run order."""
+        import pandas as pd
+
+        runs = self.runs()
+        cols: dict[str, list] = {c: [] for c in ("run", *self.vary, "seed", "run_id", "phase",
+                                                 *PHASE_FIELDS, "error")}
+        for r in runs:
+            rec = records.get(r.run_id)
+            if rec is None:
+                continue
+            phases = (rec.get("summary") or {}).get("phases") or [None]
+            if rec.get("error") is not None:
+                phases = [None]
+            for i, ph in enumerate(phases):
+                cols["run"].append(r.index)
+                for k, v in r.values:
+                    cols[k].append(v)
+                cols["seed"].append(r.seed)
+                cols["run_id"].append(r.run_id)
+                cols["phase"].append(i if ph is not None else None)
+                for f in PHASE_FIELDS:
+                    cols[f].append(ph.get(f) if ph is not None else None)
+                cols["error"].append(rec.get("error"))
+        data = {
+            "run": pd.array(cols["run"], dtype="int64"),
+            **{k: _value_column(cols[k]) for k in self.vary},
+            "seed": pd.array(cols["seed"], dtype="uint64"),
+            "run_id": pd.array(cols["run_id"], dtype="str"),
+            "phase": pd.array(cols["phase"], dtype="Int64"),
+            "shape": pd.array(cols["shape"], dtype="str"),
+        }
+        for f in PHASE_FIELDS:
+            if f in ("shape", "robots_per_contour"):
+                continue
+            data[f] = pd.array([math.nan if v is None else float(v) for v in cols[f]], dtype="float64")
+        data["robots_per_contour"] = pd.Series(
+            [None if v is None else [int(x) for x in v] for v in cols["robots_per_contour"]], dtype=object)
+        data["error"] = pd.array(cols["error"], dtype="str")
+        order = ["run", *self.vary, "seed", "run_id", "phase", *PHASE_FIELDS, "error"]
+        return pd.DataFrame({c: data[c] for c in order})
+
+
+def _value_column(values: list):
+    import pandas as pd
+
+    if all(isinstance(v, bool) for v in values):
+        return pd.array(values, dtype="bool")
+    if all(isinstance(v, int) and not isinstance(v, bool) for v in values):
+        return pd.array(values, dtype="int64")
+    if all(_is_number(v) for v in values):
+        return pd.array([float(v) for v in values], dtype="float64")
+    if all(isinstance(v, str) for v in values):
+        return pd.array(values, dtype="str")
+    return pd.array([v if isinstance(v, str) else _canonical(v) for v in values], dtype="str")
+
+
+def _write_atomically(path: Path, data: bytes) -> None:
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+    with open(tmp, "wb") as f:
+        f.write(data)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def _read_record(folder: Path, r: Run, keep_trace: bool) -> dict | None:
+    try:
+        rec = json.loads((folder / "runs" / f"{r.run_id}.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    if rec.get("run_id") != r.run_id:
+        return None
+    if keep_trace and rec.get("error") is None and not (folder / f"traces/{r.run_id}.mcap").is_file():
+        return None
+    return rec
+
+
+def _result_or_lost(fut) -> dict:
+    """A finished run's record; a run that killed its workers as often as Dask allows is a
+    failed run, like one whose scenario refused a value."""
+    from distributed import KilledWorker
+
+    try:
+        return fut.result()
+    except KilledWorker as e:
+        return {"summary": None, "error": f"KilledWorker: {e}"}
+
+
+def _run_task(payload: tuple) -> dict:
+    """What a worker runs: one run, its failure as a record rather than an exception."""
+    text, origin, values, seed, keep_trace = payload
+    try:
+        if keep_trace:
+            with tempfile.TemporaryDirectory(prefix="isoswarm-run-") as d:
+                summary = _isoswarm.run_row(text, origin, values, seed=seed, trace=d)
+                trace = (Path(d) / "trace.mcap").read_bytes()
+            return {"summary": summary, "error": None, "trace_bytes": trace}
+        return {"summary": _isoswarm.run_row(text, origin, values, seed=seed), "error": None}
+    except Exception as e:  # noqa: BLE001 (a failed run is a row of the table)
+        return {"summary": None, "error": f"{type(e).__name__}: {e}"}
+
+
+class _Cluster:
+    """The client a sweep submits to: the caller's, one for an address, or a LocalCluster of
+    its own; what it started it closes."""
+
+    def __init__(self, client: Any, workers: int | None) -> None:
+        self.given, self.workers = client, workers
+        self.owned: list = []
+
+    def __enter__(self):
+        import logging
+
+        from distributed import Client, LocalCluster
+
+        if self.given is None:
+            n = self.workers or (len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity")
+                                 else os.cpu_count() or 1)
+            cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                   dashboard_address=None, silence_logs=logging.ERROR)
+            client = Client(cluster)
+            self.owned = [client, cluster]
+        elif isinstance(self.given, str):
+            client = Client(self.given)
+            self.owned = [client]
+        else:
+            client = self.given
+        if self.given is not None and self.workers:
+            client.wait_for_workers(self.workers)
+        return client
+
+    def __exit__(self, *exc) -> None:
+        for thing in self.owned:
+            thing.close()
+
+
+# Pictures.
+
+def _label(v: Any) -> str:
+    if isinstance(v, float):
+        return f"{v:g}"
+    return str(v)
+
+
+def _axis_name(axis: Sequence[str]) -> str:
+    return " = ".join(axis) if len(axis) > 1 else axis[0]
+
+
+def _partition(counts) -> str:
+    return "+".join(str(c) for c in sorted(counts)) if counts is not None and len(counts) else "none"
+
+
+def plot(table: pandas.DataFrame, sweep: Sweep, folder: str | os.PathLike[str]) -> list[Path]:
+    """One PNG per metric (:data:`METRICS`, and the robots on each contour) against each axis
+    of the grid (a zipped group is one axis), one panel per phase: the median over the seeds
+    with the quartiles as a band and each run as a dot. Returns the files written."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    ok = table[table["error"].isna()]
+    if ok.empty or not sweep.axes:
+        return []
+    phases = sorted(set(zip(ok["phase"].astype(int), ok["shape"])))
+    written = []
+    for axis in sweep.axes:
+        lead = axis[0]
+        xs = [tuple(sweep.vary[k][i] for k in axis) for i in range(len(sweep.vary[lead]))]
+        numeric = len(axis) == 1 and all(_is_number(v[0]) for v in xs)
+        pos = {x[0] if len(axis) == 1 else x: (float(x[0]) if numeric else i) for i, x in enumerate(xs)}
+        ticks = [" / ".join(_label(v) for v in x) for x in xs]
+        others = [a for a in sweep.axes if a != axis]
+        other_keys = [a[0] for a in others]
+        combos = ok[other_keys].drop_duplicates().values.tolist() if other_keys else [[]]
+        pooled = len(combos) > 5
+        if pooled:
+            combos = [[]]
+        key_of = (lambda row: row[lead]) if len(axis) == 1 else (lambda row: tuple(row[k] for k in axis))
+        for metric in (*METRICS, "robots_per_contour"):
+            fig, panels = plt.subplots(1, len(phases), figsize=(4.2 * len(phases) + 0.8, 3.8),
+                                       squeeze=False, sharey=metric != "robots_per_contour")
+            for (p, shape), ax in zip(phases, panels[0]):
+                sub = ok[ok["phase"] == p]
+                if metric == "robots_per_contour":
+                    _bars(ax, sub, xs, key_of, ticks, len(axis) == 1)
+                else:
+                    for ci, combo in enumerate(combos):
+                        part = sub
+                        for k, v in zip(other_keys, combo):
+                            part = part[part[k] == v]
+                        _spread(ax, part, metric, pos, key_of, ci, combo, other_keys, pooled)
+                    ax.set_xticks([pos[x[0] if len(axis) == 1 else x] for x in xs], ticks,
+                                  rotation=30 if len(ticks) > 6 else 0)
+                ax.set_title(f"phase {p}: {shape}", fontsize=10)
+                ax.set_xlabel(_axis_name(axis))
+                ax.grid(alpha=0.3)
+            panels[0][0].set_ylabel(_metric_label(metric))
+            if metric != "robots_per_contour" and (len(combos) > 1 or pooled):
+                panels[0][-1].legend(fontsize=7, loc="best")
+            seeds = len(sweep.seeds) if sweep.seeds else 1
+            what = ("share of runs by robots within δ of each contour" if metric == "robots_per_contour"
+                    else f"median and quartiles over {seeds} seed{'s' * (seeds > 1)}"
+                    + (" and the other varied keys" if pooled else ""))
+            fig.suptitle(f"{sweep.scenario}: {_metric_label(metric)} against {_axis_name(axis)}\n{what}",
+                         fontsize=10)
+            fig.tight_layout()
+            path = folder / f"{metric}-vs-{'+'.join(axis)}.png"
+            fig.savefig(path, dpi=110)
+            plt.close(fig)
+            written.append(path)
+    return written
+
+
+def _metric_label(metric: str) -> str:
+    return {
+        "convergence_time_s": "convergence time (s, converged runs)",
+        "fraction_within_delta": "fraction within δ",
+        "spacing_cv": "spacing CV",
+        "coverage": "coverage",
+        "mean_distance_m": "mean distance to the curve (m)",
+        "max_distance_m": "largest distance to the curve (m)",
+        "energy": "E = ½ Σ f²",
+        "robots_per_contour": "robots on each contour",
+    }.get(metric, metric)
+
+
+def _spread(ax, part, metric, pos, key_of, ci, combo, other_keys, pooled) -> None:
+    import numpy as np
+
+    colour = f"C{ci % 10}"
+    groups: dict[Any, list[float]] = {}
+    for _, row in part.iterrows():
+        v = row[metric]
+        if v is not None and not (isinstance(v, float) and math.isnan(v)):
+            groups.setdefault(key_of(row), []).append(float(v))
+    xs = sorted((pos[k], np.array(v)) for k, v in groups.items() if k in pos)
+    if not xs:
+        return
+    x = np.array([p for p, _ in xs])
+    q1, med, q3 = (np.array([np.percentile(v, q) for _, v in xs]) for q in (25, 50, 75))
+    label = ("all runs" if pooled else ", ".join(f"{k}={_label(v)}" for k, v in zip(other_keys, combo))) or None
+    for p, v in xs:
+        ax.scatter(np.full(len(v), p), v, s=6, color=colour, alpha=0.25, linewidths=0)
+    ax.fill_between(x, q1, q3, color=colour, alpha=0.25, linewidth=0)
+    ax.plot(x, med, "-o", color=colour, markersize=4, label=label)
+
+
+def _bars(ax, sub, xs, key_of, ticks, single) -> None:
+    import numpy as np
+
+    labels_at = []
+    for x in xs:
+        key = x[0] if single else x
+        rows = sub[[key_of(r) == key for _, r in sub.iterrows()]]
+        labels_at.append([_partition(v) for v in rows["robots_per_contour"]])
+    kinds = sorted({k for ls in labels_at for k in ls},
+                   key=lambda s: (-sum(ls.count(s) for ls in labels_at), s))
+    bottom = np.zeros(len(xs))
+    for i, kind in enumerate(kinds):
+        share = np.array([ls.count(kind) / len(ls) if ls else 0.0 for ls in labels_at])
+        ax.bar(range(len(xs)), share, bottom=bottom, color=f"C{i % 10}", label=kind, width=0.6)
+        for j, s in enumerate(share):
+            if s >= 0.06:
+                ax.text(j, bottom[j] + s / 2, f"{kind}\n{s:.0%}", ha="center", va="center", fontsize=7)
+        bottom += share
+    ax.set_xticks(range(len(xs)), ticks)
+    ax.set_ylim(0, 1)
+    ax.legend(fontsize=7, title="robots per contour", title_fontsize=7, loc="upper right")
