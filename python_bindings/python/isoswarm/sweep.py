@@ -51,6 +51,7 @@ import itertools
 import json
 import math
 import os
+import re
 import sys
 import tempfile
 import tomllib
@@ -95,7 +96,7 @@ _TOP_KEYS = ("description", "scenario", "seeds", "zip", "fixed", "vary", "keep")
 _KEEP_KEYS = ("trace",)
 _RANGE_KEYS = {"from", "to", "steps", "step"}
 # Columns of the table besides the varied keys; a varied key may not take one of their names.
-_FIXED_COLUMNS = ("run", "seed", "run_id", "phase", *PHASE_FIELDS, "error")
+_FIXED_COLUMNS = ("run", "seed", "run_id", "robots", "phase", *PHASE_FIELDS, "error")
 _EXTRA = "pip install 'isoswarm[sweep]'"
 
 
@@ -194,7 +195,7 @@ def _flatten_vary(vary: Mapping[str, Any], where: _Where, path: list[str], prefi
     for k, v in vary.items():
         key = f"{prefix}{k}"
         here = [*path, k]
-        if isinstance(v, Mapping) and v and set(v) <= _RANGE_KEYS:
+        if isinstance(v, Mapping) and set(v) & _RANGE_KEYS:
             values = _expand_range(v, where, here, key)
         elif isinstance(v, Mapping) and v:
             _flatten_vary(v, where, here, key + ".", out)
@@ -291,8 +292,12 @@ class Sweep:
         try:
             spec = tomllib.loads(text)
         except tomllib.TOMLDecodeError as e:
-            line, col = getattr(e, "lineno", None), getattr(e, "colno", None)
-            msg = getattr(e, "msg", str(e))
+            # Python 3.11 to 3.13 give the position in the message only.
+            msg = str(e)
+            at = re.search(r"\s*\(at line (\d+), column (\d+)\)$", msg)
+            line = col = None
+            if at:
+                line, col, msg = int(at[1]), int(at[2]), msg[:at.start()]
             raise SweepError(f"TOML syntax: {msg}", origin=origin, line=line, column=col) from None
         self = cls.__new__(cls)
         self._init(spec, _Where(origin, text), base_dir=path.parent)
@@ -479,8 +484,8 @@ class Sweep:
         run that finishes (and is written).
 
         The table has one row per run and phase: ``run``, each varied key, ``seed``,
-        ``run_id``, ``phase`` and every field of the phase summary (:data:`PHASE_FIELDS`),
-        then ``error`` (``None``, or why the run failed: its only row, with no phase).
+        ``run_id``, ``robots`` (the run's robot count), ``phase`` and every field of the phase
+        summary (:data:`PHASE_FIELDS`), then ``error`` (``None``, or why the run failed: its only row, with no phase).
         """
         try:
             import pandas  # noqa: F401 (checks the extra before any run starts)
@@ -558,8 +563,8 @@ class Sweep:
         import pandas as pd
 
         runs = self.runs()
-        cols: dict[str, list] = {c: [] for c in ("run", *self.vary, "seed", "run_id", "phase",
-                                                 *PHASE_FIELDS, "error")}
+        cols: dict[str, list] = {c: [] for c in ("run", *self.vary, "seed", "run_id", "robots",
+                                                 "phase", *PHASE_FIELDS, "error")}
         for r in runs:
             rec = records.get(r.run_id)
             if rec is None:
@@ -573,6 +578,7 @@ class Sweep:
                     cols[k].append(v)
                 cols["seed"].append(r.seed)
                 cols["run_id"].append(r.run_id)
+                cols["robots"].append((rec.get("summary") or {}).get("robots"))
                 cols["phase"].append(i if ph is not None else None)
                 for f in PHASE_FIELDS:
                     cols[f].append(ph.get(f) if ph is not None else None)
@@ -582,6 +588,7 @@ class Sweep:
             **{k: _value_column(cols[k]) for k in self.vary},
             "seed": pd.array(cols["seed"], dtype="uint64"),
             "run_id": pd.array(cols["run_id"], dtype="str"),
+            "robots": pd.array(cols["robots"], dtype="Int64"),
             "phase": pd.array(cols["phase"], dtype="Int64"),
             "shape": pd.array(cols["shape"], dtype="str"),
         }
@@ -592,7 +599,7 @@ class Sweep:
         data["robots_per_contour"] = pd.Series(
             [None if v is None else [int(x) for x in v] for v in cols["robots_per_contour"]], dtype=object)
         data["error"] = pd.array(cols["error"], dtype="str")
-        order = ["run", *self.vary, "seed", "run_id", "phase", *PHASE_FIELDS, "error"]
+        order = ["run", *self.vary, "seed", "run_id", "robots", "phase", *PHASE_FIELDS, "error"]
         return pd.DataFrame({c: data[c] for c in order})
 
 
@@ -702,8 +709,15 @@ def _axis_name(axis: Sequence[str]) -> str:
     return " = ".join(axis) if len(axis) > 1 else axis[0]
 
 
-def _partition(counts) -> str:
-    return "+".join(str(c) for c in sorted(counts)) if counts is not None and len(counts) else "none"
+_FEWER = "not all within δ"
+
+
+def _partition(counts, robots) -> str:
+    """How the robots divided over the contours (``3+3``), when every robot ended within δ
+    of one; else one category for all the rest."""
+    if counts is None or not len(counts) or sum(counts) != robots:
+        return _FEWER
+    return "+".join(str(c) for c in sorted(counts))
 
 
 def plot(table: pandas.DataFrame, sweep: Sweep, folder: str | os.PathLike[str]) -> list[Path]:
@@ -757,10 +771,12 @@ def plot(table: pandas.DataFrame, sweep: Sweep, folder: str | os.PathLike[str]) 
             if metric != "robots_per_contour" and (len(combos) > 1 or pooled):
                 panels[0][-1].legend(fontsize=7, loc="best")
             seeds = len(sweep.seeds) if sweep.seeds else 1
-            what = ("share of runs by robots within δ of each contour" if metric == "robots_per_contour"
+            what = ("share of runs by how many robots ended within δ of each contour"
+                    if metric == "robots_per_contour"
                     else f"median and quartiles over {seeds} seed{'s' * (seeds > 1)}"
                     + (" and the other varied keys" if pooled else ""))
-            fig.suptitle(f"{sweep.scenario}: {_metric_label(metric)} against {_axis_name(axis)}\n{what}",
+            title = "robots on each contour" if metric == "robots_per_contour" else _metric_label(metric)
+            fig.suptitle(f"{sweep.scenario}: {title} against {_axis_name(axis)}\n{what}",
                          fontsize=10)
             fig.tight_layout()
             path = folder / f"{metric}-vs-{'+'.join(axis)}.png"
@@ -779,7 +795,7 @@ def _metric_label(metric: str) -> str:
         "mean_distance_m": "mean distance to the curve (m)",
         "max_distance_m": "largest distance to the curve (m)",
         "energy": "E = ½ Σ f²",
-        "robots_per_contour": "robots on each contour",
+        "robots_per_contour": "runs",
     }.get(metric, metric)
 
 
@@ -811,17 +827,19 @@ def _bars(ax, sub, xs, key_of, ticks, single) -> None:
     for x in xs:
         key = x[0] if single else x
         rows = sub[[key_of(r) == key for _, r in sub.iterrows()]]
-        labels_at.append([_partition(v) for v in rows["robots_per_contour"]])
-    kinds = sorted({k for ls in labels_at for k in ls},
-                   key=lambda s: (-sum(ls.count(s) for ls in labels_at), s))
+        labels_at.append([_partition(v, n) for v, n in zip(rows["robots_per_contour"], rows["robots"])])
+    total = {k: sum(ls.count(k) for ls in labels_at) for ls in labels_at for k in ls}
+    kinds = sorted(total, key=lambda k: (k == _FEWER, -total[k], k))
     bottom = np.zeros(len(xs))
     for i, kind in enumerate(kinds):
         share = np.array([ls.count(kind) / len(ls) if ls else 0.0 for ls in labels_at])
-        ax.bar(range(len(xs)), share, bottom=bottom, color=f"C{i % 10}", label=kind, width=0.6)
+        colour = "0.8" if kind == _FEWER else f"C{i % 10}"
+        ax.bar(range(len(xs)), share, bottom=bottom, color=colour, label=kind, width=0.6,
+               edgecolor="white", linewidth=0.5)
         for j, s in enumerate(share):
-            if s >= 0.06:
+            if s >= 0.05:
                 ax.text(j, bottom[j] + s / 2, f"{kind}\n{s:.0%}", ha="center", va="center", fontsize=7)
         bottom += share
     ax.set_xticks(range(len(xs)), ticks)
     ax.set_ylim(0, 1)
-    ax.legend(fontsize=7, title="robots per contour", title_fontsize=7, loc="upper right")
+    ax.yaxis.set_major_formatter(lambda v, _: f"{v:.0%}")
