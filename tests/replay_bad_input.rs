@@ -205,7 +205,7 @@ fn a_trace_cut_anywhere_replays_up_to_where_it_was_cut() {
     {
         use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RobotGlyph};
         let mut s = isoswarm_core::scenario::Scenario::builtin("grasp_point_mass").expect("s");
-        s.duration = toml::Spanned::new(0..0, 2.0);
+        s.duration = toml::Spanned::new(0..0, 6.0);
         let (mut runner, _) = isoswarm_core::sim::point_mass_runner(&s).expect("runner");
         let glyph = RobotGlyph::Sphere { diameter: 0.4 };
         let meta = RecordingMeta::from_scenario(&s, &runner.controller, glyph);
@@ -214,7 +214,7 @@ fn a_trace_cut_anywhere_replays_up_to_where_it_was_cut() {
             ..RecordOptions::from_scenario(&s)
         };
         let mut rec = Recorder::create(&full, &meta, options, &runner.controller).expect("create");
-        record::run_recorded(&mut runner, &mut rec, 2.0, &Default::default(), |_, _| {})
+        record::run_recorded(&mut runner, &mut rec, 6.0, &Default::default(), |_, _| {})
             .expect("run");
         rec.finish().expect("finish");
     }
@@ -234,14 +234,25 @@ fn a_trace_cut_anywhere_replays_up_to_where_it_was_cut() {
                     r.truncated.is_some() || r.steps_compared == whole.steps_compared,
                     "cut at {cut}: not reported truncated"
                 );
-                assert!(r.passed(), "cut at {cut}: {}", r.summary());
+                if r.steps_compared == 0 {
+                    // Cut before the first complete step: truncated, and a failure that says so.
+                    assert!(r.truncated.is_some() && !r.passed(), "cut at {cut}");
+                    assert!(
+                        r.summary().contains("no controller step"),
+                        "{}",
+                        r.summary()
+                    );
+                } else {
+                    assert!(r.passed(), "cut at {cut}: {}", r.summary());
+                    replayed += 1;
+                }
                 assert!(r.steps_compared <= whole.steps_compared);
-                replayed += 1;
             }
             Err(e) => panic!("cut at {cut} of {}: {e}", bytes.len()),
         }
     }
-    assert_eq!(replayed, 97);
+    // The steps fill most of the file: most cuts leave some to compare.
+    assert!(replayed > 80, "{replayed} of 97 cuts replayed a step");
 }
 
 #[test]

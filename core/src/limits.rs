@@ -67,7 +67,10 @@ mod tests {
         assert!(check_robots("count", 55).is_ok());
         assert!(check_robots("count", MAX_ROBOTS).is_ok());
         let e = check_robots("[robots] count", 1_000_000_000).unwrap_err();
-        assert!(e.contains("[robots] count 1000000000") && e.contains("1000000"), "{e}");
+        assert!(
+            e.contains("[robots] count 1000000000") && e.contains("1000000"),
+            "{e}"
+        );
         assert!(check_robots("count", 0).unwrap_err().contains("at least 1"));
         assert!(check_neighbours("k", 8, 1000).is_ok());
         let e = check_neighbours("max_neighbours", usize::MAX, 55).unwrap_err();

@@ -544,17 +544,19 @@ impl Scenario {
         if !(r.physics_hz > 0.0 && r.controller_hz > 0.0 && r.physics_hz.is_finite()) {
             return Err(self.error_at(None, "[rates] physics_hz and controller_hz must be > 0"));
         }
+        self.check_steps("duration")?;
         if r.physics_hz / r.controller_hz > limits::MAX_SUBSTEPS as f64 {
             return Err(self.error_at(
                 None,
                 format!(
-                    "[rates] physics_hz ({}) is more than {} physics steps per controller period",
+                    "[rates] physics_hz ({}) over controller_hz ({}) is more than {} physics \
+                     steps per controller period",
                     r.physics_hz,
+                    r.controller_hz,
                     limits::MAX_SUBSTEPS
                 ),
             ));
         }
-        self.check_steps("duration")?;
         if self.robots.model == RobotModel::PointMass && !self.obstacles.is_empty() {
             return Err(self.error_at(
                 None,

@@ -11,8 +11,14 @@ use isoswarm_core::shapes::Shape;
 
 /// `grasp` with `key = value` set in `[table]`.
 fn grasp_with(table: &str, key: &str, value: &str) -> Result<Scenario, String> {
-    let mut doc: toml::Table = Scenario::builtin("grasp").unwrap().source_text.parse().unwrap();
-    let v: toml::Table = format!("v = {value}").parse().map_err(|e| format!("edited.toml: {e}"))?;
+    let mut doc: toml::Table = Scenario::builtin("grasp")
+        .unwrap()
+        .source_text
+        .parse()
+        .unwrap();
+    let v: toml::Table = format!("v = {value}")
+        .parse()
+        .map_err(|e| format!("edited.toml: {e}"))?;
     doc.entry(table)
         .or_insert_with(|| toml::Value::Table(toml::Table::new()))
         .as_table_mut()
@@ -29,7 +35,10 @@ fn a_billion_robots_is_refused_with_the_limit_and_the_line() {
         .unwrap_err()
         .to_string();
     assert!(e.starts_with("g.toml:9:"), "{e}");
-    assert!(e.contains("1000000000") && e.contains(&MAX_ROBOTS.to_string()), "{e}");
+    assert!(
+        e.contains("1000000000") && e.contains(&MAX_ROBOTS.to_string()),
+        "{e}"
+    );
     let e = grasp_with("robots", "count", "0").unwrap_err();
     assert!(e.contains("at least 1"), "{e}");
 }
@@ -63,7 +72,11 @@ fn overrides_meet_the_same_limits() {
             ..Overrides::default()
         })
         .unwrap_err();
-    assert!(e.message.starts_with("robots 99999999999 is above"), "{}", e.message);
+    assert!(
+        e.message.starts_with("robots 99999999999 is above"),
+        "{}",
+        e.message
+    );
     let e = s
         .apply(&Overrides {
             duration: Some(1e300),
@@ -77,7 +90,9 @@ fn overrides_meet_the_same_limits() {
 fn point_masses_do_not_silently_ignore_obstacles() {
     let text = Scenario::builtin("grasp_point_mass").unwrap().source_text
         + "\n[[obstacles]]\nkind = \"circle\"\nx = 0.0\ny = 0.0\nradius = 1.0\n";
-    let e = Scenario::from_toml_str(&text, "pm.toml").unwrap_err().to_string();
+    let e = Scenario::from_toml_str(&text, "pm.toml")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("[[obstacles]]") && e.contains("er1"), "{e}");
 }
 
