@@ -77,8 +77,17 @@ def test_set_rejects_bad_input(ctrl, key, value, exc, match):
 def test_get_errors(ctrl):
     with pytest.raises(ValueError, match="start 7 is past the end"):
         ctrl.get("x", start=7)
-    with pytest.raises(isoswarm.ComponentError, match="has 6 elements, 9 given"):
+    with pytest.raises(ValueError, match=r"count 6 from start 3 runs past the end of 'x' \(6 elements\)"):
         ctrl.get("x", start=3, count=6)
+    # Counts no array could hold, and an output array that cannot be written: errors, not panics.
+    with pytest.raises(ValueError, match="runs past the end"):
+        ctrl.get("x", count=10**12)
+    with pytest.raises((ValueError, OverflowError)):
+        ctrl.get("x", count=2**70)
+    frozen = np.empty(6)
+    frozen.flags.writeable = False
+    with pytest.raises(ValueError, match="read-only|readonly|not writeable|writ"):
+        ctrl.get_into("x", frozen)
     with pytest.raises(TypeError, match="name \\(str\\) or value reference"):
         ctrl.get(1.5)
     with pytest.raises(TypeError, match="out must be a float64 array"):

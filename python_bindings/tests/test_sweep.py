@@ -19,7 +19,7 @@ import pytest
 from distributed import Client, LocalCluster
 
 import isoswarm
-from isoswarm.sweep import PHASE_FIELDS, Sweep, SweepError
+from isoswarm.sweep import PHASE_FIELDS, Sweep, SweepError, read_results
 
 # Tiny runs: six ER1s for 8 simulated seconds, the switch to two ellipses at 4 s.
 SMALL = """\
@@ -145,7 +145,7 @@ def test_a_scheduler_and_two_workers_started_as_commands_on_loopback(tmp_path, s
         assert f"{RUNS} runs of er1_split" in done.stdout
         assert "wrote" in done.stdout and "results.parquet" in done.stdout
         assert "run/s" in done.stderr or "s/run" in done.stderr, "a progress bar"
-        table = pd.read_parquet(out / "results.parquet")
+        table = read_results(out / "results.parquet")
         pd.testing.assert_frame_equal(table, reference, check_exact=True)
         assert (out / "results.parquet").read_bytes() == parquet_bytes(reference)
 
@@ -201,7 +201,7 @@ def test_a_worker_killed_mid_sweep_loses_nothing(tmp_path, client):
     assert killed and killed[0][1] >= 1
     assert_same_bits(table, undisturbed)
     assert len(list((tmp_path / "out" / "runs").iterdir())) == len(sweep.runs())
-    assert_same_bits(pd.read_parquet(tmp_path / "out" / "results.parquet"), undisturbed)
+    assert_same_bits(read_results(tmp_path / "out" / "results.parquet"), undisturbed)
 
 
 class Stop(Exception):
@@ -227,7 +227,7 @@ def test_a_sweep_run_again_after_an_interruption_runs_only_the_rest(tmp_path, cl
     table = small.run(client, out=out, on_result=lambda run, record: ran.append(run.run_id))
     assert len(ran) == RUNS - 2 and not set(ran) & set(seen)
     assert_same_bits(table, reference)
-    assert_same_bits(pd.read_parquet(out / "results.parquet"), reference)
+    assert_same_bits(read_results(out / "results.parquet"), reference)
 
     # Finished: nothing to run, no cluster needed.
     ran.clear()

@@ -55,6 +55,7 @@ import re
 import sys
 import tempfile
 import tomllib
+import uuid
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping, Sequence
@@ -65,7 +66,7 @@ from ._isoswarm import ScenarioError, __version__
 if TYPE_CHECKING:  # pragma: no cover
     import pandas
 
-__all__ = ["PHASE_FIELDS", "METRICS", "Run", "Sweep", "SweepError", "plot"]
+__all__ = ["PHASE_FIELDS", "METRICS", "Run", "Sweep", "SweepError", "plot", "read_results"]
 
 #: Every field of a phase summary, in the order the results table has them.
 PHASE_FIELDS = (
@@ -520,8 +521,11 @@ class Sweep:
                     payloads = [(self.scenario_text, self.scenario_origin,
                                  [*self.fixed.items(), *r.values], r.seed, self.keep_trace)
                                 for r in todo]
-                    futures = c.map(_run_task, payloads, key=[f"isoswarm-run-{r.run_id}" for r in todo],
-                                    pure=False)
+                    # Keys unique to this call: a run cancelled by an earlier, interrupted call
+                    # may still be known to the scheduler under its old key.
+                    token = uuid.uuid4().hex[:12]
+                    futures = c.map(_run_task, payloads, pure=False,
+                                    key=[f"isoswarm-run-{r.run_id}-{token}" for r in todo])
                     by_key = {f.key: r for f, r in zip(futures, todo)}
                     try:
                         self._collect(as_completed(futures), by_key, folder, records, bar, on_result)
@@ -601,6 +605,23 @@ class Sweep:
         data["error"] = pd.array(cols["error"], dtype="str")
         order = ["run", *self.vary, "seed", "run_id", "robots", "phase", *PHASE_FIELDS, "error"]
         return pd.DataFrame({c: data[c] for c in order})
+
+
+def read_results(path: str | os.PathLike[str]) -> pandas.DataFrame:
+    """A sweep's ``results.parquet`` (or its folder) as :meth:`Sweep.run` returned it: Parquet
+    gives list columns back as arrays, so ``robots_per_contour`` is turned back into lists."""
+    try:
+        import pandas as pd
+    except ImportError as e:
+        raise _missing_extra(e) from None
+    path = Path(path)
+    if path.is_dir():
+        path = path / "results.parquet"
+    table = pd.read_parquet(path)
+    table["robots_per_contour"] = pd.Series(
+        [None if v is None else [int(x) for x in v] for v in table["robots_per_contour"]],
+        dtype=object, index=table.index)
+    return table
 
 
 def _value_column(values: list):
