@@ -4,13 +4,14 @@
 //! released; and the scenario helpers the sweep file's validation needs.
 
 use std::path::PathBuf;
+use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use isoswarm_core::scenario::{Overrides, Scenario, locate_key};
 use isoswarm_core::sim::{Plant, Runner};
 use isoswarm_run::{Coupled, RunError, RunSummary, WallTime};
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
@@ -141,16 +142,40 @@ fn run_untraced(
     }
 }
 
-/// `run_row(text, origin, values=(), *, seed=None, trace=None)`: runs the scenario of TOML
+/// A rayon pool of `n` threads, built once per thread that asks for it.
+fn pool_of(n: usize) -> PyResult<Arc<rayon::ThreadPool>> {
+    thread_local! {
+        static POOL: std::cell::RefCell<Option<(usize, Arc<rayon::ThreadPool>)>> =
+            const { std::cell::RefCell::new(None) };
+    }
+    POOL.with(|p| {
+        let mut p = p.borrow_mut();
+        if let Some((m, pool)) = p.as_ref()
+            && *m == n
+        {
+            return Ok(pool.clone());
+        }
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .map_err(|e| PyRuntimeError::new_err(format!("cannot start {n} threads: {e}")))?;
+        let pool = Arc::new(pool);
+        *p = Some((n, pool.clone()));
+        Ok(pool)
+    })
+}
+
+/// `run_row(text, origin, values=(), *, seed=None, trace=None, threads=None)`: runs the scenario of TOML
 /// `text` (its errors name `origin`) with `values`, (dotted key, value) pairs set as if
 /// written in the file ([`Scenario::with_values`]: a bad key or value raises
 /// `ScenarioError` naming it), and `seed` for every random draw. With `trace`, a folder, the
 /// run is recorded there as `isoswarm run` records it (`trace.mcap`, `summary.json`); without,
 /// it runs unrecorded, with the same results. Returns the run summary as `summary.json` holds
 /// it (`phases`: every phase's figures). The GIL is released; Ctrl-C stops the run and raises
-/// `KeyboardInterrupt`.
+/// `KeyboardInterrupt`. `threads` caps the threads the run's own parallel steps use (a
+/// sweep's workers run one row per core with `threads=1`); the results do not depend on it.
 #[pyfunction]
-#[pyo3(signature = (text, origin, values = None, *, seed = None, trace = None))]
+#[pyo3(signature = (text, origin, values = None, *, seed = None, trace = None, threads = None))]
 pub fn run_row<'py>(
     py: Python<'py>,
     text: &str,
@@ -158,17 +183,22 @@ pub fn run_row<'py>(
     values: Option<&Bound<'py, PyAny>>,
     seed: Option<u64>,
     trace: Option<PathBuf>,
+    threads: Option<usize>,
 ) -> PyResult<Bound<'py, PyAny>> {
+    if threads == Some(0) {
+        return Err(PyValueError::new_err("threads must be at least 1"));
+    }
     let values = match values {
         Some(v) if !v.is_none() => toml_values(v)?,
         _ => Vec::new(),
     };
+    let pool = threads.map(pool_of).transpose()?;
     let mut signals = SignalCheck::new();
     let summary = py
         .detach(|| {
             catch(|| -> Result<RunSummary, RunError> {
                 let s = row_scenario(text, origin, &values, seed)?;
-                match &trace {
+                let mut run = || match &trace {
                     Some(out) => {
                         let stop = AtomicBool::new(false);
                         let run = isoswarm_run::run_in_folder(&s, out, &stop, |_| {
@@ -180,6 +210,10 @@ pub fn run_row<'py>(
                         Ok(run.summary)
                     }
                     None => run_untraced(&s, || signals.keep_going()),
+                };
+                match pool {
+                    Some(pool) => pool.install(run),
+                    None => run(),
                 }
             })
         })

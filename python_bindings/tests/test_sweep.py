@@ -282,6 +282,16 @@ def test_a_row_run_in_process_releases_the_gil():
     assert spins > 10_000
 
 
+def test_a_row_gives_the_same_figures_on_one_thread_as_on_all():
+    text, origin = isoswarm.scenario_source("luiz")
+    values = [("duration", 3.0), ("robots.count", 200)]
+    one = isoswarm.run_row(text, origin, values, seed=2, threads=1)
+    every = isoswarm.run_row(text, origin, values, seed=2)
+    assert one["phases"] == every["phases"]
+    with pytest.raises(ValueError, match="threads must be at least 1"):
+        isoswarm.run_row(text, origin, values, threads=0)
+
+
 def test_a_row_returns_every_field_of_the_phase_summary():
     text, origin = isoswarm.scenario_source("er1_split")
     s = isoswarm.run_row(text, origin, [("duration", 2.0)], seed=1)

@@ -449,9 +449,11 @@ def run_row(
     *,
     seed: int | None = None,
     trace: StrPath | None = None,
+    threads: int | None = None,
 ) -> dict[str, Any]:
     """Runs the scenario of TOML ``text`` with ``values`` (dotted key, value) set as if written
     in its file and ``seed`` for every random draw; with ``trace`` (a folder) records
     ``trace.mcap`` and ``summary.json`` there. Returns the run summary as ``summary.json`` holds
     it (``phases``: every phase's figures). Raises ScenarioError naming a refused key or value.
-    Releases the GIL; Ctrl-C stops the run and raises KeyboardInterrupt."""
+    Releases the GIL; Ctrl-C stops the run and raises KeyboardInterrupt. ``threads`` caps the
+    threads of the run's own parallel steps (results do not depend on it)."""

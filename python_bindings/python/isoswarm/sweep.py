@@ -671,15 +671,17 @@ def _result_or_lost(fut) -> dict:
 
 
 def _run_task(payload: tuple) -> dict:
-    """What a worker runs: one run, its failure as a record rather than an exception."""
+    """What a worker runs: one run, its failure as a record rather than an exception. A worker
+    runs one row at a time on one thread: a sweep's parallelism is across its rows."""
     text, origin, values, seed, keep_trace = payload
     try:
         if keep_trace:
             with tempfile.TemporaryDirectory(prefix="isoswarm-run-") as d:
-                summary = _isoswarm.run_row(text, origin, values, seed=seed, trace=d)
+                summary = _isoswarm.run_row(text, origin, values, seed=seed, trace=d, threads=1)
                 trace = (Path(d) / "trace.mcap").read_bytes()
             return {"summary": summary, "error": None, "trace_bytes": trace}
-        return {"summary": _isoswarm.run_row(text, origin, values, seed=seed), "error": None}
+        return {"summary": _isoswarm.run_row(text, origin, values, seed=seed, threads=1),
+                "error": None}
     except Exception as e:  # noqa: BLE001 (a failed run is a row of the table)
         return {"summary": None, "error": f"{type(e).__name__}: {e}"}
 
