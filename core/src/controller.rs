@@ -326,7 +326,6 @@ pub struct SwarmController {
 /// The controller's serialisable state (what FMI's FMU state and Python's rollback carry).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 struct ControllerState {
-    format: u32,
     params: ControllerParams,
     shape: i64,
     transform: Similarity,
@@ -343,7 +342,8 @@ struct ControllerState {
     time: f64,
 }
 
-const STATE_FORMAT: u32 = 2;
+const STATE_TAG: [u8; 4] = *b"ISCT";
+const STATE_FORMAT: u32 = 3;
 
 impl SwarmController {
     /// A controller for `robots` slots (all active), sensing up to `max_neighbours` each,
@@ -682,6 +682,33 @@ impl SwarmController {
             let c = command(&p, fr, i, (out.ax[i], out.ay[i]), sc, dt);
             (out.ax[i], out.ay[i], out.v[i], out.omega[i]) = (c.0, c.1, c.2, c.3);
             (out.wheel_left[i], out.wheel_right[i]) = (c.4, c.5);
+        }
+        // Finite inputs can still overflow (a gain, a position or a transform near f64::MAX):
+        // an error naming the robot, never a command no plant can follow.
+        let commands = [
+            ("ax", &out.ax),
+            ("ay", &out.ay),
+            ("v", &out.v),
+            ("omega", &out.omega),
+            ("wheel_left", &out.wheel_left),
+            ("wheel_right", &out.wheel_right),
+            ("f", &out.f),
+        ];
+        if commands.iter().any(|(_, v)| any_bad(v)) {
+            for i in 0..n {
+                if let Some((name, v)) = commands.iter().find(|(_, v)| bad(i, v)) {
+                    let t = &self.transform;
+                    return Err(ComponentError::InvalidValue {
+                        name: format!("{name}[{i}]"),
+                        message: format!(
+                            "the output is {} from finite inputs (x[{i}] = {:e}, y[{i}] = {:e}, \
+                             vx[{i}] = {:e}, vy[{i}] = {:e}) with k = {:e}, transform (x {:e}, \
+                             y {:e}, scale {:e}): a value too large for the field or the gains",
+                            v[i], fr.x[i], fr.y[i], fr.vx[i], fr.vy[i], p.k, t.tx, t.ty, t.scale
+                        ),
+                    });
+                }
+            }
         }
         self.time += dt;
         Ok(())
@@ -1182,7 +1209,6 @@ impl Component for SwarmController {
 
     fn snapshot(&self) -> Vec<u8> {
         let s = ControllerState {
-            format: STATE_FORMAT,
             params: self.params,
             shape: self.shape,
             transform: self.transform,
@@ -1198,18 +1224,17 @@ impl Component for SwarmController {
             rng: self.rng.clone(),
             time: self.time,
         };
-        postcard::to_stdvec(&s).expect("controller state is always serialisable")
+        // Serialising plain data into a Vec cannot fail.
+        let out = postcard::to_extend(&s, crate::sealed::begin(STATE_TAG, STATE_FORMAT))
+            .expect("controller state is always serialisable");
+        crate::sealed::finish(out)
     }
 
     fn restore(&mut self, bytes: &[u8]) -> Result<(), ComponentError> {
+        let body = crate::sealed::open(STATE_TAG, STATE_FORMAT, "controller", bytes)
+            .map_err(ComponentError::BadSnapshot)?;
         let s: ControllerState =
-            postcard::from_bytes(bytes).map_err(|e| ComponentError::BadSnapshot(e.to_string()))?;
-        if s.format != STATE_FORMAT {
-            return Err(ComponentError::BadSnapshot(format!(
-                "state format {} (this build reads {STATE_FORMAT})",
-                s.format
-            )));
-        }
+            postcard::from_bytes(body).map_err(|e| ComponentError::BadSnapshot(e.to_string()))?;
         let n = self.inputs.len();
         if s.inputs.len() != n
             || s.inputs.max_neighbours != self.inputs.max_neighbours

@@ -5,6 +5,14 @@ use thiserror::Error;
 /// Why a thin-plate-spline fit (or a set of function parameters) was refused.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum FitError {
+    /// More constraints than one fit accepts ([`crate::limits::MAX_CONSTRAINTS`]).
+    #[error("{count} constraint points are above the limit of {limit} for one fit")]
+    TooManyPoints {
+        /// Number of constraints given.
+        count: usize,
+        /// The limit.
+        limit: usize,
+    },
     /// Fewer than three constraints: the affine part alone needs three.
     #[error("need at least 3 constraint points, got {count}")]
     TooFewPoints {

@@ -230,6 +230,12 @@ impl ImplicitFunction {
         if m < 3 {
             return Err(FitError::TooFewPoints { count: m });
         }
+        if m > crate::limits::MAX_CONSTRAINTS {
+            return Err(FitError::TooManyPoints {
+                count: m,
+                limit: crate::limits::MAX_CONSTRAINTS,
+            });
+        }
         if constraints.iter().all(|c| c.value == 0.0) {
             return Err(FitError::NoOffCurveConstraint { count: m });
         }

@@ -39,6 +39,7 @@ pub mod metrics;
 pub mod params;
 pub mod pointmass;
 pub mod scenario;
+pub mod sealed;
 pub mod sensing;
 pub mod shapes;
 pub mod sim;

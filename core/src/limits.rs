@@ -9,6 +9,8 @@
 //! | neighbour slots, robots × neighbours | [`MAX_NEIGHBOUR_SLOTS`] | the controller |
 //! | physics steps per controller period | [`MAX_SUBSTEPS`] | `[rates]` |
 //! | controller steps per run | [`MAX_STEPS`] | duration × `controller_hz` |
+//! | steps of one `do_step` call | [`MAX_STEPS_PER_CALL`] | the world component, the swarm FMU |
+//! | constraints of one fit | [`MAX_CONSTRAINTS`] | shape files (sampled and explicit), every fit |
 //!
 //! Each limit is far above any run that finishes in a day on one machine; the error says which
 //! value broke which limit, and where the value came from.
@@ -27,6 +29,36 @@ pub const MAX_SUBSTEPS: usize = 10_000;
 
 /// Most controller steps in one run (a year of simulated time at 10 Hz is 3.2·10⁸).
 pub const MAX_STEPS: f64 = 1e9;
+
+/// Most steps (physics steps of a world, controller periods of a swarm) one `do_step` call
+/// makes: a call that would take hours is refused rather than left to look like a hang.
+pub const MAX_STEPS_PER_CALL: f64 = 1e6;
+
+/// Checks the steps a `do_step(t, dt)` call would make, `period` apart; `what` names the period.
+pub fn check_steps_per_call(dt: f64, period: f64, what: &str) -> Result<(), String> {
+    let steps = dt / period;
+    if steps > MAX_STEPS_PER_CALL {
+        return Err(format!(
+            "dt = {dt} s makes {steps:.3e} steps of the {what} {period} s in one call, above the \
+             limit of {MAX_STEPS_PER_CALL:e}: call do_step more often with a shorter dt"
+        ));
+    }
+    Ok(())
+}
+
+/// Most constraints of one thin-plate-spline fit: its dense (n+3)² system is 134 MB and takes
+/// seconds to solve at this size (the shipped shapes use 80–180).
+pub const MAX_CONSTRAINTS: usize = 4096;
+
+/// Checks a constraint count; `what` names where it came from.
+pub fn check_constraints(what: &str, n: usize) -> Result<(), String> {
+    if n > MAX_CONSTRAINTS {
+        return Err(format!(
+            "{what} makes {n} constraints, above the limit of {MAX_CONSTRAINTS} for one fit"
+        ));
+    }
+    Ok(())
+}
 
 /// Checks a robot count; `what` names where it came from (e.g. `[robots] count`).
 pub fn check_robots(what: &str, n: usize) -> Result<(), String> {

@@ -89,6 +89,49 @@ pub enum InitialDistribution {
 }
 
 impl InitialDistribution {
+    /// Refuses lengths and positions that place no robot sensibly (NaN, negative, infinite);
+    /// the message names the field as a scenario file spells it.
+    pub fn validate(&self) -> Result<(), String> {
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        match self {
+            Self::Uniform {
+                region,
+                min_separation,
+            } => {
+                if !region.is_valid() {
+                    return Err(format!("region {region:?} is empty or not finite"));
+                }
+                if !(min_separation.is_finite() && *min_separation >= 0.0) {
+                    return Err(format!(
+                        "min_separation = {min_separation} m must be finite and ≥ 0"
+                    ));
+                }
+            }
+            Self::Grid { x, y, spacing } => {
+                if !(finite(&[*x, *y, *spacing]) && *spacing > 0.0) {
+                    return Err(format!(
+                        "grid centre ({x}, {y}) must be finite and spacing = {spacing} m finite \
+                         and > 0"
+                    ));
+                }
+            }
+            Self::Disc { x, y, radius } => {
+                if !(finite(&[*x, *y, *radius]) && *radius > 0.0) {
+                    return Err(format!(
+                        "disc centre ({x}, {y}) must be finite and radius = {radius} m finite \
+                         and > 0"
+                    ));
+                }
+            }
+            Self::Poses { poses } => {
+                if let Some(i) = poses.iter().position(|p| !finite(p)) {
+                    return Err(format!("pose {i} {:?} is not finite", poses[i]));
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Draws `n` poses (x, y, θ) with a seeded RNG; headings uniform in (−π, π].
     pub fn sample(&self, n: usize, seed: u64) -> Result<Vec<[f64; 3]>, ComponentError> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -96,6 +139,7 @@ impl InitialDistribution {
             field: "initial",
             message: m,
         };
+        self.validate().map_err(bad)?;
         let mut out = Vec::with_capacity(n);
         match self {
             Self::Uniform {

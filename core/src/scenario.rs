@@ -126,6 +126,37 @@ pub enum Obstacle {
     },
 }
 
+impl Obstacle {
+    /// Refuses a disc of no or negative radius, and coordinates that are not finite.
+    pub fn validate(&self) -> Result<(), String> {
+        match self {
+            Self::Circle { x, y, radius } => {
+                if !(x.is_finite() && y.is_finite() && radius.is_finite() && *radius > 0.0) {
+                    return Err(format!(
+                        "circle at ({x}, {y}) of radius {radius} m: the centre must be finite \
+                         and the radius finite and > 0"
+                    ));
+                }
+            }
+            Self::Polygon { points } => {
+                if points.len() < 3 {
+                    return Err(format!(
+                        "a polygon needs at least 3 points, got {}",
+                        points.len()
+                    ));
+                }
+                if let Some(i) = points
+                    .iter()
+                    .position(|p| !(p[0].is_finite() && p[1].is_finite()))
+                {
+                    return Err(format!("polygon point {i} {:?} is not finite", points[i]));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Local sensing of neighbours.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -614,6 +645,29 @@ impl Scenario {
                 ));
             }
             prev = at;
+        }
+        self.robots
+            .initial
+            .validate()
+            .map_err(|m| self.error_at(None, format!("[robots] initial: {m}")))?;
+        for (i, o) in self.obstacles.iter().enumerate() {
+            o.validate()
+                .map_err(|m| self.error_at(None, format!("[[obstacles]] {i}: {m}")))?;
+        }
+        let l = self.logging;
+        let rate = |hz: f64| hz.is_finite() && hz >= 0.0;
+        if !(rate(l.ground_truth_hz) && rate(l.scene_hz)) {
+            return Err(self.error_at(
+                None,
+                format!(
+                    "[logging] ground_truth_hz = {} and scene_hz = {} must be finite and ≥ 0 \
+                     (0: every step)",
+                    l.ground_truth_hz, l.scene_hz
+                ),
+            ));
+        }
+        if !(sn.noise_std.is_finite() && sn.range.is_none_or(f64::is_finite)) {
+            return Err(self.error_at(None, "[sensing] noise_std and range must be finite"));
         }
         let p = self.point_mass;
         if !(p.radius > 0.0 && p.contact_stiffness >= 0.0 && p.contact_damping >= 0.0) {

@@ -4,7 +4,8 @@
 
 use isoswarm_core::LibraryEntry;
 use isoswarm_core::SwarmController;
-use isoswarm_core::limits::{MAX_NEIGHBOURS, MAX_ROBOTS};
+use isoswarm_core::implicit::{Constraint, ImplicitFunction};
+use isoswarm_core::limits::{MAX_CONSTRAINTS, MAX_NEIGHBOURS, MAX_ROBOTS};
 use isoswarm_core::params::ControllerParams;
 use isoswarm_core::scenario::{Overrides, Scenario};
 use isoswarm_core::shapes::Shape;
@@ -111,4 +112,41 @@ fn a_controller_for_a_billion_robots_is_refused() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("max_neighbours"), "{e}");
+}
+
+#[test]
+fn shapes_and_fits_of_more_constraints_than_one_fit_takes_are_refused() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../models/shapes/G.toml"
+    ))
+    .unwrap();
+    assert!(text.contains("on_curve = 80"));
+    let e = Shape::from_toml_str(
+        &text.replace("on_curve = 80", "on_curve = 100000"),
+        "G.toml",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("G.toml") && e.contains("on_curve") && e.contains(&MAX_CONSTRAINTS.to_string()),
+        "{e}"
+    );
+    let ring = text.replace(
+        "[sampling]\n",
+        "[sampling]\nfar_field = { radius = 40.0, count = 1000000000 }\n",
+    );
+    let e = Shape::from_toml_str(&ring, "G.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("far_field.count") && e.contains("1000000"),
+        "{e}"
+    );
+    // Any fit, whatever built its constraints.
+    let many: Vec<Constraint> = (0..MAX_CONSTRAINTS + 1)
+        .map(|i| Constraint::new(i as f64, (i * i % 7) as f64, (i % 3) as f64))
+        .collect();
+    let e = ImplicitFunction::fit(&many).unwrap_err().to_string();
+    assert!(e.contains("4097") && e.contains("4096"), "{e}");
 }

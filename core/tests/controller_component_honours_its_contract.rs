@@ -181,6 +181,18 @@ fn snapshot_restore_continues_bit_identically() {
         small.restore(b"not a snapshot"),
         Err(ComponentError::BadSnapshot(_))
     ));
+    // Any byte flipped is refused, and the refused restore changes nothing.
+    let before = b.snapshot();
+    for i in 0..snap.len() {
+        let mut flipped = snap.clone();
+        flipped[i] ^= 0x04;
+        assert!(
+            matches!(b.restore(&flipped), Err(ComponentError::BadSnapshot(_))),
+            "byte {i} of {} flipped was accepted",
+            snap.len()
+        );
+    }
+    assert_eq!(b.snapshot(), before);
     // Reset returns to the initial state.
     b.reset();
     assert_eq!(b.time(), 0.0);
@@ -199,4 +211,22 @@ fn inactive_slots_get_zero_commands_and_nan_inputs_name_the_robot() {
     c.inputs.active[3] = true;
     let e = c.step(0.1).unwrap_err();
     assert!(e.to_string().contains("x[3]"), "{e}");
+}
+
+#[test]
+fn finite_inputs_that_overflow_the_commands_are_an_error_naming_the_robot() {
+    let mut c = controller();
+    c.inputs.x[1] = 1e308;
+    let e = c.step(0.1).unwrap_err().to_string();
+    assert!(e.contains("[1]") && e.contains("1e308"), "{e}");
+    let mut c = controller();
+    c.inputs.vx[4] = -1e308;
+    c.inputs.vy[4] = 1e308;
+    let e = c.step(0.1).unwrap_err().to_string();
+    assert!(e.contains("[4]") && e.contains("vx[4] = -1e308"), "{e}");
+    // Large but representable inputs still give finite commands.
+    let mut c = controller();
+    c.inputs.x[0] = 1e6;
+    c.step(0.1).unwrap();
+    assert!(c.outputs.ax[0].is_finite());
 }

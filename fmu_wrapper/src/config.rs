@@ -101,7 +101,19 @@ impl FmuConfig {
             path: p.display().to_string(),
             source,
         })?;
-        toml::from_str(&text).map_err(|e| FmuError::Config(format!("{}: {e}", p.display())))
+        let c: Self =
+            toml::from_str(&text).map_err(|e| FmuError::Config(format!("{}: {e}", p.display())))?;
+        c.validate()
+            .map_err(|e| FmuError::Config(format!("{}: {e}", p.display())))?;
+        Ok(c)
+    }
+
+    /// Refuses robot and neighbour counts beyond [`isoswarm_core::limits`], before anything
+    /// is sized by them.
+    pub fn validate(&self) -> Result<(), String> {
+        use isoswarm_core::limits::{check_neighbours, check_robots};
+        check_robots("robots", self.robots)?;
+        check_neighbours("max_neighbours", self.max_neighbours, self.robots)
     }
 
     /// The TOML text written into the FMU.

@@ -181,8 +181,8 @@ pub enum Logger {
 }
 
 const MAGIC: u64 = 0x6973_6f73_7761_726d; // "isoswarm"
-const STATE_MAGIC: &[u8; 4] = b"ISWS";
-const STATE_FORMAT: u32 = 1;
+const STATE_TAG: [u8; 4] = *b"ISWS";
+const STATE_FORMAT: u32 = 2;
 
 /// One FMU instance.
 pub struct Instance {
@@ -601,32 +601,27 @@ impl Instance {
 impl SavedState {
     /// The serialised bytes (restorable in another process).
     pub fn serialize(&self) -> Vec<u8> {
-        let mut o = Vec::with_capacity(self.snapshot.len() + 17);
-        o.extend_from_slice(STATE_MAGIC);
-        o.extend_from_slice(&STATE_FORMAT.to_le_bytes());
+        let mut o = isoswarm_core::sealed::begin(STATE_TAG, STATE_FORMAT);
+        o.reserve(self.snapshot.len() + 13);
         o.extend_from_slice(&self.time.to_le_bytes());
         o.push(self.state as u8);
         o.extend_from_slice(&self.snapshot);
-        o
+        isoswarm_core::sealed::finish(o)
     }
 
     /// Reads bytes written by [`SavedState::serialize`].
     pub fn deserialize(b: &[u8]) -> Result<Self, FmuError> {
         let bad = |m: String| FmuError::Component(ComponentError::BadSnapshot(m));
-        if b.len() < 17 || &b[..4] != STATE_MAGIC {
+        let b = isoswarm_core::sealed::open(STATE_TAG, STATE_FORMAT, "isoswarm FMU state", b)
+            .map_err(bad)?;
+        if b.len() < 9 {
             return Err(bad(format!(
-                "{} bytes are not a serialised isoswarm FMU state",
+                "a serialised FMU state of {} bytes is too short",
                 b.len()
             )));
         }
-        let format = u32::from_le_bytes(b[4..8].try_into().expect("4 bytes"));
-        if format != STATE_FORMAT {
-            return Err(bad(format!(
-                "state format {format}, this build reads {STATE_FORMAT}"
-            )));
-        }
-        let time = f64::from_le_bytes(b[8..16].try_into().expect("8 bytes"));
-        let state = match b[16] {
+        let time = f64::from_le_bytes(b[..8].try_into().expect("8 bytes"));
+        let state = match b[8] {
             0 => State::Instantiated,
             1 => State::InitializationMode,
             2 => State::StepMode,
@@ -637,7 +632,7 @@ impl SavedState {
             magic: MAGIC,
             time,
             state,
-            snapshot: b[17..].to_vec(),
+            snapshot: b[9..].to_vec(),
         })
     }
 }

@@ -137,13 +137,11 @@ pub fn build_fmu_with(
     out_path: &Path,
     options: &PackageOptions,
 ) -> Result<(), FmuError> {
-    if robots == 0 {
-        return Err(FmuError::Package("an FMU needs at least one robot".into()));
-    }
     let mut config = FmuConfig::new(model, robots);
     if let Some(k) = options.max_neighbours {
         config.max_neighbours = k;
     }
+    config.validate().map_err(FmuError::Package)?;
     let library = fit_library(&config, None)?;
     let component = instantiate(&config, library.clone())?;
     let xml = crate::description::model_description(&config, version, component.table());

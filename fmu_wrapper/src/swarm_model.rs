@@ -21,6 +21,7 @@ use isoswarm_core::component::{
 use isoswarm_core::implicit::Similarity;
 use isoswarm_core::metrics::StepMetrics;
 use isoswarm_core::scenario::{Overrides, RobotModel, Scenario};
+use isoswarm_core::sealed;
 use isoswarm_core::sim::{Phase, RunProgress, Runner};
 use isoswarm_core::{ComponentError, LibraryEntry, SwarmController};
 use isoswarm_world::run::er1_runner_over;
@@ -37,7 +38,8 @@ pub const SWARM_SCENARIO: &str = "grasp";
 pub const SCENARIO_FILE: &str = "scenario.toml";
 
 /// Version of the swarm snapshot layout.
-const STATE_FORMAT: u32 = 1;
+const STATE_TAG: [u8; 4] = *b"ISSW";
+const STATE_FORMAT: u32 = 2;
 
 /// The scenario of an FMU of `config`: `base` with the packaged robot and neighbour counts,
 /// no schedule (the inputs are the schedule). More robots than `base` was drawn for keep its
@@ -148,7 +150,6 @@ fn metric(m: &StepMetrics, i: usize) -> f64 {
 /// What [`Component::snapshot`] writes for the swarm.
 #[derive(Serialize, Deserialize)]
 struct SwarmState {
-    format: u32,
     seed: u64,
     controller_hz: f64,
     physics_hz: f64,
@@ -630,6 +631,8 @@ impl Component for SwarmModel {
             )));
         }
         let h = self.runner.settings.control_dt;
+        isoswarm_core::limits::check_steps_per_call(dt, h, "controller period")
+            .map_err(ComponentError::InvalidStep)?;
         let periods = (dt / h).round();
         if periods < 1.0 || (periods * h - dt).abs() > 1e-9 * dt.max(1.0) {
             return Err(ComponentError::InvalidStep(format!(
@@ -672,7 +675,6 @@ impl Component for SwarmModel {
 
     fn snapshot(&self) -> Vec<u8> {
         let s = SwarmState {
-            format: STATE_FORMAT,
             seed: self.scenario.seed,
             controller_hz: self.scenario.rates.controller_hz,
             physics_hz: self.scenario.rates.physics_hz,
@@ -684,25 +686,22 @@ impl Component for SwarmModel {
             shape: self.shape,
             transform: self.transform,
         };
-        postcard::to_stdvec(&s).expect("the swarm state is always serialisable")
+        let out = postcard::to_extend(&s, sealed::begin(STATE_TAG, STATE_FORMAT))
+            .expect("the swarm state is always serialisable");
+        sealed::finish(out)
     }
 
     /// Restores a snapshot of a swarm FMU of the same robot count (any seed or rates: the
     /// master is rebuilt for them first); on error nothing changes.
     fn restore(&mut self, bytes: &[u8]) -> Result<(), ComponentError> {
         let bad = ComponentError::BadSnapshot;
-        let st: SwarmState = postcard::from_bytes(bytes).map_err(|e| {
+        let body = sealed::open(STATE_TAG, STATE_FORMAT, "swarm", bytes).map_err(bad)?;
+        let st: SwarmState = postcard::from_bytes(body).map_err(|e| {
             bad(format!(
                 "{} bytes are not a swarm snapshot: {e}",
                 bytes.len()
             ))
         })?;
-        if st.format != STATE_FORMAT {
-            return Err(bad(format!(
-                "swarm state format {} (this build reads {STATE_FORMAT})",
-                st.format
-            )));
-        }
         if st.shape < 0 || st.shape as usize >= self.library.len() {
             return Err(bad(format!("shape index {} out of range", st.shape)));
         }

@@ -166,6 +166,10 @@ def test_world_component():
     np.testing.assert_allclose(out, x, atol=1e-3)  # odometry estimate vs truth
     with pytest.raises(isoswarm.ComponentError, match="not a whole multiple"):
         w.do_step(1.0, 0.01)
+    # A call that would step for hours is refused, and the world is still there.
+    with pytest.raises(isoswarm.ComponentError, match="above the limit of 1e6"):
+        w.do_step(1.0, 1e6)
+    assert w.time == pytest.approx(1.0)
     with pytest.raises(isoswarm.ComponentError, match="'true_x' \\(output\\) cannot be set"):
         w.set("true_x", np.zeros(3))
     with pytest.raises(isoswarm.ComponentError, match="not a world component snapshot"):
@@ -292,6 +296,20 @@ def test_world_restore_refuses_other_worlds_and_changes_nothing():
         w.restore(_world(n=3).snapshot())
     with pytest.raises(isoswarm.ComponentError, match="seed 9, this world 3"):
         w.restore(_world(seed=9).snapshot())
-    with pytest.raises(isoswarm.ComponentError, match="not a world component snapshot"):
+    with pytest.raises(isoswarm.ComponentError, match="checksum"):
         w.restore(before[: len(before) // 3])
     assert w.snapshot() == before
+
+
+def test_snapshots_with_any_byte_flipped_are_refused_and_change_nothing(ctrl):
+    ctrl.do_step(0.0, 0.1)
+    w = _world()
+    w.do_step(0.0, 0.1)
+    for component in (ctrl, w):
+        state = component.snapshot()
+        for i in range(len(state)) if len(state) < 20_000 else range(0, len(state), 97):
+            bad = bytearray(state)
+            bad[i] ^= 0x01
+            with pytest.raises(isoswarm.ComponentError):
+                component.restore(bytes(bad))
+        assert component.snapshot() == state

@@ -13,6 +13,7 @@ use isoswarm_core::component::{
 };
 use isoswarm_core::frame::{SensorFrame, WheelSpeeds};
 use isoswarm_core::scenario::Scenario;
+use isoswarm_core::sealed;
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -67,12 +68,12 @@ const TRUTH: &[(&str, &str, &str)] = &[
 ];
 
 /// Version of the [`WorldComponent`] snapshot layout.
-const STATE_FORMAT: u32 = 1;
+const STATE_TAG: [u8; 4] = *b"ISWC";
+const STATE_FORMAT: u32 = 2;
 
 /// What [`Component::snapshot`] writes (borrowing), read back as [`State`].
 #[derive(Serialize)]
 struct StateRef<'a> {
-    format: u32,
     world: Vec<u8>,
     frame: &'a SensorFrame,
     commands: &'a [WheelSpeeds],
@@ -84,7 +85,6 @@ struct StateRef<'a> {
 /// [`StateRef`], owned: the same fields in the same order.
 #[derive(Deserialize)]
 struct State {
-    format: u32,
     world: Vec<u8>,
     frame: SensorFrame,
     commands: Vec<WheelSpeeds>,
@@ -467,6 +467,8 @@ impl Component for WorldComponent {
             )));
         }
         let h = self.config.dt;
+        isoswarm_core::limits::check_steps_per_call(dt, h, "physics step")
+            .map_err(ComponentError::InvalidStep)?;
         let steps = (dt / h).round();
         if steps < 1.0 || (steps * h - dt).abs() > 1e-9 * dt.max(1.0) {
             return Err(ComponentError::InvalidStep(format!(
@@ -511,7 +513,6 @@ impl Component for WorldComponent {
     /// outputs (sensing draws noise, so they cannot be re-sensed) and the time.
     fn snapshot(&self) -> Vec<u8> {
         let s = StateRef {
-            format: STATE_FORMAT,
             world: self.world.snapshot(),
             frame: &self.frame,
             commands: &self.commands,
@@ -519,25 +520,22 @@ impl Component for WorldComponent {
             force_y: &self.force_y,
             time: self.time,
         };
-        postcard::to_stdvec(&s).expect("the world component state is always serialisable")
+        let out = postcard::to_extend(&s, sealed::begin(STATE_TAG, STATE_FORMAT))
+            .expect("the world component state is always serialisable");
+        sealed::finish(out)
     }
 
     /// Takes a snapshot of a world component of the same configuration and robot count; on
     /// error nothing changes.
     fn restore(&mut self, bytes: &[u8]) -> Result<(), ComponentError> {
         let bad = ComponentError::BadSnapshot;
-        let s: State = postcard::from_bytes(bytes).map_err(|e| {
+        let body = sealed::open(STATE_TAG, STATE_FORMAT, "world component", bytes).map_err(bad)?;
+        let s: State = postcard::from_bytes(body).map_err(|e| {
             bad(format!(
                 "{} bytes are not a world component snapshot: {e}",
                 bytes.len()
             ))
         })?;
-        if s.format != STATE_FORMAT {
-            return Err(bad(format!(
-                "world component state format {} (this build reads {STATE_FORMAT})",
-                s.format
-            )));
-        }
         let n = self.robots();
         let k = self.frame.max_neighbours;
         if s.frame.len() != n

@@ -133,11 +133,11 @@ fn garbage_and_mismatched_snapshots_are_errors_that_change_nothing() {
     let err = |r: Result<(), WorldError>| r.unwrap_err().to_string();
 
     let e = err(w.restore(b"not a snapshot"));
-    assert!(e.contains("snapshot tag"), "{e}");
+    assert!(e.contains("not a world snapshot"), "{e}");
     let mut truncated = before.clone();
     truncated.truncate(before.len() / 2);
     let e = err(w.restore(&truncated));
-    assert!(e.contains("do not decode"), "{e}");
+    assert!(e.contains("checksum"), "{e}");
 
     let mut other = PhysicsWorld::new(config(3)).unwrap();
     for p in &poses()[..5] {

@@ -1,5 +1,5 @@
-"""Wrong call orders and bad arguments get error statuses and log messages, and never take the
-host process down. The calls run in a subprocess that loads the FMU's binary with ctypes."""
+"""Wrong call orders and bad arguments (including finite inputs too large to give finite
+commands) get error statuses and log messages, and never take the host process down. The calls run in a subprocess that loads the FMU's binary with ctypes."""
 
 import json
 import subprocess
@@ -56,6 +56,8 @@ SCRIPT = textwrap.dedent(r'''
     out["null_values"] = lib.fmi2SetReal(c, Vr(vr_x1), 1, None)
     out["set_output"] = lib.fmi2SetReal(c, Vr(0), 1, Real(1.0))
     out["negative_step"] = lib.fmi2DoStep(c, 0.0, -0.1, 1)
+    out["huge_set"] = lib.fmi2SetReal(c, Vr(vr_x1), 1, Real(1e308))
+    out["huge_step"] = lib.fmi2DoStep(c, 0.0, 0.1, 1)
     out["good_set"] = lib.fmi2SetReal(c, Vr(vr_x1), 1, Real(0.5))
     out["good_step"] = lib.fmi2DoStep(c, 0.0, 0.1, 1)
     out["terminate"] = lib.fmi2Terminate(c)
@@ -83,14 +85,15 @@ def test_misuse_gives_errors_and_the_process_survives(fmu_path, model, real_inpu
     assert out["bad_guid"] is None and out["model_exchange"] is None and out["null_name"] is None
     assert out["instantiated"]
     for k in ["null_instance_step", "step_before_init", "exit_before_enter", "unknown_vr",
-              "nan_input", "null_values", "set_output", "negative_step",
+              "nan_input", "null_values", "set_output", "negative_step", "huge_step",
               "step_after_terminate"]:
         assert out[k] == ERROR, (k, out[k])
-    for k in ["enter", "exit", "good_set", "good_step", "terminate", "reset",
+    for k in ["enter", "exit", "huge_set", "good_set", "good_step", "terminate", "reset",
               "enter_after_reset"]:
         assert out[k] == OK, (k, out[k])
     text = "\n".join(out["messages"])
     assert "fmi2DoStep is not allowed in state Instantiated" in text
     assert "unknown value reference 99999999" in text
     assert "NaN is not finite" in text
+    assert "too large for the field or the gains" in text  # finite inputs, infinite commands
     assert "does not match" in text  # the bad GUID

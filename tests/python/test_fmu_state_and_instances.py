@@ -1,5 +1,6 @@
 """FMU states: rolling a step back reproduces it; a serialised state restored in a fresh
-process continues exactly as the original; several instances in one process are independent.
+process continues exactly as the original; a serialised state with any byte changed is refused;
+several instances in one process are independent.
 The controller is coupled with a Python unicycle plant through FMPy's step API."""
 
 import json
@@ -12,7 +13,7 @@ import numpy as np
 import pytest
 
 from conftest import DT, inputs_at, reference
-from fmu_helpers import OUTPUTS, Controller
+from fmu_helpers import OUTPUTS, Controller, Swarm
 
 N = 5
 
@@ -125,3 +126,28 @@ def test_two_instances_in_one_process_are_independent(fmu_path):
                 np.testing.assert_allclose(ob[name], rb[name], rtol=0, atol=1e-9)
     a.free()
     b.free()
+
+
+@pytest.mark.parametrize("model,fmi", [("controller", 2), ("controller", 3), ("swarm", 2)])
+def test_a_serialised_state_with_any_byte_flipped_is_refused(fmu_path, model, fmi):
+    c = (Controller if model == "controller" else Swarm)(fmu_path(model, fmi, N))
+    if model == "controller":
+        c.set_inputs(inputs_at(0.0, N))
+    c.step(0.0, DT)
+    blob = c.serialize(c.get_state())
+    # Every byte of a controller state; a spread of a few hundred of the larger swarm state.
+    where = range(len(blob)) if model == "controller" else range(0, len(blob), len(blob) // 300)
+    refused = 0
+    for i in where:
+        bad = bytearray(blob)
+        bad[i] ^= 0x10
+        try:
+            c.deserialize(bytes(bad))
+        except Exception as e:  # FMPy raises its own exception type for an fmiError status
+            assert "Error" in type(e).__name__ or "error" in str(e).lower(), e
+            refused += 1
+    assert refused == len(where), f"{len(where) - refused} of {len(where)} flipped states accepted"
+    # The intact state still deserialises, and the instance still steps.
+    c.set_state(c.deserialize(blob))
+    c.step(DT, DT)
+    c.free()

@@ -174,6 +174,8 @@ def test_swarm_refuses_bad_steps_shapes_and_transforms(fmu_path):
         c.set_real("transform.scale", [0.0])
     with pytest.raises(Exception):
         c.set_real("transform.x", [float("nan")])
+    with pytest.raises(Exception):
+        c.step(0.0, 1e9)  # 10^10 controller periods in one call: refused, not run for days
     c.step(0.0, 0.2)  # two controller periods: fine
     assert c.get_scalar("energy") > 0
     c.free()

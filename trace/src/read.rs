@@ -738,6 +738,19 @@ impl TraceReader {
             };
             self.meta.robots = count("robots");
             self.meta.max_neighbours = count("max_neighbours");
+            // Counts that size the reader's and a replay's buffers, checked before either
+            // allocates (0: not recorded).
+            if self.meta.robots > 0 {
+                isoswarm_core::limits::check_robots("robots", self.meta.robots)
+                    .and_then(|()| {
+                        isoswarm_core::limits::check_neighbours(
+                            "max_neighbours",
+                            self.meta.max_neighbours,
+                            self.meta.robots,
+                        )
+                    })
+                    .map_err(|e| bad(metadata_names::ISOSWARM, e))?;
+            }
             self.meta.control_dt = match m.metadata.get("control_dt") {
                 None => None,
                 Some(v) => match v.parse::<f64>() {

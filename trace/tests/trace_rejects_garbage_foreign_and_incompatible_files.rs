@@ -1,6 +1,6 @@
 //! Files that are not isoswarm traces give one-line errors naming the problem: garbage, an
 //! empty file, an MCAP file without the controller channels, a controller channel with an
-//! unknown schema, and an incompatible trace format version.
+//! unknown schema, an incompatible trace format version, and counts no reader could hold.
 
 mod trace_support;
 
@@ -17,21 +17,34 @@ fn open_err(path: &std::path::Path) -> TraceError {
     e
 }
 
-/// Writes an MCAP file with `metadata` and one channel per (topic, schema name, encoding).
+/// Writes an MCAP file with `metadata` (a format version) and one channel per (topic, schema
+/// name, encoding).
 fn write_mcap(
     name: &str,
     metadata: Option<&str>,
     channels: &[(&str, &str, &str)],
 ) -> std::path::PathBuf {
+    write_mcap_with(name, metadata, &[], channels)
+}
+
+/// [`write_mcap`] with more entries in the isoswarm metadata record.
+fn write_mcap_with(
+    name: &str,
+    metadata: Option<&str>,
+    entries: &[(&str, &str)],
+    channels: &[(&str, &str, &str)],
+) -> std::path::PathBuf {
     let path = temp_path(name);
     let mut w = mcap::Writer::new(BufWriter::new(std::fs::File::create(&path).unwrap())).unwrap();
     if let Some(version) = metadata {
+        let mut metadata = BTreeMap::from([
+            ("format_version".to_string(), version.to_string()),
+            ("crate_version".to_string(), "9.9.9".to_string()),
+        ]);
+        metadata.extend(entries.iter().map(|(k, v)| (k.to_string(), v.to_string())));
         w.write_metadata(&Metadata {
             name: "isoswarm".into(),
-            metadata: BTreeMap::from([
-                ("format_version".to_string(), version.to_string()),
-                ("crate_version".to_string(), "9.9.9".to_string()),
-            ]),
+            metadata,
         })
         .unwrap();
     }
@@ -120,4 +133,28 @@ fn an_incompatible_format_version_is_refused() {
     assert!(matches!(e, TraceError::IncompatibleVersion { .. }), "{e}");
     let msg = e.to_string();
     assert!(msg.contains("version 99") && msg.contains("9.9.9"), "{msg}");
+}
+
+#[test]
+fn robot_counts_no_reader_could_hold_are_refused_before_reading() {
+    let channels = [(
+        "/controller/inputs",
+        "isoswarm.ControllerInputs",
+        "protobuf",
+    )];
+    for (robots, k, named) in [
+        ("1000000000", "8", "robots 1000000000"),
+        ("1e30", "8", "above the limit"),
+        ("55", "18446744073709551615", "max_neighbours"),
+    ] {
+        let path = write_mcap_with(
+            "huge.mcap",
+            Some("1"),
+            &[("robots", robots), ("max_neighbours", k)],
+            &channels,
+        );
+        let e = open_err(&path);
+        assert!(matches!(e, TraceError::BadMetadata { .. }), "{e}");
+        assert!(e.to_string().contains(named), "{e}");
+    }
 }

@@ -18,6 +18,20 @@ pub(super) fn fit(
         message,
     };
     validate_sampling(sampling, dense.len()).map_err(invalid)?;
+    let total = [
+        sampling.on_curve,
+        sampling.inside,
+        sampling.outside,
+        sampling.far_field.as_ref().map_or(0, |f| f.count),
+        explicit.len(),
+    ]
+    .iter()
+    .fold(0usize, |a, &b| a.saturating_add(b));
+    crate::limits::check_constraints(
+        "sampling (on_curve + inside + outside + far_field.count) with the [[constraint]] tables",
+        total,
+    )
+    .map_err(invalid)?;
     // Fixed constraints: the far-field ring and the explicit ones.
     let mut fixed = Vec::new();
     if let Some(ff) = &sampling.far_field {

@@ -1,13 +1,15 @@
 //! The whole world as bytes, and a world rebuilt or rolled back from them, bit for bit.
 
+use isoswarm_core::sealed;
 use rapier2d::prelude::RigidBodyHandle;
 
 use super::step::{StepScratch, Todo};
 use super::{PhysicsWorld, derived};
 use crate::error::WorldError;
 
-/// First bytes of a [`PhysicsWorld::snapshot`]: format name and version.
-const SNAPSHOT_MAGIC: &[u8; 8] = b"ISWORLD2";
+/// Kind and format version of a sealed [`PhysicsWorld::snapshot`].
+const SNAPSHOT_TAG: [u8; 4] = *b"ISWD";
+const SNAPSHOT_FORMAT: u32 = 3;
 
 /// [`WorldConfig`](crate::config::WorldConfig) through its TOML text (Rust prints floats so that they read back exactly).
 pub(super) mod config_as_toml {
@@ -31,26 +33,19 @@ impl PhysicsWorld {
     /// flags), both noise generators mid-stream, and the time.
     ///
     /// [`Self::restore`] or [`Self::from_snapshot`] of these bytes continues bit for bit as this
-    /// world would. The format is postcard behind an 8-byte tag; it is meant for this build (a
+    /// world would. The format is postcard, sealed with a tag, a version and a checksum ([`isoswarm_core::sealed`]); it is meant for this build (a
     /// rollback, an FMU state), not as an archive format across versions.
     pub fn snapshot(&self) -> Vec<u8> {
-        let out = SNAPSHOT_MAGIC.to_vec();
+        let out = sealed::begin(SNAPSHOT_TAG, SNAPSHOT_FORMAT);
         // Serialising plain data into a Vec cannot fail.
-        postcard::to_extend(self, out).expect("the world state is always serialisable")
+        let out = postcard::to_extend(self, out).expect("the world state is always serialisable");
+        sealed::finish(out)
     }
 
     /// A world rebuilt from [`Self::snapshot`] bytes (any configuration, any slot count).
     pub fn from_snapshot(bytes: &[u8]) -> Result<Self, WorldError> {
         let bad = |m: String| WorldError::BadSnapshot(m);
-        let body = bytes
-            .strip_prefix(SNAPSHOT_MAGIC.as_slice())
-            .ok_or_else(|| {
-                bad(format!(
-                    "{} bytes that do not start with the world snapshot tag {:?}",
-                    bytes.len(),
-                    std::str::from_utf8(SNAPSHOT_MAGIC).unwrap_or_default()
-                ))
-            })?;
+        let body = sealed::open(SNAPSHOT_TAG, SNAPSHOT_FORMAT, "world", bytes).map_err(bad)?;
         let mut w: PhysicsWorld = postcard::from_bytes(body)
             .map_err(|e| bad(format!("the {} bytes do not decode: {e}", bytes.len())))?;
         w.config
