@@ -313,6 +313,12 @@ fn run(args: RunArgs) -> Result<i32> {
             .expect("static template")
             .progress_chars("=> "),
     );
+    // A set-up stage that lasts more than a second is named, so a long set-up is not taken
+    // for a hang.
+    let shown = bar.clone();
+    let watch = isoswarm_core::stage::watch(std::time::Duration::from_secs(1), move |stage| {
+        shown.suspend(|| eprintln!("set-up: {stage}…"))
+    });
     let run = isoswarm_run::run_in_folder(&s, &out, &stop.flag, |p| {
         if p.steps % 10 == 0 {
             let rtf = p.t / p.wall_s.max(1e-9);
@@ -320,6 +326,7 @@ fn run(args: RunArgs) -> Result<i32> {
             bar.set_message(format!("t = {:.0} s, real-time factor {rtf:.0}", p.t));
         }
     });
+    drop(watch);
     bar.finish_and_clear();
     let mut run = run?;
     say!(

@@ -43,6 +43,7 @@ pub mod sealed;
 pub mod sensing;
 pub mod shapes;
 pub mod sim;
+pub mod stage;
 
 pub use component::{Component, Variable, VariableTable};
 pub use controller::{LibraryEntry, SwarmController};

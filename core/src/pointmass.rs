@@ -140,6 +140,7 @@ impl InitialDistribution {
             message: m,
         };
         self.validate().map_err(bad)?;
+        crate::stage::enter(|| format!("placing {n} robots"));
         let mut out = Vec::with_capacity(n);
         match self {
             Self::Uniform {

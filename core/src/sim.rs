@@ -613,6 +613,13 @@ pub fn resolve_schedule(s: &Scenario) -> Result<ResolvedSchedule, ScenarioError>
     }
     // Built side by side: refining a letter's constraints takes a few tenths of a second, the
     // largest part of a run's set-up. The first failure in schedule order is the one reported.
+    crate::stage::enter(|| {
+        let names: Vec<&str> = first_use
+            .iter()
+            .map(|e| e.shape.get_ref().as_str())
+            .collect();
+        format!("sampling and fitting the shapes {}", names.join(", "))
+    });
     let built: Vec<Result<Shape, _>> = first_use
         .par_iter()
         .map(|e| Shape::load(e.shape.get_ref()))
@@ -664,6 +671,7 @@ pub fn point_mass_runner(
     let (library, phases, shapes) = resolve_schedule(s)?;
     let mut plant = s.point_mass;
     plant.arena = Some(s.arena);
+    crate::stage::enter(|| format!("building the point-mass world and controller for {n} robots"));
     let world = PointMassWorld::new(plant, &poses);
     let params = crate::params::ControllerParams {
         seed: s.seed,

@@ -150,3 +150,45 @@ fn shapes_and_fits_of_more_constraints_than_one_fit_takes_are_refused() {
     let e = ImplicitFunction::fit(&many).unwrap_err().to_string();
     assert!(e.contains("4097") && e.contains("4096"), "{e}");
 }
+
+#[test]
+fn outlines_that_would_densify_into_billions_of_points_are_refused() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../models/shapes/G.toml"
+    ))
+    .unwrap();
+    assert!(text.contains("rounding = 0.6"));
+    let e = Shape::from_toml_str(
+        &text.replace("rounding = 0.6", "rounding = 1e-300"),
+        "G.toml",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("rounding = 1e-300") && e.contains("limit"),
+        "{e}"
+    );
+    let huge = "name = \"huge\"\n[sampling]\non_curve = 6\n[[outline]]\npoints = [[0.0, 0.0], [1e300, 0.0], [0.0, 1e300]]\n";
+    let e = Shape::from_toml_str(huge, "huge.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("points, above the limit"), "{e}");
+}
+
+#[test]
+fn offset_counts_whose_sum_overflows_are_refused() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../models/shapes/G.toml"
+    ))
+    .unwrap();
+    assert!(text.contains("inside = 14"));
+    let e = Shape::from_toml_str(
+        &text.replace("inside = 14", "inside = 18446744073709551615"),
+        "G.toml",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("exceeds sampling.on_curve"), "{e}");
+}

@@ -173,6 +173,7 @@ pub fn er1_runner_over(
         .sample(n, s.seed)
         .map_err(|e| s.error_at(None, format!("[robots] {e}")))?;
     let params = er1_controller_params(s, &robot);
+    isoswarm_core::stage::enter(|| format!("adding {n} ER1 robots to the rapier world"));
     let mut world =
         PhysicsWorld::new(world_config(s, robot)).map_err(|e| s.error_at(None, e.to_string()))?;
     for (i, p) in poses.iter().enumerate() {
@@ -185,6 +186,7 @@ pub fn er1_runner_over(
                 )
             })?;
     }
+    isoswarm_core::stage::enter(|| format!("building the controller for {n} robots"));
     let ctrl = SwarmController::new(n, s.sensing.max_neighbours, params, library)
         .map_err(|e| s.error_at(None, e.to_string()))?;
     Runner::new(Er1Plant::new(world), ctrl, settings_of(s), phases)

@@ -103,6 +103,7 @@ fn go<P: Plant>(
         .collect();
     let dt = runner.settings.control_dt;
     let trace_path = out.join("trace.mcap");
+    isoswarm_core::stage::enter(|| "starting the trace".into());
     let meta = RecordingMeta::from_scenario(s, &runner.controller, glyph);
     let mut rec = Recorder::create(
         &trace_path,
@@ -111,6 +112,7 @@ fn go<P: Plant>(
         &runner.controller,
     )?;
     let mut phase_ends = Vec::new();
+    isoswarm_core::stage::done();
     let started = Instant::now();
     let setup_s = (started - wall).as_secs_f64();
     let run = record::run_recorded(&mut runner, &mut rec, s.duration_s(), stop, |r, _| {

@@ -190,11 +190,11 @@ pub(super) fn validate_sampling(s: &Sampling, outlines: usize) -> Result<(), Str
             s.normal_offset
         ));
     }
-    if s.inside + s.outside > s.on_curve {
+    if s.inside as u128 + s.outside as u128 > s.on_curve as u128 {
         return Err(format!(
             "sampling.inside + sampling.outside = {} exceeds sampling.on_curve = {}: the \
              offsets are placed at on-curve points",
-            s.inside + s.outside,
+            s.inside as u128 + s.outside as u128,
             s.on_curve
         ));
     }
@@ -261,6 +261,28 @@ pub(super) fn densify(o: &OutlineSpec) -> Result<Vec<[f64; 2]>, String> {
     }
     if o.rounding.is_some() && !o.smooth {
         return Err("`rounding` needs `smooth = true`".into());
+    }
+    // A spline through the points has two dense points per DENSE_SPACING of chord and at
+    // least four per segment, and `rounding` adds a control point every 2·rounding: counted
+    // before any is made.
+    let perimeter: f64 = (0..pts.len())
+        .map(|i| {
+            let (a, b) = (pts[i], pts[(i + 1) % pts.len()]);
+            (b[0] - a[0]).hypot(b[1] - a[1])
+        })
+        .sum();
+    let rounding_points = o
+        .rounding
+        .map_or(0.0, |t| perimeter / (2.0 * t) + pts.len() as f64);
+    let samples = 2.0 * perimeter / geometry::DENSE_SPACING + 4.0 * rounding_points;
+    if !(samples <= crate::limits::MAX_OUTLINE_SAMPLES) {
+        return Err(format!(
+            "its {perimeter:.3e} m of outline{} make {samples:.3e} points, above the limit of {:e} \
+             for one outline",
+            o.rounding
+                .map_or(String::new(), |t| format!(" with rounding = {t:e} m")),
+            crate::limits::MAX_OUTLINE_SAMPLES
+        ));
     }
     let dense = match (o.smooth, o.corner_radius) {
         (true, Some(_)) => {
