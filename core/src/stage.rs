@@ -4,18 +4,14 @@
 //! mistaken for a hang. With no watcher, naming a stage costs one atomic load.
 //!
 //! ```
-//! use std::sync::{Arc, Mutex};
 //! use std::time::Duration;
 //! use isoswarm_core::stage;
 //!
-//! let seen = Arc::new(Mutex::new(Vec::new()));
-//! let log = seen.clone();
-//! let watch = stage::watch(Duration::from_millis(50), move |s| log.lock().unwrap().push(s.to_string()));
+//! let watch = stage::watch(Duration::from_secs(1), |s| eprintln!("set-up: {s}…"));
 //! stage::enter(|| "placing 4 robots".into());
-//! std::thread::sleep(Duration::from_millis(300));
+//! // … the set-up's work …
 //! stage::done();
 //! drop(watch);
-//! assert_eq!(*seen.lock().unwrap(), ["placing 4 robots"]);
 //! ```
 
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -67,10 +63,7 @@ pub fn watch(after: Duration, report: impl Fn(&str) + Send + 'static) -> Watch {
                 .unwrap_or_else(|e| e.into_inner())
                 .0;
             let current = CURRENT.lock().unwrap_or_else(|e| e.into_inner()).clone();
-            if let Some((name, since, seq)) = current
-                && reported != Some(seq)
-                && since.elapsed() >= after
-            {
+            if let Some((name, seq)) = due(current, reported, after, Instant::now()) {
                 reported = Some(seq);
                 report(&name);
             }
@@ -82,6 +75,17 @@ pub fn watch(after: Duration, report: impl Fn(&str) + Send + 'static) -> Watch {
     }
 }
 
+/// The stage to report now, if the current one has lasted `after` and is not reported yet.
+fn due(
+    current: Option<(String, Instant, u64)>,
+    reported: Option<u64>,
+    after: Duration,
+    now: Instant,
+) -> Option<(String, u64)> {
+    let (name, since, seq) = current?;
+    (reported != Some(seq) && now.saturating_duration_since(since) >= after).then_some((name, seq))
+}
+
 impl Drop for Watch {
     fn drop(&mut self) {
         *self.stop.0.lock().unwrap_or_else(|e| e.into_inner()) = true;
@@ -90,5 +94,46 @@ impl Drop for Watch {
             let _ = t.join();
         }
         WATCHERS.fetch_sub(1, Ordering::Relaxed);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_stage_is_reported_once_when_it_has_lasted_the_threshold() {
+        let t0 = Instant::now();
+        let second = Duration::from_secs(1);
+        let stage = Some(("fitting".to_string(), t0, 3));
+        assert_eq!(due(stage.clone(), None, second, t0 + second / 2), None);
+        assert_eq!(
+            due(stage.clone(), None, second, t0 + second),
+            Some(("fitting".to_string(), 3))
+        );
+        assert_eq!(due(stage.clone(), Some(3), second, t0 + 5 * second), None);
+        // The next stage is reported on its own clock.
+        let next = Some(("placing".to_string(), t0 + 5 * second, 4));
+        assert_eq!(due(next.clone(), Some(3), second, t0 + 5 * second), None);
+        assert!(due(next, Some(3), second, t0 + 6 * second).is_some());
+        assert_eq!(due(None, None, second, t0 + 9 * second), None);
+    }
+
+    #[test]
+    fn stages_are_recorded_only_while_watched() {
+        // Other tests in this process may watch; this one only checks the unwatched path
+        // leaves nothing behind when no watcher exists at all.
+        if WATCHERS.load(Ordering::Relaxed) == 0 {
+            enter(|| panic!("a stage's name is built only when someone watches"));
+        }
+        let w = watch(Duration::from_secs(3600), |_| {});
+        enter(|| "building".into());
+        assert_eq!(
+            CURRENT.lock().unwrap().as_ref().map(|c| c.0.as_str()),
+            Some("building")
+        );
+        done();
+        assert!(CURRENT.lock().unwrap().is_none());
+        drop(w);
     }
 }

@@ -275,7 +275,7 @@ pub(super) fn densify(o: &OutlineSpec) -> Result<Vec<[f64; 2]>, String> {
         .rounding
         .map_or(0.0, |t| perimeter / (2.0 * t) + pts.len() as f64);
     let samples = 2.0 * perimeter / geometry::DENSE_SPACING + 4.0 * rounding_points;
-    if !(samples <= crate::limits::MAX_OUTLINE_SAMPLES) {
+    if samples.is_nan() || samples > crate::limits::MAX_OUTLINE_SAMPLES {
         return Err(format!(
             "its {perimeter:.3e} m of outline{} make {samples:.3e} points, above the limit of {:e} \
              for one outline",
