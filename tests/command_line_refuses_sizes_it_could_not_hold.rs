@@ -60,3 +60,29 @@ fn a_run_of_a_hundred_billion_robots_is_refused_naming_the_flag() {
     );
     assert!(!d.join("out").exists());
 }
+
+#[test]
+fn the_robot_limit_is_set_from_the_environment_and_a_bad_setting_is_named() {
+    let run = |limit: &str| {
+        let d = tmp(&format!("env-{}", limit.len()));
+        let out = Command::new(env!("CARGO_BIN_EXE_isoswarm"))
+            .args(["run", "grasp", "--duration", "0.1", "--out"])
+            .arg(d.join("out"))
+            .env("ISOSWARM_MAX_ROBOTS", limit)
+            .output()
+            .unwrap();
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let (code, err) = run("10");
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("55 is above the limit of 10 robots (ISOSWARM_MAX_ROBOTS"),
+        "{err}"
+    );
+    let (code, err) = run("lots");
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("ISOSWARM_MAX_ROBOTS = \"lots\""), "{err}");
+}

@@ -5,7 +5,7 @@ use thiserror::Error;
 /// Why a thin-plate-spline fit (or a set of function parameters) was refused.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum FitError {
-    /// More constraints than one fit accepts ([`crate::limits::MAX_CONSTRAINTS`]).
+    /// More constraints than one fit accepts ([`crate::limits::max_constraints`]).
     #[error("{count} constraint points are above the limit of {limit} for one fit")]
     TooManyPoints {
         /// Number of constraints given.

@@ -230,11 +230,10 @@ impl ImplicitFunction {
         if m < 3 {
             return Err(FitError::TooFewPoints { count: m });
         }
-        if m > crate::limits::MAX_CONSTRAINTS {
-            return Err(FitError::TooManyPoints {
-                count: m,
-                limit: crate::limits::MAX_CONSTRAINTS,
-            });
+        // An unreadable ISOSWARM_MAX_CONSTRAINTS is reported where files are checked.
+        let limit = crate::limits::max_constraints().unwrap_or(crate::limits::MAX_CONSTRAINTS);
+        if m > limit {
+            return Err(FitError::TooManyPoints { count: m, limit });
         }
         if constraints.iter().all(|c| c.value == 0.0) {
             return Err(FitError::NoOffCurveConstraint { count: m });

@@ -14,9 +14,12 @@
 //! | constraints of one fit | [`MAX_CONSTRAINTS`] | shape files (sampled and explicit), every fit |
 //!
 //! Each limit is far above any run that finishes in a day on one machine; the error says which
-//! value broke which limit, and where the value came from.
+//! value broke which limit, and where the value came from. Together they keep one run's memory
+//! to a few GB. The two a user could outgrow on a large machine are set from the environment:
+//! `ISOSWARM_MAX_ROBOTS` and `ISOSWARM_MAX_CONSTRAINTS` (read once per process).
 
-/// Most robots in one swarm: about 2 GB of controller, world and metric state.
+/// Most robots in one swarm by default ([`max_robots`]): about 2 GB of controller, world and
+/// metric state.
 pub const MAX_ROBOTS: usize = 1_000_000;
 
 /// Most neighbours each robot senses.
@@ -50,15 +53,48 @@ pub fn check_steps_per_call(dt: f64, period: f64, what: &str) -> Result<(), Stri
 /// Most points one outline of a shape file is densified into (1 cm apart: 20 km of outline).
 pub const MAX_OUTLINE_SAMPLES: f64 = 2e6;
 
-/// Most constraints of one thin-plate-spline fit: its dense (n+3)² system is 134 MB and takes
-/// seconds to solve at this size (the shipped shapes use 80–180).
+/// Most constraints of one thin-plate-spline fit by default ([`max_constraints`]): its dense
+/// (n+3)² system is 134 MB and takes seconds to solve at this size (the shipped shapes use
+/// 80–180).
 pub const MAX_CONSTRAINTS: usize = 4096;
+
+/// A limit: `default`, or the value of the environment variable `var` when it is set.
+fn from_env(var: &'static str, default: usize) -> Result<usize, String> {
+    match std::env::var(var) {
+        Err(_) => Ok(default),
+        Ok(v) => v
+            .trim()
+            .parse::<usize>()
+            .ok()
+            .filter(|&n| n > 0)
+            .ok_or_else(|| format!("{var} = {v:?} is not a positive whole number")),
+    }
+}
+
+/// The robot limit in force: [`MAX_ROBOTS`] unless `ISOSWARM_MAX_ROBOTS` sets another.
+pub fn max_robots() -> Result<usize, String> {
+    static LIMIT: std::sync::OnceLock<Result<usize, String>> = std::sync::OnceLock::new();
+    LIMIT
+        .get_or_init(|| from_env("ISOSWARM_MAX_ROBOTS", MAX_ROBOTS))
+        .clone()
+}
+
+/// The constraint limit in force: [`MAX_CONSTRAINTS`] unless `ISOSWARM_MAX_CONSTRAINTS` sets
+/// another.
+pub fn max_constraints() -> Result<usize, String> {
+    static LIMIT: std::sync::OnceLock<Result<usize, String>> = std::sync::OnceLock::new();
+    LIMIT
+        .get_or_init(|| from_env("ISOSWARM_MAX_CONSTRAINTS", MAX_CONSTRAINTS))
+        .clone()
+}
 
 /// Checks a constraint count; `what` names where it came from.
 pub fn check_constraints(what: &str, n: usize) -> Result<(), String> {
-    if n > MAX_CONSTRAINTS {
+    let limit = max_constraints()?;
+    if n > limit {
         return Err(format!(
-            "{what} makes {n} constraints, above the limit of {MAX_CONSTRAINTS} for one fit"
+            "{what} makes {n} constraints, above the limit of {limit} for one fit \
+             (ISOSWARM_MAX_CONSTRAINTS sets it)"
         ));
     }
     Ok(())
@@ -69,9 +105,10 @@ pub fn check_robots(what: &str, n: usize) -> Result<(), String> {
     if n == 0 {
         return Err(format!("{what} must be at least 1, got 0"));
     }
-    if n > MAX_ROBOTS {
+    let limit = max_robots()?;
+    if n > limit {
         return Err(format!(
-            "{what} {n} is above the limit of {MAX_ROBOTS} robots"
+            "{what} {n} is above the limit of {limit} robots (ISOSWARM_MAX_ROBOTS sets it)"
         ));
     }
     Ok(())
