@@ -6,7 +6,7 @@
 //! committed and replayed first on every run; each crash found also gets a named test where
 //! the fix is.
 //!
-//! Each target runs 48 cases by default (seeded, so every run of the test command tries the
+//! Each target runs 256 cases by default (seeded, so every run of the test command tries the
 //! same inputs); `ISOSWARM_FUZZ_CASES=100000 cargo test --release --test
 //! inputs_from_a_mutated_corpus_never_crash` runs as many as you like, and
 //! `PROPTEST_RNG_SEED=<n>` another sequence.
@@ -19,7 +19,7 @@ use isoswarm_trace::import::import_poses;
 use isoswarm_trace::read::TraceReader;
 use isoswarm_trace::replay::{ReplayOptions, replay};
 use proptest::prelude::*;
-use proptest::test_runner::{Config, FileFailurePersistence, RngAlgorithm};
+use proptest::test_runner::{Config, FileFailurePersistence, RngAlgorithm, RngSeed};
 
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -45,13 +45,18 @@ fn config() -> Config {
     let cases = std::env::var("ISOSWARM_FUZZ_CASES")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(48);
+        .unwrap_or(256);
     Config {
         cases,
         failure_persistence: Some(Box::new(FileFailurePersistence::WithSource(
             "proptest-regressions",
         ))),
         rng_algorithm: RngAlgorithm::ChaCha,
+        // The same inputs on every run unless PROPTEST_RNG_SEED asks for others.
+        rng_seed: match Config::default().rng_seed {
+            RngSeed::Random => RngSeed::Fixed(7_344_101),
+            chosen => chosen,
+        },
         ..Config::default()
     }
 }

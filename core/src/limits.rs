@@ -11,6 +11,7 @@
 //! | controller steps per run | [`MAX_STEPS`] | duration × `controller_hz` |
 //! | steps of one `do_step` call | [`MAX_STEPS_PER_CALL`] | the world component, the swarm FMU |
 //! | points of one densified outline | [`MAX_OUTLINE_SAMPLES`] | shape files (`points`, `rounding`) |
+//! | refinement steps of one shape | [`MAX_REFINE`] | shape files (`sampling.refine`) |
 //! | constraints of one fit | [`MAX_CONSTRAINTS`] | shape files (sampled and explicit), every fit |
 //!
 //! Each limit is far above any run that finishes in a day on one machine; the error says which
@@ -52,6 +53,9 @@ pub fn check_steps_per_call(dt: f64, period: f64, what: &str) -> Result<(), Stri
 
 /// Most points one outline of a shape file is densified into (1 cm apart: 20 km of outline).
 pub const MAX_OUTLINE_SAMPLES: f64 = 2e6;
+
+/// Most refinement steps of a shape's sampling (each refits it; the shipped shapes use 20).
+pub const MAX_REFINE: usize = 200;
 
 /// Most constraints of one thin-plate-spline fit by default ([`max_constraints`]): its dense
 /// (n+3)² system is 134 MB and takes seconds to solve at this size (the shipped shapes use

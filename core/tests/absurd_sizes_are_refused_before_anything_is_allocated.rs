@@ -192,3 +192,23 @@ fn offset_counts_whose_sum_overflows_are_refused() {
     .to_string();
     assert!(e.contains("exceeds sampling.on_curve"), "{e}");
 }
+
+#[test]
+fn a_refinement_that_would_refit_for_ever_is_refused() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../models/shapes/R.toml"
+    ))
+    .unwrap();
+    assert!(text.contains("refine = 20"));
+    let e = Shape::from_toml_str(
+        &text.replace("refine = 20", "refine = 18446744073709551615"),
+        "R.toml",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("sampling.refine") && e.contains("limit of 200"),
+        "{e}"
+    );
+}

@@ -66,7 +66,8 @@ fn to_dict<'py>(py: Python<'py>, s: &RunSummary) -> PyResult<Bound<'py, PyAny>> 
 /// overrides, into `out` (default `out/<name>/`): `trace.mcap` and `summary.json`, byte for
 /// byte those of the command line apart from wall times (the PNGs are the command line's
 /// own). Returns a dict: `summary` (what `summary.json` holds), `table` (the lines `isoswarm
-/// run` prints), `trace` and `summary_path`. The GIL is released; Ctrl-C stops the run at the
+/// run` prints), `trace` and `summary_path`. A set-up stage that lasts over a second is named
+/// on standard error, as the command line does. The GIL is released; Ctrl-C stops the run at the
 /// next step, finishes both files (`interrupted` is true in the summary) and raises
 /// `KeyboardInterrupt` with that dict as its `run` attribute.
 #[pyfunction]
@@ -93,6 +94,11 @@ pub fn run_scenario<'py>(
     let (run, path) = py
         .detach(|| {
             catch(|| -> Result<_, isoswarm_run::RunError> {
+                // As on the command line: a set-up stage that lasts over a second is named.
+                let _watch =
+                    isoswarm_core::stage::watch(std::time::Duration::from_secs(1), |stage| {
+                        eprintln!("set-up: {stage}…")
+                    });
                 let run = isoswarm_run::run_in_folder(&s, &out, &stop, |_| {
                     if !signals.keep_going() {
                         stop.store(true, Ordering::Relaxed);

@@ -190,6 +190,14 @@ pub(super) fn validate_sampling(s: &Sampling, outlines: usize) -> Result<(), Str
             s.normal_offset
         ));
     }
+    if s.refine > crate::limits::MAX_REFINE {
+        return Err(format!(
+            "sampling.refine = {} is above the limit of {} refinement steps (each refits the \
+             shape)",
+            s.refine,
+            crate::limits::MAX_REFINE
+        ));
+    }
     if s.inside as u128 + s.outside as u128 > s.on_curve as u128 {
         return Err(format!(
             "sampling.inside + sampling.outside = {} exceeds sampling.on_curve = {}: the \
