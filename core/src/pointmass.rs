@@ -147,9 +147,6 @@ impl InitialDistribution {
                 region,
                 min_separation,
             } => {
-                if !region.is_valid() {
-                    return Err(bad(format!("region {region:?} is empty or not finite")));
-                }
                 // Rejection sampling against a bucket grid of the region (set-up code, so the
                 // per-cell vectors are fine).
                 let sep = *min_separation;
@@ -201,9 +198,6 @@ impl InitialDistribution {
                 }
             }
             Self::Grid { x, y, spacing } => {
-                if !(spacing.is_finite() && *spacing > 0.0) {
-                    return Err(bad(format!("grid spacing {spacing} must be > 0")));
-                }
                 let cols = (n as f64).sqrt().ceil().max(1.0) as usize;
                 let rows = n.div_ceil(cols);
                 for i in 0..n {
@@ -229,9 +223,6 @@ impl InitialDistribution {
             Self::Poses { poses } => {
                 if poses.len() < n {
                     return Err(bad(format!("{} poses given for {n} robots", poses.len())));
-                }
-                if let Some(i) = poses.iter().position(|p| p.iter().any(|v| !v.is_finite())) {
-                    return Err(bad(format!("pose {i} is not finite")));
                 }
                 out.extend_from_slice(&poses[..n]);
             }

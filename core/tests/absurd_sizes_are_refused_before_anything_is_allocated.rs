@@ -10,6 +10,15 @@ use isoswarm_core::params::ControllerParams;
 use isoswarm_core::scenario::{Overrides, Scenario};
 use isoswarm_core::shapes::Shape;
 
+/// The text of a shipped shape file.
+fn shape_text(name: &str) -> String {
+    let path = format!(
+        "{}/../models/shapes/{name}.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    std::fs::read_to_string(path).unwrap()
+}
+
 /// `grasp` with `key = value` set in `[table]`.
 fn grasp_with(table: &str, key: &str, value: &str) -> Result<Scenario, String> {
     let mut doc: toml::Table = Scenario::builtin("grasp")
@@ -116,11 +125,7 @@ fn a_controller_for_a_billion_robots_is_refused() {
 
 #[test]
 fn shapes_and_fits_of_more_constraints_than_one_fit_takes_are_refused() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../models/shapes/G.toml"
-    ))
-    .unwrap();
+    let text = shape_text("G");
     assert!(text.contains("on_curve = 80"));
     let e = Shape::from_toml_str(
         &text.replace("on_curve = 80", "on_curve = 100000"),
@@ -153,11 +158,7 @@ fn shapes_and_fits_of_more_constraints_than_one_fit_takes_are_refused() {
 
 #[test]
 fn outlines_that_would_densify_into_billions_of_points_are_refused() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../models/shapes/G.toml"
-    ))
-    .unwrap();
+    let text = shape_text("G");
     assert!(text.contains("rounding = 0.6"));
     let e = Shape::from_toml_str(
         &text.replace("rounding = 0.6", "rounding = 1e-300"),
@@ -178,11 +179,7 @@ fn outlines_that_would_densify_into_billions_of_points_are_refused() {
 
 #[test]
 fn offset_counts_whose_sum_overflows_are_refused() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../models/shapes/G.toml"
-    ))
-    .unwrap();
+    let text = shape_text("G");
     assert!(text.contains("inside = 14"));
     let e = Shape::from_toml_str(
         &text.replace("inside = 14", "inside = 18446744073709551615"),
@@ -195,11 +192,7 @@ fn offset_counts_whose_sum_overflows_are_refused() {
 
 #[test]
 fn a_refinement_that_would_refit_for_ever_is_refused() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../models/shapes/R.toml"
-    ))
-    .unwrap();
+    let text = shape_text("R");
     assert!(text.contains("refine = 20"));
     let e = Shape::from_toml_str(
         &text.replace("refine = 20", "refine = 18446744073709551615"),
