@@ -49,7 +49,10 @@ pub struct Watch {
 
 /// Starts a watcher that calls `report` with a stage's name once it has lasted `after`.
 pub fn watch(after: Duration, report: impl Fn(&str) + Send + 'static) -> Watch {
-    WATCHERS.fetch_add(1, Ordering::Relaxed);
+    if WATCHERS.fetch_add(1, Ordering::Relaxed) == 0 {
+        // A set-up that failed before `done` while nobody watched leaves no stale stage.
+        *CURRENT.lock().unwrap_or_else(|e| e.into_inner()) = None;
+    }
     let stop = Arc::new((Mutex::new(false), Condvar::new()));
     let flag = stop.clone();
     let tick = (after / 4).max(Duration::from_millis(10));
@@ -93,7 +96,9 @@ impl Drop for Watch {
         if let Some(t) = self.thread.take() {
             let _ = t.join();
         }
-        WATCHERS.fetch_sub(1, Ordering::Relaxed);
+        if WATCHERS.fetch_sub(1, Ordering::Relaxed) == 1 {
+            *CURRENT.lock().unwrap_or_else(|e| e.into_inner()) = None;
+        }
     }
 }
 
@@ -134,6 +139,9 @@ mod tests {
         );
         done();
         assert!(CURRENT.lock().unwrap().is_none());
+        // A set-up that fails before `done` leaves nothing for the next watcher to report.
+        enter(|| "failing".into());
         drop(w);
+        assert!(CURRENT.lock().unwrap().is_none());
     }
 }
