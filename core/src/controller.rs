@@ -514,7 +514,6 @@ impl SwarmController {
             )));
         }
         let n = self.inputs.len();
-        // A vectorisable scan first; the search that names the culprit runs only if it fails.
         let fr = &self.inputs;
         let poses = [
             ("x", &fr.x),
@@ -524,18 +523,11 @@ impl SwarmController {
             ("vy", &fr.vy),
             ("omega", &fr.omega),
         ];
-        let bad = |i: usize, v: &[f64]| fr.active[i] & !v[i].is_finite();
-        let any_bad = |v: &[f64]| v.iter().zip(&fr.active).any(|(x, &a)| a & !x.is_finite());
-        if poses.iter().any(|(_, v)| any_bad(v)) {
-            // The first robot in index order, then its first variable in table order.
-            for i in 0..n {
-                if let Some((name, v)) = poses.iter().find(|(_, v)| bad(i, v)) {
-                    return Err(ComponentError::InvalidValue {
-                        name: format!("{name}[{i}]"),
-                        message: format!("{} is not finite", v[i]),
-                    });
-                }
-            }
+        if let Some((name, i, v)) = first_non_finite(&poses, &fr.active) {
+            return Err(ComponentError::InvalidValue {
+                name: format!("{name}[{i}]"),
+                message: format!("{v} is not finite"),
+            });
         }
         let p = self.params;
         let out = &mut self.outputs;
@@ -694,21 +686,17 @@ impl SwarmController {
             ("wheel_right", &out.wheel_right),
             ("f", &out.f),
         ];
-        if commands.iter().any(|(_, v)| any_bad(v)) {
-            for i in 0..n {
-                if let Some((name, v)) = commands.iter().find(|(_, v)| bad(i, v)) {
-                    let t = &self.transform;
-                    return Err(ComponentError::InvalidValue {
-                        name: format!("{name}[{i}]"),
-                        message: format!(
-                            "the output is {} from finite inputs (x[{i}] = {:e}, y[{i}] = {:e}, \
-                             vx[{i}] = {:e}, vy[{i}] = {:e}) with k = {:e}, transform (x {:e}, \
-                             y {:e}, scale {:e}): a value too large for the field or the gains",
-                            v[i], fr.x[i], fr.y[i], fr.vx[i], fr.vy[i], p.k, t.tx, t.ty, t.scale
-                        ),
-                    });
-                }
-            }
+        if let Some((name, i, v)) = first_non_finite(&commands, &fr.active) {
+            let t = &self.transform;
+            return Err(ComponentError::InvalidValue {
+                name: format!("{name}[{i}]"),
+                message: format!(
+                    "the output is {v} from finite inputs (x[{i}] = {:e}, y[{i}] = {:e}, \
+                     vx[{i}] = {:e}, vy[{i}] = {:e}) with k = {:e}, transform (x {:e}, \
+                     y {:e}, scale {:e}): a value too large for the field or the gains",
+                    fr.x[i], fr.y[i], fr.vx[i], fr.vy[i], p.k, t.tx, t.ty, t.scale
+                ),
+            });
         }
         self.time += dt;
         Ok(())
@@ -781,6 +769,25 @@ impl SwarmController {
             causality: v.causality.as_str(),
         }
     }
+}
+
+/// The first non-finite value of an active robot, as (array name, robot, value): the first
+/// robot in index order, then its first array in the order given. A vectorisable scan runs
+/// first; the search that names the culprit only when it finds one.
+fn first_non_finite<'a>(
+    arrays: &[(&'a str, &Vec<f64>)],
+    active: &[bool],
+) -> Option<(&'a str, usize, f64)> {
+    let any_bad = |v: &[f64]| v.iter().zip(active).any(|(x, &a)| a & !x.is_finite());
+    if !arrays.iter().any(|(_, v)| any_bad(v)) {
+        return None;
+    }
+    (0..active.len()).find_map(|i| {
+        arrays
+            .iter()
+            .find(|(_, v)| active[i] & !v[i].is_finite())
+            .map(|(name, v)| (*name, i, v[i]))
+    })
 }
 
 fn build_table(n: usize, k: usize, p: &ControllerParams) -> (VariableTable, Vec<Binding>) {
