@@ -1,14 +1,16 @@
-//! One physics step plus sensing for N ER1 robots on a 1 m grid, all driving; and the full
-//! coupled run (sensing, controller at 10 Hz, six physics steps at 60 Hz, metrics) of the
-//! `grasp` scenario with N robots at its density.
+//! The physics of the runs users make, beside rapier alone on the same states: the full
+//! `grasp` run as shipped, with 1,000 robots over its first 60 s and with 10,000 over 30 s
+//! (sensing, controller at 10 Hz, six physics steps at 60 Hz, metrics), crowding onto the
+//! letters included; and one physics step plus sensing for N ER1 robots on a 1 m grid, all
+//! driving.
 //!
-//! `cargo bench -p isoswarm-world --bench world_step` (add `--features parallel` for rapier's
-//! multi-threaded pipeline). Besides criterion's figures it prints ms per step and the
-//! real-time factor at 60 Hz for each N, measured over 120 steps after warm-up, beside rapier
-//! alone stepping the same bodies. For the coupled run it prints the real-time factor, where
-//! the time goes, and, every fifth macro step, rapier alone stepping a copy of the run's own
-//! state in the same invocation: the ratio of the world's physics to it is our share of a
-//! physics step, whatever the machine's speed.
+//! `cargo bench -p isoswarm-world --bench world_step -- nomatch` prints, for each run, its
+//! real-time factor, the world's physics as a ratio to rapier alone stepping copies of the
+//! run's states sampled every simulated second in the same invocation, and where the world's
+//! physics goes (rapier's step, the wheel model's passes, the writes into rapier, a split
+//! world's regions); at 1,000 robots and more, the same run kept in one region beside it. Add
+//! `--features parallel` for rapier's multi-threaded pipeline; drop `nomatch` for criterion's
+//! own figures of the grid step.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -163,118 +165,125 @@ fn report(n: usize) {
     }
 }
 
-/// The coupled run of the shipped `grasp` scenario with `n` robots (start region and arena
-/// grown to keep its density): seconds of wall time per simulated second, and the split. From
-/// `SPLIT_MIN_ROBOTS` robots on, the same run kept in one rapier world is stepped too, macro
-/// step by macro step in turn with the split one, so both see the same machine (a shared
-/// machine's speed drifts within a minute): what the two regions buy.
-fn report_coupled(n: usize) {
+/// The full run of the shipped `grasp` scenario with `robots` robots (start region and arena
+/// grown to keep its density; `None`: as shipped) over its first `seconds` simulated seconds,
+/// crowding onto the letters included. From `SPLIT_MIN_ROBOTS` robots on, the same run kept in
+/// one rapier world is stepped too, macro step by macro step in turn with the split one, so both
+/// see the same machine: what the two regions buy. Every simulated second, rapier alone steps a
+/// copy of each run's state (between macro steps, untimed by the run): the ratio of the world's
+/// physics to it is our share of a physics step, whatever the machine's speed.
+fn report_run(robots: Option<usize>, seconds: f64) {
     let mut s = isoswarm_core::scenario::Scenario::builtin("grasp").unwrap();
-    s.set_robot_count(n);
+    if let Some(n) = robots {
+        s.set_robot_count(n);
+    }
+    let n = *s.robots.count.get_ref();
     let variants: &[bool] = if n >= isoswarm_world::SPLIT_MIN_ROBOTS {
         &[false, true]
     } else {
         &[false]
     };
-    let mut runs = Vec::new();
-    for &whole in variants {
-        let t0 = Instant::now();
-        let (mut runner, _) = isoswarm_world::er1_runner(&s).unwrap();
-        if whole {
-            runner.plant.world.set_split_min_robots(usize::MAX);
-        }
-        let setup_s = t0.elapsed().as_secs_f64();
-        // Warm up past the first switch (its contour extraction is a one-off per phase).
-        for _ in 0..10 {
-            runner.step().unwrap();
-        }
-        let before = *runner.timings();
-        runs.push((runner, before, setup_s, 0.0));
+    struct Run {
+        runner: isoswarm_core::sim::Runner<isoswarm_world::Er1Plant>,
+        wall: f64,
+        alone_ms: Vec<f64>,
     }
-    let steps = if n >= 10_000 { 30 } else { 50 };
-    // Rapier alone on copies of the run's states, read between macro steps (not timed as part
-    // of them), so that it sees the machine the run saw.
-    let mut floor_ms = Vec::new();
+    let mut runs: Vec<Run> = variants
+        .iter()
+        .map(|&whole| {
+            let (mut runner, _) = isoswarm_world::er1_runner(&s).unwrap();
+            if whole {
+                runner.plant.world.set_split_min_robots(usize::MAX);
+            }
+            Run {
+                runner,
+                wall: 0.0,
+                alone_ms: Vec::new(),
+            }
+        })
+        .collect();
+    let control_dt = runs[0].runner.settings.control_dt;
+    let steps = (seconds / control_dt).round() as usize;
+    let per_second = (1.0 / control_dt).round() as usize;
     // Stepped on a pool thread, as `isoswarm run` steps it (see `sim::on_pool`).
     isoswarm_core::sim::on_pool(|| {
         for k in 0..steps {
-            for (runner, _, _, wall) in runs.iter_mut() {
+            for run in runs.iter_mut() {
                 let t0 = Instant::now();
-                runner.step().unwrap();
-                *wall += t0.elapsed().as_secs_f64();
-            }
-            if k % 5 == 0 {
-                floor_ms.push(rapier_floor_ms(&runs[0].0.plant.world));
+                run.runner.step().unwrap();
+                run.wall += t0.elapsed().as_secs_f64();
+                if k % per_second == per_second / 2 {
+                    run.alone_ms.push(rapier_alone_ms(&run.runner.plant.world));
+                }
             }
         }
     });
-    let floor_ms = floor_ms.iter().sum::<f64>() / floor_ms.len() as f64;
-    for (i, (runner, before, setup_s, wall)) in runs.iter().enumerate() {
-        let sim = steps as f64 * runner.settings.control_dt;
-        let after = *runner.timings();
-        let per = |a: f64, b: f64| 1e3 * (a - b) / sim;
-        let world = &runner.plant.world;
+    let physics_hz = 1.0 / runs[0].runner.plant.world.dt();
+    let label = match robots {
+        Some(n) => format!("grasp with {n} robots, {seconds:.0} s"),
+        None => format!("grasp as shipped ({n} robots), {seconds:.0} s"),
+    };
+    let mut physics = Vec::new();
+    for run in &runs {
+        let sim = steps as f64 * control_dt;
+        let world = &run.runner.plant.world;
+        let t = *world.timings();
+        let per = |x: f64| 1e3 * x / (world.time());
+        let alone = physics_hz * run.alone_ms.iter().sum::<f64>() / run.alone_ms.len() as f64;
         let regions = match world.cut() {
             Some(_) => format!(
-                ", two regions ({:?} robots, {} ghosts)",
+                ", two regions ({:?} robots, {} ghosts at the end)",
                 world.robots_per_region(),
                 world.ghost_count()
             ),
             None if n >= isoswarm_world::SPLIT_MIN_ROBOTS => ", kept in one region".into(),
             None => String::new(),
         };
-        let rtf = sim / wall;
+        let total = per(t.total_s);
+        physics.push(total);
         println!(
-            "grasp with N = {n:>6}{regions}: real-time factor {rtf:7.1} (physics 60 Hz, controller 10 Hz); \
-             per simulated second: physics {:.1} ms, sensing {:.1} ms, controller {:.1} ms, metrics {:.1} ms; \
-             set-up {setup_s:.2} s",
-            per(after.physics_s, before.physics_s),
-            per(after.sense_s, before.sense_s),
-            per(after.control_s, before.control_s),
-            per(after.metrics_s, before.metrics_s),
+            "{label}{regions}: real-time factor {:.1}; physics {total:.1} ms per simulated second, \
+             rapier alone on the run's states {alone:.1} ms: the world's physics is {:.2}x rapier alone",
+            sim / run.wall,
+            total / alone,
         );
-        if i == 0 {
-            // What no wheel model, odometry or scheduling could beat: rapier alone on this
-            // run's own states, plus this run's sensing, controller and metrics.
-            let floor = 60.0 * floor_ms;
-            let others = per(after.sense_s, before.sense_s)
-                + per(after.control_s, before.control_s)
-                + per(after.metrics_s, before.metrics_s);
-            println!(
-                "           rapier alone on this run's states, {}: {floor_ms:.3} ms a step, {floor:.1} ms per simulated second; \
-                 the world's physics is {:.2}x that; at most {:.1} real-time with nothing but rapier, {:.1} with this run's sensing, controller and metrics",
-                if world.cut().is_some() {
-                    "regions side by side"
-                } else {
-                    "one region"
-                },
-                per(after.physics_s, before.physics_s) / floor,
-                1e3 / floor,
-                1e3 / (floor + others),
-            );
-        }
+        println!(
+            "           the physics per simulated second: rapier's step {:.1} ms ({:+.1} ms over rapier alone: its work for the bodies \
+             the world wrote), wheel model passes {:.1} ms, writes into rapier {:.1} ms, regions (ghosts, hand-overs, joins) {:.1} ms",
+            per(t.rapier_s),
+            per(t.rapier_s) - alone,
+            per(t.robots_s),
+            per(t.writes_s),
+            per(t.regions_s),
+        );
+    }
+    if let [split, whole] = physics[..] {
+        println!(
+            "           two regions against one on the same run: physics {split:.1} against {whole:.1} ms per simulated second ({:.2}x)",
+            whole / split
+        );
     }
 }
 
 /// Rapier alone stepping a copy of `world` (its regions side by side when split, as the world
-/// steps them), without wheel model, odometry, ghosts or any pass of the world's own: the
-/// fastest a physics step of that state could be. The fastest of three steps from the state,
-/// so the figure errs low (three steps of coasting change the contacts little).
-fn rapier_floor_ms(world: &PhysicsWorld) -> f64 {
+/// steps them), without wheel model, odometry, ghosts or any pass of the world's own: what a
+/// physics step of that state costs rapier. A step first, untimed: the first step after a
+/// restore rebuilds rapier's caches that a snapshot does not keep; then the mean of two steps
+/// (ms), which coast too little to change the contacts.
+fn rapier_alone_ms(world: &PhysicsWorld) -> f64 {
     let mut copy = PhysicsWorld::from_snapshot(&world.snapshot()).unwrap();
-    let mut best = f64::INFINITY;
-    for _ in 0..3 {
-        let t0 = Instant::now();
-        match copy.regions_mut() {
-            // Not side by side under rapier's `parallel` feature (see the two-crowd probe).
-            [a, b] if !cfg!(feature = "parallel") => {
-                rayon::join(|| a.step(), || b.step());
-            }
-            regions => regions.iter_mut().for_each(|r| r.step()),
+    let step = |copy: &mut PhysicsWorld| match copy.regions_mut() {
+        // Not side by side under rapier's `parallel` feature (see the two-crowd probe).
+        [a, b] if !cfg!(feature = "parallel") => {
+            rayon::join(|| a.step(), || b.step());
         }
-        best = best.min(t0.elapsed().as_secs_f64() * 1e3);
-    }
-    best
+        regions => regions.iter_mut().for_each(|r| r.step()),
+    };
+    step(&mut copy);
+    let t0 = Instant::now();
+    step(&mut copy);
+    step(&mut copy);
+    t0.elapsed().as_secs_f64() * 1e3 / 2.0
 }
 
 /// Rapier alone stepping the bench's crowd of N robots kept in one region, read a step at a
@@ -326,9 +335,9 @@ fn bench(c: &mut Criterion) {
     for n in [100, 1_000, 10_000] {
         report(n);
     }
-    for n in [100, 1_000, 10_000] {
-        report_coupled(n);
-    }
+    report_run(None, 300.0);
+    report_run(Some(1_000), 60.0);
+    report_run(Some(10_000), 30.0);
     let mut group = c.benchmark_group("world");
     group.sample_size(20);
     for n in [100, 1_000, 10_000] {

@@ -113,4 +113,6 @@ pub use config::{Arena, Obstacle, OdometryParams, SensingParams, WorldConfig};
 pub use er1::Er1Params;
 pub use error::{RobotId, WorldError};
 pub use run::{Er1Plant, er1_runner, er1_runner_over, er1_runner_with};
-pub use world::{Kinematics, PARALLEL_MIN_SLOTS, PhysicsWorld, RobotPose, SPLIT_MIN_ROBOTS};
+pub use world::{
+    Kinematics, PARALLEL_MIN_SLOTS, PhysicsTimings, PhysicsWorld, RobotPose, SPLIT_MIN_ROBOTS,
+};

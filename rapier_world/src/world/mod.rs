@@ -11,6 +11,7 @@ mod robot_step;
 mod sensing;
 mod snapshot;
 mod step;
+mod timings;
 
 use std::collections::BTreeSet;
 
@@ -31,11 +32,13 @@ use crate::wheel::WheelGeometry;
 pub use kinematics::{Kinematics, RobotPose};
 pub use regions::SPLIT_MIN_ROBOTS;
 pub use step::PARALLEL_MIN_SLOTS;
+pub use timings::PhysicsTimings;
 
 use arena::new_region;
 use regions::{Cut, default_split_min_robots};
 use sensing::SenseScratch;
 use step::{StepScratch, Todo, default_parallel_min_slots};
+use timings::Part;
 
 /// A world of ER1 robots: the rapier state plus the per-robot buffers of the wheel model,
 /// sensing and odometry.
@@ -104,6 +107,9 @@ pub struct PhysicsWorld {
     /// Sensing scratch, one per chunk of robots sensed side by side (one when serial).
     #[serde(skip)]
     sense_scratch: Vec<SenseScratch>,
+    /// Where the steps' wall time went (not part of the state: a restored world starts at 0).
+    #[serde(skip)]
+    timings: PhysicsTimings,
     time: f64,
 }
 
@@ -143,6 +149,7 @@ impl PhysicsWorld {
             grid: UniformGrid::default(),
             sensed: Vec::new(),
             sense_scratch: Vec::new(),
+            timings: PhysicsTimings::default(),
             time: 0.0,
         })
     }
@@ -372,7 +379,26 @@ impl PhysicsWorld {
     /// the encoder noise draws; the quarantine list) is done by serial passes in between. The
     /// results are the same bits for any number of threads, serial or parallel.
     pub fn step(&mut self) -> Result<(), WorldError> {
+        let start = std::time::Instant::now();
+        let r = self.step_parts();
+        self.timings.steps += 1;
+        self.timings.total_s += start.elapsed().as_secs_f64();
+        r
+    }
+
+    /// Where the steps' wall time went since the world was built or restored.
+    pub fn timings(&self) -> &PhysicsTimings {
+        &self.timings
+    }
+
+    /// The passes of [`Self::step`], each timed into [`Self::timings`].
+    fn step_parts(&mut self) -> Result<(), WorldError> {
+        let t = std::time::Instant::now();
         self.split_if_due();
+        // A world of one region has no regions cost: only its checks, counted in the total.
+        if self.cut.is_some() {
+            self.timings.add(Part::Regions, t.elapsed());
+        }
         let dt = self.config.dt;
         let n = self.bodies.len();
         let parallel = n >= self.parallel_min_slots && rayon::current_num_threads() > 1;
@@ -387,7 +413,9 @@ impl PhysicsWorld {
         let mut newly: Vec<RobotId> = Vec::new(); // allocates only if something is quarantined
         if fused {
             self.before_solve_by_region();
+            let t = std::time::Instant::now();
             self.sync_ghosts();
+            self.timings.add(Part::Regions, t.elapsed());
             for (r, slots) in self.solve_by_region(noisy).into_iter().enumerate() {
                 for slot in slots {
                     debug_assert_eq!(self.region[slot] as usize, r);
@@ -400,12 +428,22 @@ impl PhysicsWorld {
             self.solve_by_chunks(parallel, noisy, &mut newly);
         }
         self.time += dt;
+        let t = std::time::Instant::now();
         self.write_back(noisy, &mut newly);
+        self.timings.add(Part::Writes, t.elapsed());
         if noisy {
+            let t = std::time::Instant::now();
             self.noisy_odometry(parallel);
+            self.timings.add(Part::Robots, t.elapsed());
         }
+        let t = std::time::Instant::now();
         self.quarantine(&mut newly);
+        self.timings.add(Part::Writes, t.elapsed());
+        let t = std::time::Instant::now();
         self.follow_cut();
+        if self.cut.is_some() {
+            self.timings.add(Part::Regions, t.elapsed());
+        }
         if newly.is_empty() {
             Ok(())
         } else {

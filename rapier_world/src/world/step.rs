@@ -8,11 +8,13 @@ use rapier2d::math::{Pose, Vector};
 use rapier2d::pipeline::PhysicsWorld as RapierWorld;
 use rapier2d::prelude::RigidBodySet;
 use rayon::prelude::*;
+use std::time::Instant;
 
 use super::PhysicsWorld;
 use super::heading::{Heading, HeadingCache};
 use super::kinematics::{Kin, KinematicsMut, RegionKinematics};
 use super::robot_step::{StepInputs, step_inputs};
+use super::timings::{Part, RegionSpans};
 use crate::error::RobotId;
 use crate::noise::gaussian;
 use crate::wheel::{BodyVelocity, PatchImpulses};
@@ -89,6 +91,7 @@ impl PhysicsWorld {
     /// rapier.
     pub(super) fn before_solve_by_chunks(&mut self, parallel: bool) {
         // Before rapier's solve: floor impulses from each robot's own body, in parallel.
+        let t0 = Instant::now();
         {
             let ctx = step_inputs!(self);
             let sets = body_sets(&self.regions);
@@ -114,6 +117,8 @@ impl PhysicsWorld {
                 run(0, &mut self.scratch, &mut self.todo, &mut self.pushes);
             }
         }
+        self.timings.add(Part::Robots, t0.elapsed());
+        let t0 = Instant::now();
         // Serial within each region, in slot order: only bodies whose velocity really changes
         // are written, since `get_mut` puts a body on the list of modified bodies that rapier's
         // next step walks. A split world's two regions are written side by side.
@@ -139,6 +144,7 @@ impl PhysicsWorld {
                 }
             }
         }
+        self.timings.add(Part::Writes, t0.elapsed());
     }
 
     /// The step's rapier solve and the work after it, in chunks of slots (on the pool if
@@ -152,7 +158,10 @@ impl PhysicsWorld {
         newly: &mut Vec<RobotId>,
     ) {
         if self.cut.is_some() {
+            let t0 = Instant::now();
             self.sync_ghosts();
+            self.timings.add(Part::Regions, t0.elapsed());
+            let t0 = Instant::now();
             let (a, b) = self.regions.split_at_mut(1);
             // Not side by side with rapier's `parallel` feature: its step blocks a pool thread
             // on a task of its own, so two steps on a two-thread pool would wait for each other.
@@ -162,9 +171,13 @@ impl PhysicsWorld {
             } else {
                 rayon::join(|| a[0].step(), || b[0].step());
             }
+            self.timings.add(Part::Rapier, t0.elapsed());
         } else {
+            let t0 = Instant::now();
             self.regions[0].step();
+            self.timings.add(Part::Rapier, t0.elapsed());
         }
+        let t0 = Instant::now();
 
         for (r, region) in self.regions.iter().enumerate() {
             for &h in region.quarantine().bodies() {
@@ -237,6 +250,7 @@ impl PhysicsWorld {
                 );
             }
         }
+        self.timings.add(Part::Robots, t0.elapsed());
     }
 
     /// The step's work before rapier's solve in a split world, on a thread per region: each
@@ -249,24 +263,41 @@ impl PhysicsWorld {
         let todo = DisjointSlice::new(&mut self.todo);
         let pushes = DisjointSlice::new(&mut self.pushes);
         let pass = |r: usize, rapier: &mut RapierWorld| {
-            for i in (0..n).filter(|&i| ctx.region[i] as usize == r) {
-                // SAFETY: slot `i` is region `r`'s, and only this closure works on region `r`;
-                // `region` does not change during the join, and each slot is taken once.
-                let (s, t, p) = unsafe { (scratch.at_mut(i), todo.at_mut(i), pushes.at_mut(i)) };
-                *t = match ctx.body(i, &rapier.bodies) {
-                    Some(body) => ctx.before_solve(i, body, s, p),
-                    None => Todo::Skip,
-                };
-                if let Todo::Velocity { linvel, angvel } = *t
-                    && let Some(body) = ctx.bodies[i].and_then(|h| rapier.bodies.get_mut(h))
-                {
-                    body.set_linvel(linvel, true);
-                    body.set_angvel(angvel, true);
+            let mut spans = RegionSpans::default();
+            let mine = |i: &usize| ctx.region[*i] as usize == r;
+            spans.time(Part::Robots, || {
+                for i in (0..n).filter(mine) {
+                    // SAFETY: slot `i` is region `r`'s, and only this closure works on region
+                    // `r`; `region` does not change during the join, and each slot is taken
+                    // once.
+                    let (s, t, p) =
+                        unsafe { (scratch.at_mut(i), todo.at_mut(i), pushes.at_mut(i)) };
+                    *t = match ctx.body(i, &rapier.bodies) {
+                        Some(body) => ctx.before_solve(i, body, s, p),
+                        None => Todo::Skip,
+                    };
                 }
-            }
+            });
+            // Each robot's impulses read its own body only, so writing them after the whole
+            // pass, in slot order, gives the same bodies.
+            spans.time(Part::Writes, || {
+                for i in (0..n).filter(mine) {
+                    // SAFETY: as above; the pass above has ended.
+                    let t = unsafe { todo.at_mut(i) };
+                    if let Todo::Velocity { linvel, angvel } = *t
+                        && let Some(body) = ctx.bodies[i].and_then(|h| rapier.bodies.get_mut(h))
+                    {
+                        body.set_linvel(linvel, true);
+                        body.set_angvel(angvel, true);
+                    }
+                }
+            });
+            spans
         };
+        let t0 = Instant::now();
         let (a, b) = self.regions.split_at_mut(1);
-        rayon::join(|| pass(0, &mut a[0]), || pass(1, &mut b[0]));
+        let spans = rayon::join(|| pass(0, &mut a[0]), || pass(1, &mut b[0]));
+        RegionSpans::count_join([spans.0, spans.1], t0.elapsed(), &mut self.timings);
     }
 
     /// The step's rapier solve and the work after it in a split world, on a thread per region:
@@ -282,70 +313,86 @@ impl PhysicsWorld {
         let ground = DisjointSlice::new(&mut self.wheel_ground_speeds);
         let truth = RegionKinematics::new(&mut self.truth);
         let estimate = RegionKinematics::new(&mut self.estimate);
-        let pass = |r: usize, rapier: &mut RapierWorld| -> Vec<usize> {
-            rapier.step();
-            let mut newly = Vec::new(); // allocates only if something is quarantined
-            for &h in rapier.quarantine().bodies() {
-                if let Some(b) = rapier.bodies.get(h) {
-                    let slot = b.user_data as usize;
-                    // A ghost's slot is owned elsewhere: only an owner reports.
-                    if slot < n
-                        && ctx.bodies[slot] == Some(h)
-                        && ctx.region[slot] as usize == r
-                        && !ctx.is_quarantined[slot]
-                        && !newly.contains(&slot)
-                    {
-                        newly.push(slot);
-                    }
-                }
-            }
-            for i in (0..n).filter(|&i| ctx.region[i] as usize == r) {
-                // SAFETY: as in `before_solve_by_region`.
-                let (s, t, g) = unsafe { (scratch.at_mut(i), todo.at_mut(i), ground.at_mut(i)) };
-                let body = if !newly.is_empty() && newly.contains(&i) {
-                    None
-                } else {
-                    ctx.body(i, &rapier.bodies)
-                };
-                *t = match body {
-                    Some(body) => {
-                        let mut kin = Kin::default();
-                        let t = ctx.after_solve(i, body, s, g, &mut kin);
-                        if t.is_live() {
-                            // SAFETY: as above.
-                            unsafe { truth.set(i, kin) };
+        let pass = |r: usize, rapier: &mut RapierWorld| -> (Vec<usize>, RegionSpans) {
+            let mut spans = RegionSpans::default();
+            let mine = |i: &usize| ctx.region[*i] as usize == r;
+            spans.time(Part::Rapier, || rapier.step());
+            let newly = spans.time(Part::Robots, || {
+                let mut newly = Vec::new(); // allocates only if something is quarantined
+                for &h in rapier.quarantine().bodies() {
+                    if let Some(b) = rapier.bodies.get(h) {
+                        let slot = b.user_data as usize;
+                        // A ghost's slot is owned elsewhere: only an owner reports.
+                        if slot < n
+                            && ctx.bodies[slot] == Some(h)
+                            && ctx.region[slot] as usize == r
+                            && !ctx.is_quarantined[slot]
+                            && !newly.contains(&slot)
+                        {
+                            newly.push(slot);
                         }
-                        t
-                    }
-                    None => Todo::Skip,
-                };
-                if !noisy && t.is_live() {
-                    // SAFETY: as above.
-                    unsafe {
-                        let mut e = estimate.get(i);
-                        ctx.odometry(i, s, *g, None, &mut e);
-                        estimate.set(i, e);
                     }
                 }
-                if let Todo::Move {
-                    pose,
-                    linvel,
-                    angvel,
-                } = *t
-                {
-                    if let Some(body) = ctx.bodies[i].and_then(|h| rapier.bodies.get_mut(h)) {
-                        body.set_position(pose, true);
-                        body.set_linvel(linvel, true);
-                        body.set_angvel(angvel, true);
+                for i in (0..n).filter(mine) {
+                    // SAFETY: as in `before_solve_by_region`.
+                    let (s, t, g) =
+                        unsafe { (scratch.at_mut(i), todo.at_mut(i), ground.at_mut(i)) };
+                    let body = if !newly.is_empty() && newly.contains(&i) {
+                        None
+                    } else {
+                        ctx.body(i, &rapier.bodies)
+                    };
+                    *t = match body {
+                        Some(body) => {
+                            let mut kin = Kin::default();
+                            let t = ctx.after_solve(i, body, s, g, &mut kin);
+                            if t.is_live() {
+                                // SAFETY: as above.
+                                unsafe { truth.set(i, kin) };
+                            }
+                            t
+                        }
+                        None => Todo::Skip,
+                    };
+                    if !noisy && t.is_live() {
+                        // SAFETY: as above.
+                        unsafe {
+                            let mut e = estimate.get(i);
+                            ctx.odometry(i, s, *g, None, &mut e);
+                            estimate.set(i, e);
+                        }
                     }
-                    // Written: the serial pass only draws its noise.
-                    *t = Todo::Keep;
                 }
-            }
-            newly
+                newly
+            });
+            // Each robot's reaction read its own body only, so the moves are written after the
+            // whole pass, in slot order, to the same effect.
+            spans.time(Part::Writes, || {
+                for i in (0..n).filter(mine) {
+                    // SAFETY: as above; the pass above has ended.
+                    let t = unsafe { todo.at_mut(i) };
+                    if let Todo::Move {
+                        pose,
+                        linvel,
+                        angvel,
+                    } = *t
+                    {
+                        if let Some(body) = ctx.bodies[i].and_then(|h| rapier.bodies.get_mut(h)) {
+                            body.set_position(pose, true);
+                            body.set_linvel(linvel, true);
+                            body.set_angvel(angvel, true);
+                        }
+                        // Written: the serial pass only draws its noise.
+                        *t = Todo::Keep;
+                    }
+                }
+            });
+            (newly, spans)
         };
+        let t0 = Instant::now();
         let (a, b) = self.regions.split_at_mut(1);
-        let (n0, n1) = rayon::join(|| pass(0, &mut a[0]), || pass(1, &mut b[0]));
+        let ((n0, s0), (n1, s1)) = rayon::join(|| pass(0, &mut a[0]), || pass(1, &mut b[0]));
+        RegionSpans::count_join([s0, s1], t0.elapsed(), &mut self.timings);
         [n0, n1]
     }
 
