@@ -208,7 +208,9 @@ impl SensingParams {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct OdometryParams {
-    /// If false, the sensor frame reports ground truth instead of the estimate.
+    /// If false, the world integrates no odometry: the sensor frame and
+    /// [`PhysicsWorld::estimated_poses`](crate::PhysicsWorld::estimated_poses) report ground
+    /// truth, and the encoder noise and scale errors have no effect.
     pub enabled: bool,
     /// Standard deviation of the additive noise on each measured wheel speed, per step (m/s).
     pub encoder_noise_std: f64,

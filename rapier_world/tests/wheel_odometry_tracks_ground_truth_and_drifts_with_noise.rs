@@ -1,5 +1,6 @@
 //! Noise-free wheel odometry follows the true path of a driven curve; with encoder noise and
-//! scale errors it drifts, stays finite, and drifts the same way for the same seed.
+//! scale errors it drifts, stays finite, and drifts the same way for the same seed; disabled,
+//! there is none, and the world reports ground truth in its place.
 mod common;
 
 use isoswarm_core::{SensorFrame, WheelSpeeds};
@@ -90,4 +91,19 @@ fn disabled_odometry_reports_ground_truth() {
         (frame.vx[0], frame.vy[0], frame.omega[0]),
         (t.vx[0], t.vy[0], t.omega[0])
     );
+}
+
+#[test]
+fn disabled_odometry_integrates_nothing_and_its_estimate_is_the_truth() {
+    let off = OdometryParams {
+        enabled: false,
+        encoder_noise_std: 0.5,
+        scale_error_std: 0.5,
+    };
+    let (world, _) = drive_curve(off, 3);
+    // The very same numbers, not a close estimate: no odometry was integrated.
+    assert_eq!(world.estimated_poses(), world.true_poses());
+    // With odometry on (noise-free), the estimate is a dead-reckoned path of its own.
+    let (world, _) = drive_curve(OdometryParams::default(), 3);
+    assert_ne!(world.estimated_poses(), world.true_poses());
 }

@@ -37,7 +37,7 @@ pub use timings::PhysicsTimings;
 use arena::new_region;
 use regions::{Cut, default_split_min_robots};
 use sensing::SenseScratch;
-use step::{StepScratch, Todo, default_parallel_min_slots};
+use step::{Odometry, StepScratch, Todo, default_parallel_min_slots};
 use timings::Part;
 
 /// A world of ER1 robots: the rapier state plus the per-robot buffers of the wheel model,
@@ -337,9 +337,14 @@ impl PhysicsWorld {
         &self.truth
     }
 
-    /// The odometry estimate of every slot (what [`Self::sense`] reports when odometry is on).
+    /// The odometry estimate of every slot (what [`Self::sense`] reports); with odometry
+    /// disabled the world integrates none, and this is the ground truth.
     pub fn estimated_poses(&self) -> &Kinematics {
-        &self.estimate
+        if self.config.odometry.enabled {
+            &self.estimate
+        } else {
+            &self.truth
+        }
     }
 
     /// Ground-truth pose of one robot.
@@ -402,7 +407,7 @@ impl PhysicsWorld {
         let dt = self.config.dt;
         let n = self.bodies.len();
         let parallel = n >= self.parallel_min_slots && rayon::current_num_threads() > 1;
-        let noisy = self.config.odometry.encoder_noise_std > 0.0;
+        let odometry = Odometry::of(&self.config.odometry);
 
         // A split world on a pool of two or more threads: each region's thread does all of its
         // robots' work around its own rapier step, in two joins per step instead of four (the
@@ -416,7 +421,7 @@ impl PhysicsWorld {
             let t = std::time::Instant::now();
             self.sync_ghosts();
             self.timings.add(Part::Regions, t.elapsed());
-            for (r, slots) in self.solve_by_region(noisy).into_iter().enumerate() {
+            for (r, slots) in self.solve_by_region(odometry).into_iter().enumerate() {
                 for slot in slots {
                     debug_assert_eq!(self.region[slot] as usize, r);
                     self.is_quarantined[slot] = true;
@@ -425,13 +430,13 @@ impl PhysicsWorld {
             }
         } else {
             self.before_solve_by_chunks(parallel);
-            self.solve_by_chunks(parallel, noisy, &mut newly);
+            self.solve_by_chunks(parallel, odometry, &mut newly);
         }
         self.time += dt;
         let t = std::time::Instant::now();
-        self.write_back(noisy, &mut newly);
+        self.write_back(odometry, &mut newly);
         self.timings.add(Part::Writes, t.elapsed());
-        if noisy {
+        if odometry == Odometry::Noisy {
             let t = std::time::Instant::now();
             self.noisy_odometry(parallel);
             self.timings.add(Part::Robots, t.elapsed());

@@ -54,6 +54,27 @@ pub(super) struct StepScratch {
     pub(super) noise: [f64; 2],
 }
 
+/// The wheel odometry a step integrates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Odometry {
+    /// None: odometry is disabled, and the world reports ground truth in its place.
+    Off,
+    /// Noise-free, in the pass after rapier's solve.
+    Exact,
+    /// With encoder noise: after the serial pass that draws it.
+    Noisy,
+}
+
+impl Odometry {
+    pub(super) fn of(p: &crate::config::OdometryParams) -> Self {
+        match (p.enabled, p.encoder_noise_std > 0.0) {
+            (false, _) => Self::Off,
+            (true, false) => Self::Exact,
+            (true, true) => Self::Noisy,
+        }
+    }
+}
+
 /// What a serial pass of the step does for one robot after a parallel pass computed it.
 #[derive(Debug, Clone, Copy)]
 pub(super) enum Todo {
@@ -154,7 +175,7 @@ impl PhysicsWorld {
     pub(super) fn solve_by_chunks(
         &mut self,
         parallel: bool,
-        noisy: bool,
+        odometry: Odometry,
         newly: &mut Vec<RobotId>,
     ) {
         if self.cut.is_some() {
@@ -219,7 +240,7 @@ impl PhysicsWorld {
                         }
                         None => Todo::Skip,
                     };
-                    if !noisy && t.is_live() {
+                    if odometry == Odometry::Exact && t.is_live() {
                         let mut e = estimate.get(k);
                         ctx.odometry(i, s, *g, None, &mut e);
                         estimate.set(k, e);
@@ -305,7 +326,7 @@ impl PhysicsWorld {
     /// caller to record); then for every other robot of the region the tyres' reaction to
     /// contacts (its move written into rapier at once, in slot order), ground truth and,
     /// without encoder noise, odometry.
-    pub(super) fn solve_by_region(&mut self, noisy: bool) -> [Vec<usize>; 2] {
+    pub(super) fn solve_by_region(&mut self, odometry: Odometry) -> [Vec<usize>; 2] {
         let n = self.bodies.len();
         let ctx = step_inputs!(self);
         let scratch = DisjointSlice::new(&mut self.scratch);
@@ -354,7 +375,7 @@ impl PhysicsWorld {
                         }
                         None => Todo::Skip,
                     };
-                    if !noisy && t.is_live() {
+                    if odometry == Odometry::Exact && t.is_live() {
                         // SAFETY: as above.
                         unsafe {
                             let mut e = estimate.get(i);
@@ -399,7 +420,7 @@ impl PhysicsWorld {
     /// Serial, in slot order, after rapier's solve: bodies the tyres moved (unless a region's
     /// thread wrote them), the robots to quarantine (into `newly`), and, with encoder noise,
     /// its draws (one stream, robot by robot, left wheel then right).
-    pub(super) fn write_back(&mut self, noisy: bool, newly: &mut Vec<RobotId>) {
+    pub(super) fn write_back(&mut self, odometry: Odometry, newly: &mut Vec<RobotId>) {
         for (i, t) in self.todo.iter().enumerate() {
             match *t {
                 Todo::Skip | Todo::Velocity { .. } => continue,
@@ -423,7 +444,7 @@ impl PhysicsWorld {
                 }
                 Todo::Keep => {}
             }
-            if noisy {
+            if odometry == Odometry::Noisy {
                 self.scratch[i].noise = [gaussian(&mut self.odo_rng), gaussian(&mut self.odo_rng)];
             }
         }
