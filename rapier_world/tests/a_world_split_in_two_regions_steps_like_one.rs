@@ -3,7 +3,7 @@
 //! trajectory, two robots driven head-on across the cut meet and stay apart as they do in one
 //! region, a dense crowd interpenetrates no more than in one region, every robot's body and
 //! ghost are where the bookkeeping says, a snapshot of a split world continues bit for bit, and
-//! the cut moves when one side empties.
+//! the cut moves when one side empties; a robot quarantined before the split stays disabled.
 mod common;
 
 use isoswarm_core::WheelSpeeds;
@@ -311,4 +311,38 @@ fn the_cut_moves_back_to_the_median_when_one_side_empties() {
     }
     let bodies: usize = w.regions().iter().map(|r| r.bodies.len()).sum();
     assert_eq!(bodies, w.robot_count() + w.ghost_count());
+}
+
+#[test]
+fn a_robot_quarantined_before_the_split_stays_disabled_and_the_regions_hold_only_bodies_and_ghosts() {
+    let mut w = common::world_in(10.0);
+    w.set_split_min_robots(usize::MAX);
+    let ids: Vec<RobotId> = (0..6)
+        .map(|k| {
+            let x = -5.0 + 2.0 * k as f64;
+            w.add_robot(RobotPose::new(x, 1.0, 0.0)).unwrap()
+        })
+        .collect();
+    // The body on the far side of the coming cut goes non-finite: quarantined while whole.
+    w.body_mut(ids[5])
+        .unwrap()
+        .set_linvel(rapier2d::math::Vector::new(f32::NAN, 0.0), true);
+    assert!(w.step().is_err());
+    assert!(!w.is_active(ids[5]));
+    w.set_split_min_robots(2);
+    w.step().unwrap();
+    assert!(w.cut().is_some());
+    // Still held, disabled, in region 0, and counted in neither region.
+    assert_eq!(w.region_of(ids[5]), Some(0));
+    let h = w.body_handle(ids[5]).unwrap();
+    assert!(!w.regions()[0].bodies[h].is_enabled());
+    // The cut goes through the median live robot (x = -1): three on its side, two beyond.
+    assert_eq!(w.robots_per_region(), [3, 2]);
+    // The two rapier worlds hold the six bodies and the ghosts, nothing else.
+    let bodies: usize = w.regions().iter().map(|r| r.bodies.len()).sum();
+    assert_eq!(bodies, 6 + w.ghost_count());
+    for _ in 0..30 {
+        w.step().unwrap();
+    }
+    assert!(!w.regions()[0].bodies[h].is_enabled());
 }

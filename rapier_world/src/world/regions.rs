@@ -145,20 +145,27 @@ impl PhysicsWorld {
         };
         let at = cut.at;
         self.cut = Some(cut);
-        let mut second = new_region(&self.config);
-        second.integration_parameters = self.regions[0].integration_parameters;
-        self.regions.push(second);
-        // Bodies past the cut move to region 1, in slot order.
+        // Both regions are built afresh, their bodies inserted in slot order: a rapier world
+        // that held every body and lost half of them keeps the whole world's broad-phase tree
+        // and arenas, and steps slower than one built with its half alone.
+        let whole = std::mem::replace(&mut self.regions, Vec::new());
+        for _ in 0..2 {
+            let mut r = new_region(&self.config);
+            r.integration_parameters = whole[0].integration_parameters;
+            self.regions.push(r);
+        }
         for i in 0..self.bodies.len() {
-            if let Some(h) = self.bodies[i]
-                && !self.is_quarantined[i]
-                && cut.side(self.truth.x[i], self.truth.y[i]) > at
-            {
-                let g = self.insert_copy(i, 1);
-                self.regions[0].remove_body(h);
-                self.bodies[i] = Some(g);
-                self.region[i] = 1;
-            }
+            let Some(h) = self.bodies[i] else { continue };
+            let b = &whole[0].bodies[h];
+            let (pose, lv, w) = (*b.position(), b.linvel(), b.angvel());
+            let dst = usize::from(
+                !self.is_quarantined[i] && cut.side(self.truth.x[i], self.truth.y[i]) > at,
+            );
+            let (mut body, collider) = self.robot_body(i, pose, lv, w);
+            // A quarantined robot's body stays disabled, in region 0.
+            body.set_enabled(!self.is_quarantined[i]);
+            self.bodies[i] = Some(self.regions[dst].insert(body, collider).0);
+            self.region[i] = dst as u8;
         }
         for i in 0..self.bodies.len() {
             self.place(i);
