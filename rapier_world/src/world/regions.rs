@@ -148,7 +148,7 @@ impl PhysicsWorld {
         // Both regions are built afresh, their bodies inserted in slot order: a rapier world
         // that held every body and lost half of them keeps the whole world's broad-phase tree
         // and arenas, and steps slower than one built with its half alone.
-        let whole = std::mem::replace(&mut self.regions, Vec::new());
+        let whole = std::mem::take(&mut self.regions);
         for _ in 0..2 {
             let mut r = new_region(&self.config);
             r.integration_parameters = whole[0].integration_parameters;
