@@ -115,6 +115,9 @@ pub struct PhaseStats {
     pub median_fraction: f64,
     /// Median spacing CV (nearest-neighbour distances of the robots within δ).
     pub median_spacing_cv: Option<f64>,
+    /// Median spacing CV along each contour piece (nearest neighbours on the same piece,
+    /// relative to its own mean spacing).
+    pub median_spacing_cv_along_contour: Option<f64>,
     /// Seeds in which every connected piece of the zero contour ended with a robot within δ
     /// of it (for two ellipses: the group split onto both).
     pub all_contours_held: usize,
@@ -148,6 +151,10 @@ pub fn phase_stats(runs: &[SeedRun]) -> Vec<PhaseStats> {
                 .collect();
             let mut frac: Vec<f64> = all.iter().map(|s| s.fraction_within_delta).collect();
             let mut cv: Vec<f64> = all.iter().filter_map(|s| s.spacing_cv).collect();
+            let mut along: Vec<f64> = all
+                .iter()
+                .filter_map(|s| s.spacing_cv_along_contour)
+                .collect();
             PhaseStats {
                 shape: all[0].shape.clone(),
                 length_s: all[0].end_s - all[0].start_s,
@@ -164,6 +171,7 @@ pub fn phase_stats(runs: &[SeedRun]) -> Vec<PhaseStats> {
                 min_fraction: frac.iter().copied().fold(f64::INFINITY, f64::min),
                 median_fraction: median(&mut frac).unwrap_or(0.0),
                 median_spacing_cv: median(&mut cv),
+                median_spacing_cv_along_contour: median(&mut along),
                 all_contours_held: all
                     .iter()
                     .filter(|s| {
@@ -217,16 +225,16 @@ pub fn table(s: &Scenario, seeds: &[u64], runs: &[SeedRun], stats: &[PhaseStats]
     );
     let _ = writeln!(
         o,
-        "| phase | length s | converged | median conv. s | max conv. s | min within δ | median within δ | median spacing CV | every contour held | median robots per contour |"
+        "| phase | length s | converged | median conv. s | max conv. s | min within δ | median within δ | median spacing CV | median spacing CV along contours | every contour held | median robots per contour |"
     );
     let _ = writeln!(
         o,
-        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"
     );
     for p in stats {
         let _ = writeln!(
             o,
-            "| {} | {:.0} | {}/{} | {} | {} | {} | {} | {} | {}/{} | {:?} |",
+            "| {} | {:.0} | {}/{} | {} | {} | {} | {} | {} | {} | {}/{} | {:?} |",
             p.shape,
             p.length_s,
             p.converged,
@@ -236,6 +244,8 @@ pub fn table(s: &Scenario, seeds: &[u64], runs: &[SeedRun], stats: &[PhaseStats]
             percent(p.min_fraction),
             percent(p.median_fraction),
             p.median_spacing_cv
+                .map_or_else(|| "-".to_string(), |c| format!("{c:.2}")),
+            p.median_spacing_cv_along_contour
                 .map_or_else(|| "-".to_string(), |c| format!("{c:.2}")),
             p.all_contours_held,
             p.seeds,

@@ -57,6 +57,7 @@ fn command_line_runs_a_scenario_and_reports_every_phase() {
             "fraction_within_delta",
             "delta_m",
             "spacing_cv",
+            "spacing_cv_along_contour",
             "coverage",
             "mean_distance_m",
             "robots_per_contour",

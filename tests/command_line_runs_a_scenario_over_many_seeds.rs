@@ -45,6 +45,24 @@ fn command_line_runs_a_scenario_over_many_seeds() {
         .filter(|r| !r["phases"][0]["convergence_time_s"].is_null())
         .count();
     assert_eq!(phases[0]["converged"], converged);
+    // Both spacing figures, pooled and along each contour, are medians of the runs' own.
+    assert!(
+        table.contains("median spacing CV along contours"),
+        "{table}"
+    );
+    for key in ["spacing_cv", "spacing_cv_along_contour"] {
+        let mut v: Vec<f64> = runs
+            .iter()
+            .filter_map(|r| r["phases"][0][key].as_f64())
+            .collect();
+        v.sort_by(f64::total_cmp);
+        assert_eq!(v.len(), 3, "{key} in every run");
+        assert_eq!(
+            phases[0][format!("median_{key}")].as_f64(),
+            Some(v[1]),
+            "{key}"
+        );
+    }
     let png = tiny_skia::Pixmap::load_png(dir.join("fraction_within.png")).unwrap();
     assert_eq!((png.width(), png.height()), (2 * 480, 300));
     std::fs::remove_dir_all(&dir).ok();

@@ -7,7 +7,7 @@
 //! - the fraction of robots within δ of the curve, and the convergence time: the time after
 //!   which that fraction stays at or above 95% for the rest of the phase;
 //! - spacing uniformity: the coefficient of variation of the nearest-neighbour distance among
-//!   converged robots;
+//!   converged robots, pooled over the swarm and along each contour piece;
 //! - coverage: the fraction of the curve's length within R of some robot.
 
 use serde::{Deserialize, Serialize};
@@ -121,24 +121,12 @@ pub fn spacing_cv(
     selected: &[bool],
     max_range: f64,
 ) -> Option<f64> {
-    grid.rebuild(max_range, xs, ys, selected);
+    let d = nearest_distances(grid, xs, ys, selected, None, max_range);
     let (mut n, mut s, mut s2) = (0usize, 0.0, 0.0);
-    for i in 0..xs.len() {
-        if !selected[i] {
-            continue;
-        }
-        let mut best = f64::INFINITY;
-        grid.for_each_within(xs[i], ys[i], max_range, |j, _, _, d2| {
-            if j != i && d2 < best {
-                best = d2;
-            }
-        });
-        if best.is_finite() {
-            let d = best.sqrt();
-            n += 1;
-            s += d;
-            s2 += d * d;
-        }
+    for &(_, d) in &d {
+        n += 1;
+        s += d;
+        s2 += d * d;
     }
     if n < 2 {
         return None;
@@ -146,6 +134,75 @@ pub fn spacing_cv(
     let mean = s / n as f64;
     let var = (s2 / n as f64 - mean * mean).max(0.0);
     Some(var.sqrt() / mean)
+}
+
+/// Spacing along each contour piece: each selected robot's nearest neighbour is searched only
+/// among the selected robots of its own piece (`piece[i]`), and its distance is taken relative
+/// to the mean of its piece, so that pieces holding different densities (robots cannot move
+/// between disconnected contours) do not count as uneven spacing. The figure is the
+/// root-mean-square deviation of those ratios from 1, i.e. `sqrt(Σ n_p CV_p² / Σ n_p)` over
+/// the pieces' own CVs `CV_p` (the plain [`spacing_cv`] for a single piece). Robots with no
+/// neighbour of their piece within `max_range` are left out; `None` with fewer than two left.
+pub fn spacing_cv_along_contour(
+    grid: &mut UniformGrid,
+    xs: &[f64],
+    ys: &[f64],
+    selected: &[bool],
+    piece: &[usize],
+    max_range: f64,
+) -> Option<f64> {
+    let d = nearest_distances(grid, xs, ys, selected, Some(piece), max_range);
+    // Per piece: count, sum, sum of squares of the nearest-neighbour distances.
+    let mut per: std::collections::BTreeMap<usize, (usize, f64, f64)> = Default::default();
+    for &(i, d) in &d {
+        let e = per.entry(piece[i]).or_default();
+        e.0 += 1;
+        e.1 += d;
+        e.2 += d * d;
+    }
+    let (mut n, mut sq) = (0usize, 0.0);
+    for &(k, s, s2) in per.values() {
+        let mean = s / k as f64;
+        if mean <= 0.0 {
+            continue; // robots on top of each other: no scale to be relative to
+        }
+        let var = (s2 / k as f64 - mean * mean).max(0.0);
+        n += k;
+        sq += k as f64 * var / (mean * mean);
+    }
+    if n < 2 {
+        return None;
+    }
+    Some((sq / n as f64).sqrt())
+}
+
+/// `(i, distance)` for each selected robot `i` with a selected neighbour (of the same
+/// `piece`, when given) within `max_range`.
+fn nearest_distances(
+    grid: &mut UniformGrid,
+    xs: &[f64],
+    ys: &[f64],
+    selected: &[bool],
+    piece: Option<&[usize]>,
+    max_range: f64,
+) -> Vec<(usize, f64)> {
+    grid.rebuild(max_range, xs, ys, selected);
+    let mut out = Vec::new();
+    for i in 0..xs.len() {
+        if !selected[i] {
+            continue;
+        }
+        let mut best = f64::INFINITY;
+        grid.for_each_within(xs[i], ys[i], max_range, |j, _, _, d2| {
+            if j != i && d2 < best && piece.is_none_or(|p| p[j] == p[i]) {
+                best = d2;
+            }
+        });
+        if best.is_finite() {
+            out.push((i, best.sqrt()));
+        }
+    }
+    out
 }
 
 /// Fraction of curve sample points (evenly spaced along the curve) within `range` of an
@@ -200,6 +257,63 @@ mod tests {
         assert!(cv2.abs() < 1e-12); // every robot's nearest is 1 m away
         let xs3 = [0.0, 1.0, 1.5, 4.0];
         assert!(spacing_cv(&mut g, &xs3, &[0.0; 4], &[true; 4], 5.0).unwrap() > 0.3);
+    }
+
+    #[test]
+    fn contours_spaced_evenly_at_different_spacings_are_even_along_each_contour() {
+        // Two lines 10 m apart: one with robots every 0.5 m, one every 1 m.
+        let mut xs: Vec<f64> = (0..8).map(|i| 0.5 * i as f64).collect();
+        let mut ys = vec![0.0; 8];
+        xs.extend((0..6).map(|i| i as f64));
+        ys.extend([10.0; 6]);
+        let piece: Vec<usize> = (0..14).map(|i| usize::from(i >= 8)).collect();
+        let sel = [true; 14];
+        let mut g = UniformGrid::new(2.0);
+        let pooled = spacing_cv(&mut g, &xs, &ys, &sel, 2.0).unwrap();
+        assert!(pooled > 0.3, "pooled {pooled}");
+        let along = spacing_cv_along_contour(&mut g, &xs, &ys, &sel, &piece, 2.0).unwrap();
+        assert!(along.abs() < 1e-12, "along {along}");
+    }
+
+    #[test]
+    fn a_neighbour_on_another_contour_does_not_count_along_the_contour() {
+        // Robots every 1 m on y = 0; two robots of another piece 0.3 m above the first two.
+        let xs = [0.0, 1.0, 2.0, 3.0, 4.0, 0.0, 1.0];
+        let ys = [0.0, 0.0, 0.0, 0.0, 0.0, 0.3, 0.3];
+        let piece = [0, 0, 0, 0, 0, 1, 1];
+        let sel = [true; 7];
+        let mut g = UniformGrid::new(2.0);
+        assert!(spacing_cv(&mut g, &xs, &ys, &sel, 2.0).unwrap() > 0.3);
+        let along = spacing_cv_along_contour(&mut g, &xs, &ys, &sel, &piece, 2.0).unwrap();
+        assert!(along.abs() < 1e-12, "along {along}");
+        // Robots not selected are nobody's neighbour: robot 1 left out opens a 2 m gap.
+        let mut sel2 = sel;
+        sel2[1] = false;
+        let uneven = spacing_cv_along_contour(&mut g, &xs, &ys, &sel2, &piece, 5.0).unwrap();
+        assert!(uneven > 0.1, "{uneven}");
+    }
+
+    #[test]
+    fn spacing_along_contours_is_the_rms_of_each_pieces_own_cv() {
+        let xs = [0.0, 1.0, 1.5, 4.0, 0.0, 2.0, 3.0];
+        let ys = [0.0, 0.0, 0.0, 0.0, 9.0, 9.0, 9.0];
+        let piece = [0, 0, 0, 0, 1, 1, 1];
+        let mut g = UniformGrid::new(5.0);
+        let cv0 = spacing_cv(&mut g, &xs[..4], &ys[..4], &[true; 4], 5.0).unwrap();
+        let cv1 = spacing_cv(&mut g, &xs[4..], &ys[4..], &[true; 3], 5.0).unwrap();
+        assert!(cv0 > 0.3 && cv1 > 0.3, "{cv0} {cv1}");
+        let along = spacing_cv_along_contour(&mut g, &xs, &ys, &[true; 7], &piece, 5.0).unwrap();
+        let expect = ((4.0 * cv0 * cv0 + 3.0 * cv1 * cv1) / 7.0).sqrt();
+        assert!((along - expect).abs() < 1e-12, "{along} vs {expect}");
+        // One piece alone: the plain CV.
+        let one =
+            spacing_cv_along_contour(&mut g, &xs[..4], &ys[..4], &[true; 4], &piece[..4], 5.0);
+        assert!((one.unwrap() - cv0).abs() < 1e-12);
+        // A robot alone on its piece has no neighbour there; fewer than two robots: none.
+        assert_eq!(
+            spacing_cv_along_contour(&mut g, &[0.0, 1.0], &[0.0; 2], &[true; 2], &[0, 1], 5.0),
+            None
+        );
     }
 
     #[test]

@@ -15,7 +15,8 @@ use crate::frame::{ControlOutput, SensorFrame};
 use crate::grid::UniformGrid;
 use crate::implicit::Similarity;
 use crate::metrics::{
-    ConvergenceTracker, StepMetrics, coverage, distance_estimate, spacing_cv, step_metrics,
+    ConvergenceTracker, StepMetrics, coverage, distance_estimate, spacing_cv,
+    spacing_cv_along_contour, step_metrics,
 };
 use crate::pointmass::PointMassWorld;
 use crate::scenario::{Scenario, ScenarioError};
@@ -145,6 +146,12 @@ pub struct PhaseSummary {
     pub delta_m: f64,
     /// Coefficient of variation of nearest-neighbour spacing among robots within δ.
     pub spacing_cv: Option<f64>,
+    /// The same along each connected piece of the zero contour: each robot within δ is
+    /// measured to its nearest neighbour within δ of the same piece, relative to that piece's
+    /// mean spacing, so that pieces holding different densities do not count (see
+    /// [`spacing_cv_along_contour`]); `None` without an extracted contour.
+    #[serde(default)]
+    pub spacing_cv_along_contour: Option<f64>,
     /// Fraction of the curve length within R of a robot.
     pub coverage: f64,
     /// Mean distance to the curve (m).
@@ -382,7 +389,7 @@ impl<P: Plant> Runner<P> {
             &self.within,
             4.0 * self.settings.range,
         );
-        let (cov, per) = match &self.contour {
+        let (cov, per, along) = match &self.contour {
             Some(c) => {
                 let mut per = vec![0usize; c.pieces.len()];
                 for i in 0..n {
@@ -398,9 +405,21 @@ impl<P: Plant> Runner<P> {
                     truth.active,
                     self.settings.range,
                 );
-                (cov, per)
+                // Robots the contour search did not reach (piece usize::MAX) belong to none.
+                let on_piece: Vec<bool> = (0..n)
+                    .map(|i| self.within[i] && self.piece[i] < per.len())
+                    .collect();
+                let along = spacing_cv_along_contour(
+                    &mut self.grid,
+                    truth.x,
+                    truth.y,
+                    &on_piece,
+                    &self.piece,
+                    4.0 * self.settings.range,
+                );
+                (cov, per, along)
             }
-            None => (0.0, Vec::new()),
+            None => (0.0, Vec::new(), None),
         };
         PhaseSummary {
             shape: name,
@@ -410,6 +429,7 @@ impl<P: Plant> Runner<P> {
             fraction_within_delta: m.fraction_within,
             delta_m: delta,
             spacing_cv: cv,
+            spacing_cv_along_contour: along,
             coverage: cov,
             mean_distance_m: m.mean_distance,
             max_distance_m: m.max_distance,

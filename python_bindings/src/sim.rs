@@ -338,7 +338,8 @@ impl PySimulation {
 
     /// Runs until simulated time `until` (s), default the scenario's duration. Returns the
     /// summary of every phase that ended on the way and of the one running at `until` (dicts:
-    /// `shape`, `convergence_time_s`, `fraction_within_delta`, `spacing_cv`, `coverage`, …).
+    /// `shape`, `convergence_time_s`, `fraction_within_delta`, `spacing_cv`,
+    /// `spacing_cv_along_contour`, `coverage`, …).
     /// The GIL is released for the whole run.
     #[pyo3(signature = (until = None))]
     fn run<'py>(&mut self, py: Python<'py>, until: Option<f64>) -> PyResult<Bound<'py, PyAny>> {

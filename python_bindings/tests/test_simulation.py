@@ -26,7 +26,8 @@ def test_from_scenario_run_and_metrics():
     assert m["robots"] == 20 and sim.steps == 1 and sim.phase == 0
     phases = sim.run()
     assert sim.time == pytest.approx(4.0) and phases[-1]["shape"] == "G"
-    assert set(phases[0]) >= {"convergence_time_s", "fraction_within_delta", "coverage", "spacing_cv"}
+    assert set(phases[0]) >= {"convergence_time_s", "fraction_within_delta", "coverage", "spacing_cv",
+                             "spacing_cv_along_contour"}
     assert sim.poses.shape == (20, 3) and sim.velocities.shape == (20, 2)
     assert sim.active.all() and sim.distances.shape == (20,) and sim.robots == sim.slots == 20
     assert sim.metrics["t"] == pytest.approx(4.0)

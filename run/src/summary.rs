@@ -94,12 +94,20 @@ impl RunSummary {
             }
         );
         out += &format!(
-            "{:<18} {:>8} {:>8} {:>9} {:>10} {:>9} {:>9} {:>9}  per contour\n",
-            "shape", "start s", "conv. s", "within δ", "δ m", "mean d m", "spacing", "coverage"
+            "{:<18} {:>8} {:>8} {:>9} {:>10} {:>9} {:>9} {:>9} {:>9}  per contour\n",
+            "shape",
+            "start s",
+            "conv. s",
+            "within δ",
+            "δ m",
+            "mean d m",
+            "spacing",
+            "along",
+            "coverage"
         );
         for p in &self.phases {
             out += &format!(
-                "{:<18} {:>8.1} {:>8} {:>9} {:>10.2} {:>9.3} {:>9} {:>8.1}%  {:?}\n",
+                "{:<18} {:>8.1} {:>8} {:>9} {:>10.2} {:>9.3} {:>9} {:>9} {:>8.1}%  {:?}\n",
                 p.shape,
                 p.start_s,
                 fmt_opt(p.convergence_time_s, 1),
@@ -107,6 +115,7 @@ impl RunSummary {
                 p.delta_m,
                 p.mean_distance_m,
                 fmt_opt(p.spacing_cv, 2),
+                fmt_opt(p.spacing_cv_along_contour, 2),
                 100.0 * p.coverage,
                 p.robots_per_contour
             );
@@ -130,10 +139,11 @@ impl RunSummary {
                     .map_or("no".to_string(), |t| format!("{t:.1} s"))
             ),
             format!(
-                "spacing CV {}  coverage {:.0}%",
+                "spacing CV {} (along contours {})",
                 fmt_opt(p.spacing_cv, 2),
-                100.0 * p.coverage
+                fmt_opt(p.spacing_cv_along_contour, 2)
             ),
+            format!("coverage {:.0}%", 100.0 * p.coverage),
         ]
     }
 }
@@ -189,6 +199,7 @@ mod tests {
                 fraction_within_delta: 0.5,
                 delta_m: 0.2,
                 spacing_cv: Some(0.1),
+                spacing_cv_along_contour: Some(0.07),
                 coverage: 0.25,
                 mean_distance_m: 0.3,
                 max_distance_m: 0.9,
@@ -200,5 +211,6 @@ mod tests {
         let table = s.table();
         assert!(table.contains("interrupted"), "{table}");
         assert!(table.contains("50.0%"), "{table}");
+        assert!(table.contains("along") && table.contains("0.07"), "{table}");
     }
 }

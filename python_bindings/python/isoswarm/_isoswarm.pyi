@@ -294,6 +294,7 @@ class PhaseSummary(TypedDict):
     fraction_within_delta: float
     delta_m: float
     spacing_cv: float | None
+    spacing_cv_along_contour: float | None
     coverage: float
     mean_distance_m: float
     max_distance_m: float
