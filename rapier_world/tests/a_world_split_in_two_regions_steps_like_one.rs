@@ -314,7 +314,7 @@ fn the_cut_moves_back_to_the_median_when_one_side_empties() {
 }
 
 #[test]
-fn a_robot_quarantined_before_the_split_stays_disabled_and_the_regions_hold_only_bodies_and_ghosts() {
+fn a_robot_quarantined_before_the_split_stays_disabled_in_region_0() {
     let mut w = common::world_in(10.0);
     w.set_split_min_robots(usize::MAX);
     let ids: Vec<RobotId> = (0..6)
