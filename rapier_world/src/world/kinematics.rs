@@ -1,7 +1,6 @@
 //! Robot poses and velocities, structure-of-arrays, and the views the step writes them
 //! through: one slot, chunks of slots on the pool, or a split world's regions.
 
-use isoswarm_core::disjoint::DisjointSlice;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -185,60 +184,4 @@ pub(super) fn kinematics_chunks(
     )
         .into_par_iter()
         .map(|(x, y, theta, vx, vy, omega)| KinematicsMut::new([x, y, theta, vx, vy, omega]))
-}
-
-/// [`Kinematics`]' arrays shared by the threads of a split step, one per region. Each slot is
-/// owned by one region for the whole join (`PhysicsWorld::region` does not change inside it),
-/// and a region's thread takes only its own slots, one at a time: the [`DisjointSlice`]
-/// contract. The regions' robots are interleaved in slot order, so the arrays cannot be split.
-pub(super) struct RegionKinematics<'a> {
-    x: DisjointSlice<'a, f64>,
-    y: DisjointSlice<'a, f64>,
-    theta: DisjointSlice<'a, f64>,
-    vx: DisjointSlice<'a, f64>,
-    vy: DisjointSlice<'a, f64>,
-    omega: DisjointSlice<'a, f64>,
-}
-
-impl<'a> RegionKinematics<'a> {
-    pub(super) fn new(k: &'a mut Kinematics) -> Self {
-        Self {
-            x: DisjointSlice::new(&mut k.x),
-            y: DisjointSlice::new(&mut k.y),
-            theta: DisjointSlice::new(&mut k.theta),
-            vx: DisjointSlice::new(&mut k.vx),
-            vy: DisjointSlice::new(&mut k.vy),
-            omega: DisjointSlice::new(&mut k.omega),
-        }
-    }
-
-    /// # Safety
-    /// As [`DisjointSlice::at_mut`].
-    pub(super) unsafe fn get(&self, i: usize) -> Kin {
-        // SAFETY: the caller's contract.
-        unsafe {
-            Kin {
-                x: *self.x.at_mut(i),
-                y: *self.y.at_mut(i),
-                theta: *self.theta.at_mut(i),
-                vx: *self.vx.at_mut(i),
-                vy: *self.vy.at_mut(i),
-                omega: *self.omega.at_mut(i),
-            }
-        }
-    }
-
-    /// # Safety
-    /// As [`DisjointSlice::at_mut`].
-    pub(super) unsafe fn set(&self, i: usize, v: Kin) {
-        // SAFETY: the caller's contract.
-        unsafe {
-            *self.x.at_mut(i) = v.x;
-            *self.y.at_mut(i) = v.y;
-            *self.theta.at_mut(i) = v.theta;
-            *self.vx.at_mut(i) = v.vx;
-            *self.vy.at_mut(i) = v.vy;
-            *self.omega.at_mut(i) = v.omega;
-        }
-    }
 }

@@ -377,8 +377,8 @@ impl PhysicsWorld {
     /// the world can keep going.
     ///
     /// The per-robot work before and after rapier's step runs in parallel for worlds of
-    /// [`Self::set_parallel_min_slots`] slots or more: in chunks on rayon's pool, or, for a
-    /// world split in two regions, on one thread per region around its own rapier step. Each
+    /// [`Self::set_parallel_min_slots`] slots or more, in chunks on rayon's pool; a world split
+    /// in two regions steps their rapier worlds side by side. Each
     /// robot's values depend on its own body and buffers only; what has to happen in robot
     /// order (writes into rapier, which records the bodies it hands out mutably in that order;
     /// the encoder noise draws; the quarantine list) is done by serial passes in between. The
@@ -409,29 +409,9 @@ impl PhysicsWorld {
         let parallel = n >= self.parallel_min_slots && rayon::current_num_threads() > 1;
         let odometry = Odometry::of(&self.config.odometry);
 
-        // A split world on a pool of two or more threads: each region's thread does all of its
-        // robots' work around its own rapier step, in two joins per step instead of four (the
-        // ghosts are synced in between), since waking the pool's other thread costs about as
-        // much as a 1,000-robot pass. Not with rapier's `parallel` feature (see
-        // `solve_by_chunks`).
-        let fused = parallel && self.cut.is_some() && !cfg!(feature = "parallel");
         let mut newly: Vec<RobotId> = Vec::new(); // allocates only if something is quarantined
-        if fused {
-            self.before_solve_by_region();
-            let t = std::time::Instant::now();
-            self.sync_ghosts();
-            self.timings.add(Part::Regions, t.elapsed());
-            for (r, slots) in self.solve_by_region(odometry).into_iter().enumerate() {
-                for slot in slots {
-                    debug_assert_eq!(self.region[slot] as usize, r);
-                    self.is_quarantined[slot] = true;
-                    newly.push(RobotId(slot as u32));
-                }
-            }
-        } else {
-            self.before_solve_by_chunks(parallel);
-            self.solve_by_chunks(parallel, odometry, &mut newly);
-        }
+        self.before_solve_by_chunks(parallel);
+        self.solve_by_chunks(parallel, odometry, &mut newly);
         self.time += dt;
         let t = std::time::Instant::now();
         self.write_back(odometry, &mut newly);

@@ -1,9 +1,8 @@
-//! The passes of a step around rapier's solve: per-robot work in chunks on the pool or on a
-//! thread per region, and the serial passes in slot order that write back into rapier, draw
-//! the encoder noise and record quarantined robots.
+//! The passes of a step around rapier's solve: per-robot work in chunks on the pool, rapier's
+//! step (a split world's two regions side by side), and the serial passes in slot order that
+//! write back into rapier, draw the encoder noise and record quarantined robots.
 
 use isoswarm_core::WheelSpeeds;
-use isoswarm_core::disjoint::DisjointSlice;
 use rapier2d::math::{Pose, Vector};
 use rapier2d::pipeline::PhysicsWorld as RapierWorld;
 use rapier2d::prelude::RigidBodySet;
@@ -12,9 +11,9 @@ use std::time::Instant;
 
 use super::PhysicsWorld;
 use super::heading::{Heading, HeadingCache};
-use super::kinematics::{Kin, KinematicsMut, RegionKinematics};
+use super::kinematics::{Kin, KinematicsMut};
 use super::robot_step::{StepInputs, step_inputs};
-use super::timings::{Part, RegionSpans};
+use super::timings::Part;
 use crate::error::RobotId;
 use crate::noise::gaussian;
 use crate::wheel::{BodyVelocity, PatchImpulses};
@@ -274,152 +273,9 @@ impl PhysicsWorld {
         self.timings.add(Part::Robots, t0.elapsed());
     }
 
-    /// The step's work before rapier's solve in a split world, on a thread per region: each
-    /// robot's floor impulses from its own body, and the new velocities written into the
-    /// region's rapier world in slot order (the order its list of modified bodies records).
-    pub(super) fn before_solve_by_region(&mut self) {
-        let n = self.bodies.len();
-        let ctx = step_inputs!(self);
-        let scratch = DisjointSlice::new(&mut self.scratch);
-        let todo = DisjointSlice::new(&mut self.todo);
-        let pushes = DisjointSlice::new(&mut self.pushes);
-        let pass = |r: usize, rapier: &mut RapierWorld| {
-            let mut spans = RegionSpans::default();
-            let mine = |i: &usize| ctx.region[*i] as usize == r;
-            spans.time(Part::Robots, || {
-                for i in (0..n).filter(mine) {
-                    // SAFETY: slot `i` is region `r`'s, and only this closure works on region
-                    // `r`; `region` does not change during the join, and each slot is taken
-                    // once.
-                    let (s, t, p) =
-                        unsafe { (scratch.at_mut(i), todo.at_mut(i), pushes.at_mut(i)) };
-                    *t = match ctx.body(i, &rapier.bodies) {
-                        Some(body) => ctx.before_solve(i, body, s, p),
-                        None => Todo::Skip,
-                    };
-                }
-            });
-            // Each robot's impulses read its own body only, so writing them after the whole
-            // pass, in slot order, gives the same bodies.
-            spans.time(Part::Writes, || {
-                for i in (0..n).filter(mine) {
-                    // SAFETY: as above; the pass above has ended.
-                    let t = unsafe { todo.at_mut(i) };
-                    if let Todo::Velocity { linvel, angvel } = *t
-                        && let Some(body) = ctx.bodies[i].and_then(|h| rapier.bodies.get_mut(h))
-                    {
-                        body.set_linvel(linvel, true);
-                        body.set_angvel(angvel, true);
-                    }
-                }
-            });
-            spans
-        };
-        let t0 = Instant::now();
-        let (a, b) = self.regions.split_at_mut(1);
-        let spans = rayon::join(|| pass(0, &mut a[0]), || pass(1, &mut b[0]));
-        RegionSpans::count_join([spans.0, spans.1], t0.elapsed(), &mut self.timings);
-    }
-
-    /// The step's rapier solve and the work after it in a split world, on a thread per region:
-    /// rapier's step; the region's robots rapier quarantined (returned, per region, for the
-    /// caller to record); then for every other robot of the region the tyres' reaction to
-    /// contacts (its move written into rapier at once, in slot order), ground truth and,
-    /// without encoder noise, odometry.
-    pub(super) fn solve_by_region(&mut self, odometry: Odometry) -> [Vec<usize>; 2] {
-        let n = self.bodies.len();
-        let ctx = step_inputs!(self);
-        let scratch = DisjointSlice::new(&mut self.scratch);
-        let todo = DisjointSlice::new(&mut self.todo);
-        let ground = DisjointSlice::new(&mut self.wheel_ground_speeds);
-        let truth = RegionKinematics::new(&mut self.truth);
-        let estimate = RegionKinematics::new(&mut self.estimate);
-        let pass = |r: usize, rapier: &mut RapierWorld| -> (Vec<usize>, RegionSpans) {
-            let mut spans = RegionSpans::default();
-            let mine = |i: &usize| ctx.region[*i] as usize == r;
-            spans.time(Part::Rapier, || rapier.step());
-            let newly = spans.time(Part::Robots, || {
-                let mut newly = Vec::new(); // allocates only if something is quarantined
-                for &h in rapier.quarantine().bodies() {
-                    if let Some(b) = rapier.bodies.get(h) {
-                        let slot = b.user_data as usize;
-                        // A ghost's slot is owned elsewhere: only an owner reports.
-                        if slot < n
-                            && ctx.bodies[slot] == Some(h)
-                            && ctx.region[slot] as usize == r
-                            && !ctx.is_quarantined[slot]
-                            && !newly.contains(&slot)
-                        {
-                            newly.push(slot);
-                        }
-                    }
-                }
-                for i in (0..n).filter(mine) {
-                    // SAFETY: as in `before_solve_by_region`.
-                    let (s, t, g) =
-                        unsafe { (scratch.at_mut(i), todo.at_mut(i), ground.at_mut(i)) };
-                    let body = if !newly.is_empty() && newly.contains(&i) {
-                        None
-                    } else {
-                        ctx.body(i, &rapier.bodies)
-                    };
-                    *t = match body {
-                        Some(body) => {
-                            let mut kin = Kin::default();
-                            let t = ctx.after_solve(i, body, s, g, &mut kin);
-                            if t.is_live() {
-                                // SAFETY: as above.
-                                unsafe { truth.set(i, kin) };
-                            }
-                            t
-                        }
-                        None => Todo::Skip,
-                    };
-                    if odometry == Odometry::Exact && t.is_live() {
-                        // SAFETY: as above.
-                        unsafe {
-                            let mut e = estimate.get(i);
-                            ctx.odometry(i, s, *g, None, &mut e);
-                            estimate.set(i, e);
-                        }
-                    }
-                }
-                newly
-            });
-            // Each robot's reaction read its own body only, so the moves are written after the
-            // whole pass, in slot order, to the same effect.
-            spans.time(Part::Writes, || {
-                for i in (0..n).filter(mine) {
-                    // SAFETY: as above; the pass above has ended.
-                    let t = unsafe { todo.at_mut(i) };
-                    if let Todo::Move {
-                        pose,
-                        linvel,
-                        angvel,
-                    } = *t
-                    {
-                        if let Some(body) = ctx.bodies[i].and_then(|h| rapier.bodies.get_mut(h)) {
-                            body.set_position(pose, true);
-                            body.set_linvel(linvel, true);
-                            body.set_angvel(angvel, true);
-                        }
-                        // Written: the serial pass only draws its noise.
-                        *t = Todo::Keep;
-                    }
-                }
-            });
-            (newly, spans)
-        };
-        let t0 = Instant::now();
-        let (a, b) = self.regions.split_at_mut(1);
-        let ((n0, s0), (n1, s1)) = rayon::join(|| pass(0, &mut a[0]), || pass(1, &mut b[0]));
-        RegionSpans::count_join([s0, s1], t0.elapsed(), &mut self.timings);
-        [n0, n1]
-    }
-
-    /// Serial, in slot order, after rapier's solve: bodies the tyres moved (unless a region's
-    /// thread wrote them), the robots to quarantine (into `newly`), and, with encoder noise,
-    /// its draws (one stream, robot by robot, left wheel then right).
+    /// Serial, in slot order, after rapier's solve: bodies the tyres moved, the robots to
+    /// quarantine (into `newly`), and, with encoder noise, its draws (one stream, robot by
+    /// robot, left wheel then right).
     pub(super) fn write_back(&mut self, odometry: Odometry, newly: &mut Vec<RobotId>) {
         for (i, t) in self.todo.iter().enumerate() {
             match *t {
