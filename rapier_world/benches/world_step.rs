@@ -249,7 +249,7 @@ fn report_run(robots: Option<usize>, seconds: f64) {
         );
         println!(
             "           the physics per simulated second: rapier's step {:.1} ms ({:+.1} ms over rapier alone: its work for the bodies \
-             the world wrote), wheel model passes {:.1} ms, writes into rapier {:.1} ms, regions (ghosts, hand-overs, joins) {:.1} ms",
+             the world wrote), wheel model passes {:.1} ms, writes into rapier {:.1} ms, regions (ghosts, hand-overs) {:.1} ms",
             per(t.rapier_s),
             per(t.rapier_s) - alone,
             per(t.robots_s),
