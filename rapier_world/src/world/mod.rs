@@ -396,14 +396,20 @@ impl PhysicsWorld {
         &self.timings
     }
 
+    /// Runs `f` on the world, its wall time counted as `part` of the step; a world of one region
+    /// has no regions cost (its checks for a split count in the total only).
+    fn timed<R>(&mut self, part: Part, f: impl FnOnce(&mut Self) -> R) -> R {
+        let t = std::time::Instant::now();
+        let r = f(self);
+        if !matches!(part, Part::Regions) || self.cut.is_some() {
+            self.timings.add(part, t.elapsed());
+        }
+        r
+    }
+
     /// The passes of [`Self::step`], each timed into [`Self::timings`].
     fn step_parts(&mut self) -> Result<(), WorldError> {
-        let t = std::time::Instant::now();
-        self.split_if_due();
-        // A world of one region has no regions cost: only its checks, counted in the total.
-        if self.cut.is_some() {
-            self.timings.add(Part::Regions, t.elapsed());
-        }
+        self.timed(Part::Regions, Self::split_if_due);
         let dt = self.config.dt;
         let n = self.bodies.len();
         let parallel = n >= self.parallel_min_slots && rayon::current_num_threads() > 1;
@@ -413,22 +419,12 @@ impl PhysicsWorld {
         self.before_solve_by_chunks(parallel);
         self.solve_by_chunks(parallel, odometry, &mut newly);
         self.time += dt;
-        let t = std::time::Instant::now();
-        self.write_back(odometry, &mut newly);
-        self.timings.add(Part::Writes, t.elapsed());
+        self.timed(Part::Writes, |w| w.write_back(odometry, &mut newly));
         if odometry == Odometry::Noisy {
-            let t = std::time::Instant::now();
-            self.noisy_odometry(parallel);
-            self.timings.add(Part::Robots, t.elapsed());
+            self.timed(Part::Robots, |w| w.noisy_odometry(parallel));
         }
-        let t = std::time::Instant::now();
-        self.quarantine(&mut newly);
-        self.timings.add(Part::Writes, t.elapsed());
-        let t = std::time::Instant::now();
-        self.follow_cut();
-        if self.cut.is_some() {
-            self.timings.add(Part::Regions, t.elapsed());
-        }
+        self.timed(Part::Writes, |w| w.quarantine(&mut newly));
+        self.timed(Part::Regions, Self::follow_cut);
         if newly.is_empty() {
             Ok(())
         } else {

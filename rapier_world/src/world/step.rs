@@ -178,25 +178,16 @@ impl PhysicsWorld {
         newly: &mut Vec<RobotId>,
     ) {
         if self.cut.is_some() {
-            let t0 = Instant::now();
-            self.sync_ghosts();
-            self.timings.add(Part::Regions, t0.elapsed());
-            let t0 = Instant::now();
-            let (a, b) = self.regions.split_at_mut(1);
+            self.timed(Part::Regions, Self::sync_ghosts);
+        }
+        self.timed(Part::Rapier, |w| match w.regions.as_mut_slice() {
             // Not side by side with rapier's `parallel` feature: its step blocks a pool thread
             // on a task of its own, so two steps on a two-thread pool would wait for each other.
-            if cfg!(feature = "parallel") {
-                a[0].step();
-                b[0].step();
-            } else {
-                rayon::join(|| a[0].step(), || b[0].step());
+            [a, b] if !cfg!(feature = "parallel") => {
+                rayon::join(|| a.step(), || b.step());
             }
-            self.timings.add(Part::Rapier, t0.elapsed());
-        } else {
-            let t0 = Instant::now();
-            self.regions[0].step();
-            self.timings.add(Part::Rapier, t0.elapsed());
-        }
+            regions => regions.iter_mut().for_each(|r| r.step()),
+        });
         let t0 = Instant::now();
 
         for (r, region) in self.regions.iter().enumerate() {
