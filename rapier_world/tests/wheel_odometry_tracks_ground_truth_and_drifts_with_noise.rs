@@ -72,13 +72,18 @@ fn noisy_odometry_drifts_but_is_finite_and_reproducible() {
     assert_eq!(a.true_poses(), c.true_poses());
 }
 
-#[test]
-fn disabled_odometry_reports_ground_truth() {
-    let off = OdometryParams {
+/// Odometry off, with noise and scale errors set that must have no effect.
+fn disabled() -> OdometryParams {
+    OdometryParams {
         enabled: false,
         encoder_noise_std: 0.5,
         scale_error_std: 0.5,
-    };
+    }
+}
+
+#[test]
+fn disabled_odometry_reports_ground_truth() {
+    let off = disabled();
     let (mut world, _) = drive_curve(off, 3);
     let mut frame = SensorFrame::new(1, 4);
     world.sense(&mut frame);
@@ -95,11 +100,7 @@ fn disabled_odometry_reports_ground_truth() {
 
 #[test]
 fn disabled_odometry_integrates_nothing_and_its_estimate_is_the_truth() {
-    let off = OdometryParams {
-        enabled: false,
-        encoder_noise_std: 0.5,
-        scale_error_std: 0.5,
-    };
+    let off = disabled();
     let (world, _) = drive_curve(off, 3);
     // The very same numbers, not a close estimate: no odometry was integrated.
     assert_eq!(world.estimated_poses(), world.true_poses());

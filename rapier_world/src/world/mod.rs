@@ -340,11 +340,7 @@ impl PhysicsWorld {
     /// The odometry estimate of every slot (what [`Self::sense`] reports); with odometry
     /// disabled the world integrates none, and this is the ground truth.
     pub fn estimated_poses(&self) -> &Kinematics {
-        if self.config.odometry.enabled {
-            &self.estimate
-        } else {
-            &self.truth
-        }
+        reported(&self.config, &self.estimate, &self.truth)
     }
 
     /// Ground-truth pose of one robot.
@@ -437,6 +433,21 @@ impl PhysicsWorld {
     /// the same bits either way: this only trades the pool's overhead against the work.
     pub fn set_parallel_min_slots(&mut self, slots: usize) {
         self.parallel_min_slots = slots;
+    }
+}
+
+/// The poses the world reports as its estimate: the odometry's, or the ground truth when
+/// odometry is disabled (the world then integrates none). Borrows the fields only, so the
+/// sensing pass can hold it while it writes its scratch.
+fn reported<'a>(
+    config: &WorldConfig,
+    estimate: &'a Kinematics,
+    truth: &'a Kinematics,
+) -> &'a Kinematics {
+    if config.odometry.enabled {
+        estimate
+    } else {
+        truth
     }
 }
 

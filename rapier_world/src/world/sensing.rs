@@ -37,11 +37,7 @@ impl PhysicsWorld {
         let k = params.max_neighbours.min(frame.max_neighbours);
         let fk = frame.max_neighbours;
         let range2 = params.range * params.range;
-        let reported = if self.config.odometry.enabled {
-            &self.estimate
-        } else {
-            &self.truth
-        };
+        let reported = super::reported(&self.config, &self.estimate, &self.truth);
         self.sensed.clear();
         self.sensed
             .extend((0..n).map(|i| self.bodies[i].is_some() && !self.is_quarantined[i]));
