@@ -19,6 +19,15 @@ fn shape_text(name: &str) -> String {
     std::fs::read_to_string(path).unwrap()
 }
 
+/// The error of shipped shape `name` with its line `from` replaced by `to`.
+fn shape_error_with(name: &str, from: &str, to: &str) -> String {
+    let text = shape_text(name);
+    assert!(text.contains(from), "{name}.toml has no `{from}`");
+    Shape::from_toml_str(&text.replace(from, to), &format!("{name}.toml"))
+        .unwrap_err()
+        .to_string()
+}
+
 /// `grasp` with `key = value` set in `[table]`.
 fn grasp_with(table: &str, key: &str, value: &str) -> Result<Scenario, String> {
     let mut doc: toml::Table = Scenario::builtin("grasp")
@@ -125,18 +134,12 @@ fn a_controller_for_a_billion_robots_is_refused() {
 
 #[test]
 fn shapes_and_fits_of_more_constraints_than_one_fit_takes_are_refused() {
-    let text = shape_text("G");
-    assert!(text.contains("on_curve = 80"));
-    let e = Shape::from_toml_str(
-        &text.replace("on_curve = 80", "on_curve = 100000"),
-        "G.toml",
-    )
-    .unwrap_err()
-    .to_string();
+    let e = shape_error_with("G", "on_curve = 80", "on_curve = 100000");
     assert!(
         e.contains("G.toml") && e.contains("on_curve") && e.contains(&MAX_CONSTRAINTS.to_string()),
         "{e}"
     );
+    let text = shape_text("G");
     let ring = text.replace(
         "[sampling]\n",
         "[sampling]\nfar_field = { radius = 40.0, count = 1000000000 }\n",
@@ -158,14 +161,7 @@ fn shapes_and_fits_of_more_constraints_than_one_fit_takes_are_refused() {
 
 #[test]
 fn outlines_that_would_densify_into_billions_of_points_are_refused() {
-    let text = shape_text("G");
-    assert!(text.contains("rounding = 0.6"));
-    let e = Shape::from_toml_str(
-        &text.replace("rounding = 0.6", "rounding = 1e-300"),
-        "G.toml",
-    )
-    .unwrap_err()
-    .to_string();
+    let e = shape_error_with("G", "rounding = 0.6", "rounding = 1e-300");
     assert!(
         e.contains("rounding = 1e-300") && e.contains("limit"),
         "{e}"
@@ -179,27 +175,13 @@ fn outlines_that_would_densify_into_billions_of_points_are_refused() {
 
 #[test]
 fn offset_counts_whose_sum_overflows_are_refused() {
-    let text = shape_text("G");
-    assert!(text.contains("inside = 14"));
-    let e = Shape::from_toml_str(
-        &text.replace("inside = 14", "inside = 18446744073709551615"),
-        "G.toml",
-    )
-    .unwrap_err()
-    .to_string();
+    let e = shape_error_with("G", "inside = 14", "inside = 18446744073709551615");
     assert!(e.contains("exceeds sampling.on_curve"), "{e}");
 }
 
 #[test]
 fn a_refinement_that_would_refit_for_ever_is_refused() {
-    let text = shape_text("R");
-    assert!(text.contains("refine = 20"));
-    let e = Shape::from_toml_str(
-        &text.replace("refine = 20", "refine = 18446744073709551615"),
-        "R.toml",
-    )
-    .unwrap_err()
-    .to_string();
+    let e = shape_error_with("R", "refine = 20", "refine = 18446744073709551615");
     assert!(
         e.contains("sampling.refine") && e.contains("limit of 200"),
         "{e}"
