@@ -1,5 +1,5 @@
 //! Robot poses and velocities, structure-of-arrays, and the views the step writes them
-//! through: one slot, chunks of slots on the pool, or a split world's regions.
+//! through: the whole arrays or chunks of slots on the pool.
 
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
