@@ -145,9 +145,21 @@ struct RunArgs {
     /// contour holds only as many robots as fit along it and the rest crowd around it.
     #[arg(long)]
     robots: Option<usize>,
-    /// Override the simulated duration (s).
+    /// Override the simulated duration (s). With --live and no duration the run goes on until
+    /// stopped (Ctrl-C).
     #[arg(long)]
     duration: Option<f64>,
+    /// Serve the run live to Foxglove (a WebSocket server at ADDR, default 127.0.0.1:8765):
+    /// watch it as it runs and steer it (parameters, shape switches, the formation, robots).
+    #[arg(long, value_name = "ADDR", num_args = 0..=1, default_missing_value = isoswarm_trace::live::DEFAULT_ADDR)]
+    live: Option<String>,
+    /// Let --live bind an address other than loopback (anyone who can reach it can steer the
+    /// run).
+    #[arg(long, requires = "live")]
+    live_public: bool,
+    /// With --live: simulated seconds per wall second (default 1), or `max` to run free.
+    #[arg(long, requires = "live")]
+    speed: Option<String>,
 }
 
 #[derive(clap::Args)]
@@ -307,11 +319,32 @@ fn run(args: RunArgs) -> Result<i32> {
     remove_old_pictures(&out)?;
     let stop =
         interrupt::stop_on_signals().context("cannot register the Ctrl-C/SIGTERM handler")?;
-    let bar = indicatif::ProgressBar::new((s.duration_s() * 10.0).round() as u64);
+    let server = match &args.live {
+        Some(addr) => {
+            let speed = isoswarm_trace::live::parse_speed(args.speed.as_deref().unwrap_or("1"))
+                .map_err(|e| anyhow::anyhow!("--{e}"))?;
+            let end = args.duration.map(|_| s.duration_s());
+            let (server, line) =
+                isoswarm_run::live::serve(&s, Some(addr), args.live_public, speed, end)?;
+            say!("{line}");
+            Some(server)
+        }
+        None => None,
+    };
+    let until_stopped = server.is_some() && args.duration.is_none();
+    let bar = indicatif::ProgressBar::new(if until_stopped {
+        0
+    } else {
+        (s.duration_s() * 10.0).round() as u64
+    });
     bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:40} {msg}")
-            .expect("static template")
-            .progress_chars("=> "),
+        indicatif::ProgressStyle::with_template(if until_stopped {
+            "{msg}"
+        } else {
+            "{bar:40} {msg}"
+        })
+        .expect("static template")
+        .progress_chars("=> "),
     );
     // A set-up stage that lasts more than a second is named, so a long set-up is not taken
     // for a hang.
@@ -319,13 +352,32 @@ fn run(args: RunArgs) -> Result<i32> {
     let watch = isoswarm_core::stage::watch(std::time::Duration::from_secs(1), move |stage| {
         shown.suspend(|| eprintln!("set-up: {stage}…"))
     });
-    let run = isoswarm_run::run_in_folder(&s, &out, &stop.flag, |p| {
-        if p.steps % 10 == 0 {
-            let rtf = p.t / p.wall_s.max(1e-9);
-            bar.set_position((p.t * 10.0).round() as u64);
-            bar.set_message(format!("t = {:.0} s, real-time factor {rtf:.0}", p.t));
-        }
+    let live = server.as_ref().map(|server| isoswarm_run::live::Live {
+        server,
+        until_stopped,
     });
+    let run = isoswarm_run::run_in_folder_live(
+        &s,
+        &out,
+        &stop.flag,
+        |p| {
+            if p.steps % 10 == 0 {
+                let rtf = p.t / p.wall_s.max(1e-9);
+                bar.set_position((p.t * 10.0).round() as u64);
+                let viewers = server
+                    .as_ref()
+                    .map_or(String::new(), |l| format!(", {} viewers", l.clients()));
+                bar.set_message(format!(
+                    "t = {:.0} s, real-time factor {rtf:.0}{viewers}",
+                    p.t
+                ));
+            }
+        },
+        live,
+    );
+    if let Some(l) = server {
+        l.stop(std::time::Duration::from_secs(2));
+    }
     drop(watch);
     bar.finish_and_clear();
     let mut run = run?;
@@ -347,7 +399,7 @@ fn run(args: RunArgs) -> Result<i32> {
     let (time, st) = (&summary.time, &summary.time.steps);
     say!(
         "time: set-up {:.2} s, physics {:.2} s, sensing {:.2} s, controller {:.2} s, metrics {:.2} s, \
-         switches {:.2} s, logging {:.2} s, pictures {:.2} s",
+         switches {:.2} s, logging {:.2} s, pictures {:.2} s{}",
         time.setup_s,
         st.physics_s,
         st.sense_s,
@@ -355,7 +407,12 @@ fn run(args: RunArgs) -> Result<i32> {
         st.metrics_s,
         st.switch_s,
         time.logging_s,
-        time.pictures_s
+        time.pictures_s,
+        if time.pacing_s > 0.0 {
+            format!(", live pace and viewers {:.2} s", time.pacing_s)
+        } else {
+            String::new()
+        }
     );
     let path = summary.write(&out)?;
     say!("wrote {}", path.display());

@@ -433,6 +433,13 @@ impl SwarmController {
         &self.library
     }
 
+    /// Adds `entry` to the library (a function broadcast to the robots for the first time);
+    /// returns its index. Nothing else changes: the robots descend it once selected.
+    pub fn add_shape(&mut self, entry: LibraryEntry) -> i64 {
+        self.library.push(entry);
+        self.library.len() as i64 - 1
+    }
+
     /// Index of the selected library shape (−1 while a custom function is broadcast).
     pub fn shape_index(&self) -> i64 {
         if self.custom.is_some() {

@@ -339,12 +339,14 @@ impl<P: Plant> Runner<P> {
             .0)
     }
 
-    /// [`Self::run`] with an observer that may stop the run early by returning `false`.
+    /// [`Self::run`] with an observer that may stop the run early by returning `false`. The
+    /// observer may also change the run between two steps (a steered switch with
+    /// [`Self::switch_now`], new parameters): what it changes applies from the next step.
     /// Returns the phase summaries (the last one as of the stop) and whether `until` was reached.
     pub fn run_while(
         &mut self,
         until: f64,
-        mut observe: impl FnMut(&Self, &MacroStep) -> bool,
+        mut observe: impl FnMut(&mut Self, &MacroStep) -> bool,
     ) -> Result<(Vec<PhaseSummary>, bool), ComponentError> {
         let mut out = Vec::new();
         let half = 0.5 * self.settings.control_dt;
@@ -369,6 +371,25 @@ impl<P: Plant> Runner<P> {
             out.push(self.summarize(p));
         }
         Ok((out, completed))
+    }
+
+    /// Switches to library shape `index` (named `name`) under `transform` at the next step,
+    /// as a scheduled switch would: the current phase ends now and the rest of the schedule
+    /// is replaced by the new phase, which runs until the next switch.
+    pub fn switch_now(&mut self, name: String, index: i64, transform: Similarity) {
+        let now = self.time();
+        let keep = self.phase.map_or(0, |p| p + 1);
+        self.phases.truncate(keep);
+        if let Some(p) = self.phases.last_mut() {
+            p.end = now;
+        }
+        self.phases.push(Phase {
+            name,
+            index,
+            transform,
+            start: now,
+            end: f64::INFINITY,
+        });
     }
 
     /// The figures of phase `p` as of now.

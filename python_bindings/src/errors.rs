@@ -102,6 +102,16 @@ impl IntoPyErr for isoswarm_run::RunError {
     }
 }
 
+impl IntoPyErr for isoswarm_trace::live::LiveError {
+    fn into_py_err(self) -> PyErr {
+        use isoswarm_trace::live::LiveError as E;
+        match self {
+            e @ E::Start { .. } => pyo3::exceptions::PyOSError::new_err(e.to_string()),
+            e => pyo3::exceptions::PyValueError::new_err(e.to_string()),
+        }
+    }
+}
+
 impl IntoPyErr for CoreScenarioError {
     fn into_py_err(self) -> PyErr {
         ScenarioError::new_err(self.to_string())

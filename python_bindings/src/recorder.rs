@@ -11,6 +11,7 @@ use std::sync::Mutex;
 use isoswarm_core::contour::Bounds;
 use isoswarm_core::implicit::Similarity;
 use isoswarm_core::sim::Truth;
+use isoswarm_trace::live::{LiveOptions, LiveServer};
 use isoswarm_trace::record::{
     RecordOptions, Recorder, RecordingMeta, RecordingSummary, RobotGlyph, ShapeRecord,
     shape_source_text,
@@ -32,6 +33,8 @@ pub struct PyRecorder {
     rec: Mutex<Option<Recorder>>,
     /// The (shape index, transform, robots) last broadcast, to log a switch when it changes.
     last_function: Option<(i64, Similarity, usize)>,
+    /// The live server the recording also streams to (`live=`), if any.
+    live: Option<LiveServer>,
 }
 
 impl PyRecorder {
@@ -78,7 +81,7 @@ impl PyRecorder {
     /// `do_step`, is stored so that `isoswarm replay` / `isoswarm.replay` need no `dt`.
     /// Raises `RecordError` if the file cannot be written.
     #[new]
-    #[pyo3(signature = (path, controller, *, name = "python", arena = (-12.0, -12.0, 12.0, 12.0), truth_hz = 10.0, scene_hz = 10.0, robot = "box", control_dt = None))]
+    #[pyo3(signature = (path, controller, *, name = "python", arena = (-12.0, -12.0, 12.0, 12.0), truth_hz = 10.0, scene_hz = 10.0, robot = "box", control_dt = None, live = None, public = false))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         path: PathBuf,
@@ -89,7 +92,10 @@ impl PyRecorder {
         scene_hz: f64,
         robot: &str,
         control_dt: Option<f64>,
+        live: Option<&Bound<'_, PyAny>>,
+        public: bool,
     ) -> PyResult<Self> {
+        let live_addr = crate::run::live_address(live)?;
         if let Some(dt) = control_dt
             && !(dt.is_finite() && dt > 0.0)
         {
@@ -151,10 +157,23 @@ impl PyRecorder {
             },
             control_dt,
         };
-        let rec = guard(|| Recorder::create(&path, &meta, options, c).py())?;
+        let mut rec = guard(|| Recorder::create(&path, &meta, options, c).py())?;
+        let live = match live_addr {
+            Some(addr) => {
+                let opts =
+                    LiveOptions::parse(Some(&addr), public, &format!("isoswarm {name}")).py()?;
+                // A loop the user steps: streamed as it is logged, never paced or steered.
+                let server = LiveServer::start(&opts, Vec::new(), Vec::new()).py()?;
+                server.set_speed(None);
+                rec.stream_to(&server);
+                Some(server)
+            }
+            None => None,
+        };
         Ok(Self {
             rec: Mutex::new(Some(rec)),
             last_function: None,
+            live,
         })
     }
 
@@ -176,7 +195,19 @@ impl PyRecorder {
             })
         })?;
         self.last_function = Some(now);
+        if let Some(l) = &self.live {
+            l.broadcast_time((t * 1e9).round() as u64);
+            while let Some(r) = l.next_request() {
+                r.fail("this stream records a loop stepped from Python: it takes no steering");
+            }
+        }
         Ok(())
+    }
+
+    /// The address the recording streams to (`live=`), or `None`.
+    #[getter]
+    fn live_address(&self) -> Option<String> {
+        self.live.as_ref().map(|l| format!("ws://{}", l.addr()))
     }
 
     /// Logs ground truth at `t` (s): `poses` an (N, 3) float64 array (x, y, heading), and
@@ -261,6 +292,9 @@ impl PyRecorder {
             return Err(RecordError::new_err("the recorder is already finished"));
         };
         let s = guard(|| rec.finish().py())?;
+        if let Some(l) = self.live.take() {
+            py.detach(|| l.stop(std::time::Duration::from_secs(2)));
+        }
         summary_dict(py, &s)
     }
 

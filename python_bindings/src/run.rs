@@ -70,8 +70,15 @@ fn to_dict<'py>(py: Python<'py>, s: &RunSummary) -> PyResult<Bound<'py, PyAny>> 
 /// on standard error, as the command line does. The GIL is released; Ctrl-C stops the run at the
 /// next step, finishes both files (`interrupted` is true in the summary) and raises
 /// `KeyboardInterrupt` with that dict as its `run` attribute.
+///
+/// With `live` (an address `HOST:PORT`, or `True` for Foxglove's default `127.0.0.1:8765`)
+/// the run is also served to Foxglove as it goes, as `isoswarm run --live` does: paced at
+/// `speed` simulated seconds per wall second (`"max"`: as fast as it goes), steered from the
+/// viewer, and, without a `duration`, on until Ctrl-C. A non-loopback address needs
+/// `public=True`.
 #[pyfunction]
-#[pyo3(signature = (scenario = None, *, out = None, seed = None, robots = None, duration = None))]
+#[pyo3(signature = (scenario = None, *, out = None, seed = None, robots = None, duration = None, live = None, speed = None, public = false))]
+#[allow(clippy::too_many_arguments)]
 pub fn run_scenario<'py>(
     py: Python<'py>,
     scenario: Option<PathBuf>,
@@ -79,7 +86,15 @@ pub fn run_scenario<'py>(
     seed: Option<u64>,
     robots: Option<usize>,
     duration: Option<f64>,
+    live: Option<&Bound<'py, PyAny>>,
+    speed: Option<&Bound<'py, PyAny>>,
+    public: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let live_addr = live_address(live)?;
+    let speed = speed_arg(speed)?;
+    if live_addr.is_none() && speed.is_some() {
+        return Err(PyValueError::new_err("speed needs live"));
+    }
     let name = scenario
         .map(|p| p.to_string_lossy().into_owned())
         .unwrap_or_else(|| "grasp".to_string());
@@ -89,6 +104,18 @@ pub fn run_scenario<'py>(
         .py()?;
     apply_overrides(&mut s, seed, robots, duration)?;
     let out = out.unwrap_or_else(|| isoswarm_run::default_out_dir(&s.name));
+    let server = match &live_addr {
+        Some(addr) => {
+            let end = duration.map(|_| s.duration_s());
+            let (server, line) =
+                isoswarm_run::live::serve(&s, Some(addr), public, speed.unwrap_or(Some(1.0)), end)
+                    .py()?;
+            println!("{line}");
+            Some(server)
+        }
+        None => None,
+    };
+    let until_stopped = server.is_some() && duration.is_none();
     let mut signals = SignalCheck::new();
     let stop = AtomicBool::new(false);
     let (run, path) = py
@@ -99,11 +126,21 @@ pub fn run_scenario<'py>(
                     isoswarm_core::stage::watch(std::time::Duration::from_secs(1), |stage| {
                         eprintln!("set-up: {stage}…")
                     });
-                let run = isoswarm_run::run_in_folder(&s, &out, &stop, |_| {
-                    if !signals.keep_going() {
-                        stop.store(true, Ordering::Relaxed);
-                    }
-                })?;
+                let live = server.as_ref().map(|server| isoswarm_run::live::Live {
+                    server,
+                    until_stopped,
+                });
+                let run = isoswarm_run::run_in_folder_live(
+                    &s,
+                    &out,
+                    &stop,
+                    |_| {
+                        if !signals.keep_going() {
+                            stop.store(true, Ordering::Relaxed);
+                        }
+                    },
+                    live,
+                )?;
                 let path = run.summary.write(&out)?;
                 Ok((run, path))
             })
@@ -121,6 +158,45 @@ pub fn run_scenario<'py>(
         return Err(e);
     }
     Ok(d)
+}
+
+/// `live=`: `None`/`False` (no server), `True` (the default address) or `"HOST:PORT"`.
+pub fn live_address(live: Option<&Bound<'_, PyAny>>) -> PyResult<Option<String>> {
+    let Some(v) = live else { return Ok(None) };
+    if v.is_none() {
+        return Ok(None);
+    }
+    if let Ok(b) = v.cast::<pyo3::types::PyBool>() {
+        return Ok(b
+            .is_true()
+            .then(|| isoswarm_trace::live::DEFAULT_ADDR.to_string()));
+    }
+    v.extract::<String>().map(Some).map_err(|_| {
+        pyo3::exceptions::PyTypeError::new_err(format!(
+            "live must be True or an address \"HOST:PORT\", got {}",
+            v.get_type()
+                .name()
+                .map(|n| n.to_string())
+                .unwrap_or_default()
+        ))
+    })
+}
+
+/// `speed=`: a positive number, or `"max"`; `None` when not given.
+pub fn speed_arg(speed: Option<&Bound<'_, PyAny>>) -> PyResult<Option<Option<f64>>> {
+    let Some(v) = speed else { return Ok(None) };
+    if v.is_none() {
+        return Ok(None);
+    }
+    let text = match v.extract::<f64>() {
+        Ok(x) if !v.is_instance_of::<pyo3::types::PyBool>() => x.to_string(),
+        _ => v
+            .extract::<String>()
+            .map_err(|_| PyValueError::new_err("speed must be a positive number or \"max\""))?,
+    };
+    isoswarm_trace::live::parse_speed(&text)
+        .map(Some)
+        .map_err(|e| PyValueError::new_err(e.to_string()))
 }
 
 /// `summary_table(summary)`: the table `isoswarm run` prints for a summary (a dict as

@@ -7,8 +7,8 @@ use std::sync::Mutex;
 use isoswarm_core::metrics::StepMetrics;
 use isoswarm_core::scenario::{Overrides, RobotModel, Scenario};
 use isoswarm_core::shapes::Shape;
-use isoswarm_core::sim::{Phase, PhaseSummary};
-use isoswarm_core::{Component, LibraryEntry, SwarmController};
+use isoswarm_core::sim::PhaseSummary;
+use isoswarm_core::{Component, LibraryEntry};
 use isoswarm_run::{Coupled, with_runner};
 use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
@@ -57,6 +57,10 @@ pub struct PySimulation {
     /// The MCAP recording in progress, if any. A `Mutex` because the writer's compressor is
     /// `Send` but not `Sync`, and a `pyclass` must be both.
     recorder: Mutex<Option<Recorder>>,
+    /// The live server of `serve`, if any (a `Mutex` for `Sync`, as the recorder).
+    live: Mutex<Option<isoswarm_trace::live::LiveServer>>,
+    /// The pace of the live run across `run` calls.
+    pacer: isoswarm_run::live::Pacer,
 }
 
 impl PySimulation {
@@ -68,6 +72,8 @@ impl PySimulation {
             last: None,
             summaries: Vec::new(),
             recorder: Mutex::new(None),
+            live: Mutex::new(None),
+            pacer: isoswarm_run::live::Pacer::new(),
         })
     }
 }
@@ -320,6 +326,7 @@ impl PySimulation {
     /// Returns the step's metrics (see `metrics`). The GIL is released.
     fn step<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let rec = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
+        let live = self.live.get_mut().unwrap_or_else(|e| e.into_inner());
         let m = with_runner!(&mut self.coupled, r => {
             let r = &mut **r;
             py.detach(|| catch(|| -> PyResult<_> {
@@ -327,6 +334,11 @@ impl PySimulation {
                 if let Some(rec) = rec.as_mut() {
                     let t = (r.steps() - 1) as f64 * r.settings.control_dt;
                     record::log_step(rec, r, &m, t).py()?;
+                }
+                // One step at a time is never paced: the caller sets the pace.
+                if let Some(l) = live.as_ref() {
+                    l.broadcast_time((r.time() * 1e9).round() as u64);
+                    isoswarm_run::live::serve_requests(l, r);
                 }
                 Ok(m)
             }))
@@ -351,6 +363,8 @@ impl PySimulation {
         }
         let mut last = self.last;
         let rec = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
+        let live = self.live.get_mut().unwrap_or_else(|e| e.into_inner());
+        let pacer = &mut self.pacer;
         let mut signals = SignalCheck::new();
         let stop = std::sync::atomic::AtomicBool::new(false);
         let out = with_runner!(&mut self.coupled, r => {
@@ -365,11 +379,14 @@ impl PySimulation {
                         .py()?;
                     return Ok(out);
                 };
-                // The same loop and logging as `isoswarm run`.
-                let (_, out) = record::run_recorded(r, rec, until, &stop, |_, m| {
+                // The same loop and logging as `isoswarm run` (and its live pace and steering).
+                let (_, out) = record::run_recorded(r, rec, until, &stop, |r, m| {
                     last = Some(m.metrics);
                     if !signals.keep_going() {
                         stop.store(true, std::sync::atomic::Ordering::Relaxed);
+                    }
+                    if let Some(l) = live.as_ref() {
+                        pacer.between_steps(l, r, &stop);
                     }
                 })
                 .py()?;
@@ -462,22 +479,9 @@ impl PySimulation {
         };
         with_runner!(&mut self.coupled, r => {
             if let Some(entry) = new_entry {
-                // The library is fixed at instantiation: a controller with the longer library
-                // takes over the old one's whole state.
-                let old = &r.controller;
-                let mut lib = old.library().to_vec();
-                lib.push(entry);
-                let mut c = SwarmController::new(old.robots(), old.inputs.max_neighbours, *old.params(), lib).py()?;
-                c.restore(&old.snapshot()).py()?;
-                r.controller = c;
+                r.controller.add_shape(entry);
             }
-            let now = r.time();
-            let keep = r.phase().map_or(0, |p| p + 1);
-            r.phases.truncate(keep);
-            if let Some(p) = r.phases.last_mut() {
-                p.end = now;
-            }
-            r.phases.push(Phase { name, index, transform: t, start: now, end: f64::INFINITY });
+            r.switch_now(name, index, t);
         });
         Ok(())
     }
@@ -582,8 +586,72 @@ impl PySimulation {
             }))
             .map_err(internal)??
         });
+        let mut rec = rec;
+        if let Some(l) = self
+            .live
+            .get_mut()
+            .unwrap_or_else(|e| e.into_inner())
+            .as_ref()
+        {
+            rec.stream_to(l);
+        }
         *slot = Some(rec);
         Ok(())
+    }
+
+    /// `serve(addr="127.0.0.1:8765", *, public=False, speed=1.0)`: serves the recording to
+    /// Foxglove live, as `isoswarm run --live` does: every message `record` writes goes to the
+    /// viewers too, `run` is paced at `speed` simulated seconds per wall second (`"max"`: as
+    /// fast as it goes), and the viewers' requests (parameters, shape switches, the formation,
+    /// robots) are applied at the next controller period and recorded. Call `record(path)`
+    /// first (what is served is what is recorded). Returns the `ws://` address; `stop_serving`
+    /// ends it. A non-loopback `addr` needs `public=True`.
+    #[pyo3(signature = (addr = None, *, public = false, speed = None))]
+    fn serve(
+        &mut self,
+        addr: Option<String>,
+        public: bool,
+        speed: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<String> {
+        let speed = crate::run::speed_arg(speed)?.unwrap_or(Some(1.0));
+        if self
+            .live
+            .get_mut()
+            .unwrap_or_else(|e| e.into_inner())
+            .is_some()
+        {
+            return Err(PyValueError::new_err(
+                "already serving: call stop_serving() first",
+            ));
+        }
+        let rec = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
+        let Some(rec) = rec.as_mut() else {
+            return Err(crate::errors::RecordError::new_err(
+                "serve streams the recording: call record(path) first",
+            ));
+        };
+        let (server, _line) =
+            isoswarm_run::live::serve(&self.scenario, addr.as_deref(), public, speed, None).py()?;
+        rec.stream_to(&server);
+        with_runner!(&self.coupled, r => {
+            server.set_parameters(isoswarm_run::steer::tunable_parameters(r));
+            server.set_shapes(isoswarm_run::steer::shape_names(&r.controller));
+        });
+        let url = format!("ws://{}", server.addr());
+        *self.live.get_mut().unwrap_or_else(|e| e.into_inner()) = Some(server);
+        Ok(url)
+    }
+
+    /// Stops serving (the recording goes on).
+    fn stop_serving(&mut self, py: Python<'_>) {
+        if let Some(l) = self
+            .live
+            .get_mut()
+            .unwrap_or_else(|e| e.into_inner())
+            .take()
+        {
+            py.detach(|| l.stop(std::time::Duration::from_secs(2)));
+        }
     }
 
     /// The path being recorded to, or `None`.

@@ -130,6 +130,7 @@ fn run_untraced(
                 setup_s: (started - wall).as_secs_f64(),
                 steps,
                 logging_s: (loop_s - steps.total_s()).max(0.0),
+                pacing_s: 0.0,
                 pictures_s: 0.0,
             },
             phases,

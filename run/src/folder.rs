@@ -11,6 +11,8 @@ use isoswarm_core::sim::{Plant, Runner};
 use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RecordingSummary};
 use isoswarm_world::Er1Params;
 
+use crate::live::{Live, Pacer};
+use crate::steer::{self, Slots};
 use crate::summary::{RunSummary, WallTime};
 use crate::{Coupled, RunError, robot_glyph};
 
@@ -62,6 +64,19 @@ pub fn run_in_folder(
     stop: &AtomicBool,
     progress: impl FnMut(&Progress),
 ) -> Result<FolderRun, RunError> {
+    run_in_folder_live(s, out, stop, progress, None)
+}
+
+/// [`run_in_folder`], also streamed to `live`'s viewers and steered by them: paced to wall
+/// time at the speed they set, paused while they pause it, their requests applied at the next
+/// controller period and recorded, so the trace replays bit for bit.
+pub fn run_in_folder_live(
+    s: &Scenario,
+    out: &Path,
+    stop: &AtomicBool,
+    progress: impl FnMut(&Progress),
+    live: Option<Live<'_>>,
+) -> Result<FolderRun, RunError> {
     let wall = Instant::now();
     std::fs::create_dir_all(out).map_err(|source| RunError::Io {
         path: out.to_path_buf(),
@@ -82,11 +97,12 @@ pub fn run_in_folder(
     let (coupled, _shapes) = Coupled::with_robot(s, robot.clone())?;
     let glyph = robot_glyph(s, &robot);
     match coupled {
-        Coupled::PointMass(r) => go(*r, s, out, stop, progress, glyph, wall),
-        Coupled::Er1(r) => go(*r, s, out, stop, progress, glyph, wall),
+        Coupled::PointMass(r) => go(*r, s, out, stop, progress, glyph, wall, live),
+        Coupled::Er1(r) => go(*r, s, out, stop, progress, glyph, wall, live),
     }
 }
 
+#[allow(clippy::too_many_arguments)]
 fn go<P: Plant>(
     mut runner: Runner<P>,
     s: &Scenario,
@@ -95,12 +111,15 @@ fn go<P: Plant>(
     mut progress: impl FnMut(&Progress),
     glyph: record::RobotGlyph,
     wall: Instant,
-) -> Result<FolderRun, RunError> {
-    let ends: Vec<f64> = runner
-        .phases
-        .iter()
-        .map(|p| p.end.min(s.duration_s()))
-        .collect();
+    live: Option<Live<'_>>,
+) -> Result<FolderRun, RunError>
+where
+    Runner<P>: Slots,
+{
+    let until = match &live {
+        Some(l) if l.until_stopped => f64::INFINITY,
+        _ => s.duration_s(),
+    };
     let dt = runner.settings.control_dt;
     let trace_path = out.join("trace.mcap");
     isoswarm_core::stage::enter(|| "starting the trace".into());
@@ -112,17 +131,27 @@ fn go<P: Plant>(
         &runner.controller,
     )?;
     let mut phase_ends = Vec::new();
+    let mut pacer = Pacer::new();
+    if let Some(l) = &live {
+        rec.stream_to(l.server);
+        l.server.set_parameters(steer::tunable_parameters(&runner));
+        l.server.set_shapes(steer::shape_names(&runner.controller));
+    }
     isoswarm_core::stage::done();
     let started = Instant::now();
     let setup_s = (started - wall).as_secs_f64();
-    let run = record::run_recorded(&mut runner, &mut rec, s.duration_s(), stop, |r, _| {
+    let run = record::run_recorded(&mut runner, &mut rec, until, stop, |r, _| {
         progress(&Progress {
             t: r.time(),
             steps: r.steps(),
             wall_s: started.elapsed().as_secs_f64(),
         });
+        if let Some(l) = &live {
+            pacer.between_steps(l.server, r, stop);
+        }
+        // A steered switch ends the phase now: its end is read after the viewers' requests.
         if let Some(p) = r.phase()
-            && (r.time() - ends[p]).abs() < 0.5 * dt
+            && (r.time() - r.phases[p].end.min(until)).abs() < 0.5 * dt
         {
             let t = r.plant.truth();
             let ph = &r.phases[p];
@@ -160,7 +189,8 @@ fn go<P: Plant>(
         time: WallTime {
             setup_s,
             steps,
-            logging_s: (loop_s - steps.total_s()).max(0.0),
+            logging_s: (loop_s - steps.total_s() - pacer.waited_s()).max(0.0),
+            pacing_s: pacer.waited_s(),
             pictures_s: 0.0,
         },
         phases,

@@ -29,12 +29,14 @@
 
 mod coupled;
 mod folder;
+pub mod live;
+pub mod steer;
 mod summary;
 
 use std::path::{Path, PathBuf};
 
 pub use coupled::{Coupled, robot_glyph};
-pub use folder::{FolderRun, PhaseEnd, Progress, run_in_folder};
+pub use folder::{FolderRun, PhaseEnd, Progress, run_in_folder, run_in_folder_live};
 pub use summary::{RunSummary, WallTime, fmt_opt, percent};
 
 /// Why a run failed.

@@ -44,6 +44,10 @@ pub struct WallTime {
     pub steps: StepTimings,
     /// Writing the trace (encoding, compression) and progress reports: the rest of the loop.
     pub logging_s: f64,
+    /// A live run's waiting: for the pace set by its viewers (wall time × speed), while they
+    /// paused it, and answering their requests (0 without `--live`).
+    #[serde(default)]
+    pub pacing_s: f64,
     /// Drawing the pictures of each phase (0 when none are drawn).
     pub pictures_s: f64,
 }

@@ -2,13 +2,14 @@
 
 Runs `cargo run --release -p isoswarm-trace --example record_sample` (honouring
 CARGO_TARGET_DIR), then checks the summary and index, decodes the protobuf channels with the
-descriptors stored in the file, and validates every JSON message against its channel's schema.
+descriptors stored in the file, decodes the scene and the field grid with Foxglove's own
+published schemas (`foxglove-schemas-protobuf`), and validates the JSON broadcast against its
+channel's schema.
 
     ./scripts/test-all.sh            (everything; it builds the venv .venv)
     .venv/bin/python -m pytest tests/python
 """
 
-import base64
 import json
 import math
 import os
@@ -20,6 +21,8 @@ import jsonschema
 import pytest
 from mcap.reader import make_reader
 from mcap_protobuf.decoder import DecoderFactory
+from foxglove_schemas_protobuf.Grid_pb2 import Grid
+from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 ROBOTS = 12
@@ -60,11 +63,12 @@ def test_summary_and_index_are_complete(trace):
         assert stats.message_start_time == 0
         assert stats.message_end_time == int(SECONDS * 1e9)  # simulated time, ns
         names = {s.name: s.encoding for s in summary.schemas.values()}
-        assert names["foxglove.SceneUpdate"] == "jsonschema"
-        assert names["foxglove.Grid"] == "jsonschema"
+        assert names["foxglove.SceneUpdate"] == "protobuf"
+        assert names["foxglove.Grid"] == "protobuf"
+        assert names["isoswarm.StepMetrics"] == "protobuf"
         assert names["isoswarm.ControllerInputs"] == "protobuf"
         meta = {m.name: m for m in reader.iter_metadata()}
-        assert meta["isoswarm"].metadata["format_version"] == "1"
+        assert meta["isoswarm"].metadata["format_version"] == "2"
         assert "grasp_point_mass" in meta["scenario"].metadata["toml"]
         attachments = {a.name for a in reader.iter_attachments()}
         assert "scenario.toml" in attachments and "shapes/G.toml" in attachments
@@ -104,45 +108,62 @@ def test_protobuf_channels_decode_to_expected_values(trace):
         assert min(abs(x) for x in last_f) < 0.1, "some robot is on the curve late in the run"
 
 
-def test_json_messages_match_their_schemas(trace):
+def test_the_scene_and_grid_decode_with_foxglove_published_schemas(trace):
     with open(trace, "rb") as f:
         reader = make_reader(f)
         counts = {}
-        validators = {}
         for schema, channel, message in reader.iter_messages(
-            topics=["/scene", "/function/grid", "/metrics", "/controller/function"]
+            topics=["/scene", "/function/grid", "/metrics"]
         ):
-            assert channel.message_encoding == "json" and schema.encoding == "jsonschema"
-            if channel.id not in validators:
-                s = json.loads(schema.data)
-                jsonschema.Draft202012Validator.check_schema(s)
-                validators[channel.id] = jsonschema.Draft202012Validator(s)
-            doc = json.loads(message.data)
-            validators[channel.id].validate(doc)
+            assert channel.message_encoding == "protobuf" and schema.encoding == "protobuf"
             counts[channel.topic] = counts.get(channel.topic, 0) + 1
             if channel.topic == "/scene":
                 assert schema.name == "foxglove.SceneUpdate"
-                (entity,) = doc["entities"]
-                assert entity["frame_id"] == "world"
-                t = entity["timestamp"]
-                assert t["sec"] * 10**9 + t["nsec"] == message.log_time
-                if entity["id"] == "robots":
-                    assert len(entity["spheres"]) == ROBOTS
+                u = SceneUpdate()
+                u.ParseFromString(message.data)
+                (entity,) = u.entities
+                assert entity.frame_id == "world"
+                assert entity.timestamp.seconds * 10**9 + entity.timestamp.nanos == message.log_time
+                if entity.id == "robots":
+                    (tri,) = entity.triangles
+                    assert len(tri.points) == 3 * ROBOTS, "a triangle per robot"
                 else:
-                    assert entity["id"] == "contour" and entity["lines"]
-                    assert all(len(line["points"]) > 10 for line in entity["lines"])
+                    assert entity.id == "contour" and entity.lines
+                    assert all(len(line.points) > 10 for line in entity.lines)
             elif channel.topic == "/function/grid":
                 assert schema.name == "foxglove.Grid"
-                data = base64.b64decode(doc["data"])
-                cols = doc["column_count"]
-                assert doc["cell_stride"] == 4 and doc["row_stride"] == 4 * cols
-                assert doc["fields"] == [{"name": "f", "offset": 0, "type": 7}]
-                values = struct.unpack(f"<{len(data) // 4}f", data)
+                g = Grid()
+                g.ParseFromString(message.data)
+                cols = g.column_count
+                assert g.cell_stride == 4 and g.row_stride == 4 * cols
+                assert [(x.name, x.offset, x.type) for x in g.fields] == [("f", 0, 7)]
+                values = struct.unpack(f"<{len(g.data) // 4}f", g.data)
                 assert len(values) % cols == 0
                 assert min(values) < 0 < max(values), "the grid spans the zero contour"
-            elif channel.topic == "/metrics":
-                assert 0.0 <= doc["fraction_within"] <= 1.0 and doc["robots"] == ROBOTS
         assert counts["/metrics"] == round(SECONDS * 10)
         assert counts["/function/grid"] == 1
-        assert counts["/controller/function"] == 1
         assert counts["/scene"] == round(SECONDS * 10) + 2
+
+
+def test_metrics_decode_with_their_own_descriptor(trace):
+    with open(trace, "rb") as f:
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        n = 0
+        for _, channel, message, m in reader.iter_decoded_messages(topics=["/metrics"]):
+            assert 0.0 <= m.fraction_within <= 1.0 and m.robots == ROBOTS
+            assert abs(message.log_time - round(m.t * 1e9)) <= 1
+            n += 1
+        assert n == round(SECONDS * 10)
+
+
+def test_the_function_broadcast_matches_its_json_schema(trace):
+    with open(trace, "rb") as f:
+        reader = make_reader(f)
+        n = 0
+        for schema, channel, message in reader.iter_messages(topics=["/controller/function"]):
+            assert channel.message_encoding == "json" and schema.encoding == "jsonschema"
+            s = json.loads(schema.data)
+            jsonschema.Draft202012Validator.check_schema(s)
+            jsonschema.Draft202012Validator(s).validate(json.loads(message.data))
+            n += 1
+        assert n == 1

@@ -31,9 +31,11 @@
 #![warn(missing_docs)]
 
 pub mod import;
+pub mod live;
 pub mod output;
 mod proto;
 pub mod read;
 pub mod record;
 pub mod replay;
+pub mod scene;
 mod source;

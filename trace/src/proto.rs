@@ -258,6 +258,26 @@ pub(crate) fn truth_descriptor() -> Vec<u8> {
     descriptor_set(schema_names::TRUTH, fields)
 }
 
+/// The names of `isoswarm.StepMetrics`' real fields after `t` and `robots`, numbered from 3.
+pub(crate) const METRICS_REALS: [&str; 5] = [
+    "energy",
+    "lyapunov",
+    "mean_distance",
+    "max_distance",
+    "fraction_within",
+];
+
+pub(crate) fn metrics_descriptor() -> Vec<u8> {
+    let mut fields = vec![
+        field_proto("t", 1, ValueType::Real, false),
+        field_proto("robots", 2, ValueType::Integer, false),
+    ];
+    for (i, n) in METRICS_REALS.iter().enumerate() {
+        fields.push(field_proto(n, i as u32 + 3, ValueType::Real, false));
+    }
+    descriptor_set(schema_names::METRICS, fields)
+}
+
 // ---------------------------------------------------------------------------------------------
 // Decoding by descriptor
 

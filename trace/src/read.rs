@@ -118,7 +118,7 @@ pub enum TraceError {
     },
     /// The trace was written in a format version this build does not read.
     #[error(
-        "{path}: trace format version {found} (written by isoswarm {writer}); this build reads version {TRACE_FORMAT_VERSION}"
+        "{path}: trace format version {found} (written by isoswarm {writer}); this build reads versions 1 to {TRACE_FORMAT_VERSION}"
     )]
     IncompatibleVersion {
         /// The file.
@@ -280,6 +280,10 @@ pub struct FunctionRecord {
     pub transform: Similarity,
     /// The world-frame function the robots descend.
     pub function: ImplicitFunction,
+    /// A library shape added during the run, at its first broadcast: its function in the
+    /// shape frame (the library entry; older traces never carry it).
+    #[serde(default)]
+    pub shape_function: Option<ImplicitFunction>,
 }
 
 /// Ground-truth poses.
@@ -334,6 +338,16 @@ pub struct Truncation {
     pub after: Option<f64>,
 }
 
+const METRICS_FIELDS: &[(&str, ValueType)] = &[
+    ("t", ValueType::Real),
+    ("robots", ValueType::Integer),
+    ("energy", ValueType::Real),
+    ("lyapunov", ValueType::Real),
+    ("mean_distance", ValueType::Real),
+    ("max_distance", ValueType::Real),
+    ("fraction_within", ValueType::Real),
+];
+
 const TRUTH_FIELDS: &[(&str, ValueType)] = &[
     ("t", ValueType::Real),
     ("x", ValueType::Real),
@@ -361,7 +375,10 @@ enum Decoder {
     Parameters(ProtoDecoder),
     Truth(ProtoDecoder),
     Function,
-    Metrics,
+    /// Format 1: JSON.
+    MetricsJson,
+    /// Format 2: protobuf.
+    Metrics(ProtoDecoder),
     Other,
 }
 
@@ -646,7 +663,11 @@ impl TraceReader {
             topics::PARAMETERS => Some((schema_names::PARAMETERS, "protobuf", &[])),
             topics::TRUTH => Some((schema_names::TRUTH, "protobuf", TRUTH_FIELDS)),
             topics::FUNCTION => Some((schema_names::FUNCTION, "jsonschema", &[])),
-            topics::METRICS => Some((schema_names::METRICS, "jsonschema", &[])),
+            // JSON in format 1, protobuf since.
+            topics::METRICS if info.schema_encoding == "jsonschema" => {
+                Some((schema_names::METRICS, "jsonschema", &[]))
+            }
+            topics::METRICS => Some((schema_names::METRICS, "protobuf", METRICS_FIELDS)),
             _ => None,
         };
         let Some((schema, encoding, required)) = expected else {
@@ -686,12 +707,13 @@ impl TraceReader {
                 topics::INPUTS => Decoder::Inputs(d),
                 topics::OUTPUTS => Decoder::Outputs(d),
                 topics::PARAMETERS => Decoder::Parameters(d),
+                topics::METRICS => Decoder::Metrics(d),
                 _ => Decoder::Truth(d),
             }
         } else if info.topic == topics::FUNCTION {
             Decoder::Function
         } else {
-            Decoder::Metrics
+            Decoder::MetricsJson
         };
         self.channels
             .get_mut(&id)
@@ -718,8 +740,9 @@ impl TraceReader {
                 .cloned()
                 .unwrap_or_default();
             let writer = m.metadata.get("crate_version").cloned().unwrap_or_default();
-            match v.parse::<u32>() {
-                Ok(TRACE_FORMAT_VERSION) => {}
+            let version = v.parse::<u32>();
+            match version {
+                Ok(1..=TRACE_FORMAT_VERSION) => {}
                 _ => {
                     return Err(TraceError::IncompatibleVersion {
                         path: self.path.clone(),
@@ -728,7 +751,7 @@ impl TraceReader {
                     });
                 }
             }
-            self.meta.format_version = TRACE_FORMAT_VERSION;
+            self.meta.format_version = version.unwrap_or(TRACE_FORMAT_VERSION);
             self.meta.crate_version = writer;
             let count = |k: &str| {
                 m.metadata
@@ -963,7 +986,27 @@ impl TraceReader {
                     serde_json::from_slice(&p.data).map_err(|e| err(e.to_string()))?;
                 TraceEvent::Function(Box::new(r))
             }
-            Decoder::Metrics => {
+            Decoder::Metrics(d) => {
+                let mut f = d.decode(&p.data).map_err(err)?;
+                let robots = take_ints(&mut f, d, "robots").first().copied().unwrap_or(0);
+                let [
+                    energy,
+                    lyapunov,
+                    mean_distance,
+                    max_distance,
+                    fraction_within,
+                ] = METRICS_REALS.map(|k| scalar_real(&mut f, d, k, f64::NAN));
+                TraceEvent::Metrics(StepMetrics {
+                    t: scalar_real(&mut f, d, "t", 0.0),
+                    robots: usize::try_from(robots).unwrap_or(0),
+                    energy,
+                    lyapunov,
+                    mean_distance,
+                    max_distance,
+                    fraction_within,
+                })
+            }
+            Decoder::MetricsJson => {
                 let v: serde_json::Value =
                     serde_json::from_slice(&p.data).map_err(|e| err(e.to_string()))?;
                 let num = |k: &str| v.get(k).and_then(|x| x.as_f64()).unwrap_or(f64::INFINITY);

@@ -27,9 +27,20 @@
 //! | `/controller/parameters` | `isoswarm.ControllerParameters` (protobuf) | protobuf | at start and on change |
 //! | `/controller/function` | `isoswarm.FunctionBroadcast` (jsonschema) | json | at each function switch |
 //! | `/truth/poses` | `isoswarm.TruthPoses` (protobuf) | protobuf | at [`RecordOptions::truth_hz`] |
-//! | `/scene` | `foxglove.SceneUpdate` (jsonschema) | json | robots at [`RecordOptions::scene_hz`], the zero contour at each switch |
-//! | `/function/grid` | `foxglove.Grid` (jsonschema) | json | at each function switch |
-//! | `/metrics` | `isoswarm.StepMetrics` (jsonschema) | json | every macro step |
+//! | `/scene` | `foxglove.SceneUpdate` (protobuf, the SDK's) | protobuf | robots at [`RecordOptions::scene_hz`], the zero contour at each switch |
+//! | `/function/grid` | `foxglove.Grid` (protobuf, the SDK's) | protobuf | at each function switch |
+//! | `/metrics` | `isoswarm.StepMetrics` (protobuf) | protobuf | every macro step |
+//!
+//! The scene and the grid are the Foxglove SDK's well-known messages, built and encoded by
+//! [`crate::scene`]; Foxglove has no well-known type for a row of scalars, so the metrics
+//! are a message of their own that the Plot panel reads field by field. Format 1 traces (JSON
+//! scene, grid and metrics) still read, replay and render.
+//!
+//! Each message is produced once and goes to the file and, with [`Recorder::stream_to`], to a
+//! live viewer. The file is written here with the `mcap` crate (the one the SDK writes with)
+//! rather than through the SDK's own MCAP sink, which logs a failed write as a warning and
+//! goes on: a full disk must stop the run with an error, and the chunks are compressed on a
+//! thread of their own.
 //!
 //! The three controller schemas are generated at run time from the component's
 //! [`VariableTable`](isoswarm_core::VariableTable): field 1 is `double t` (simulated time, s); then every variable of the
@@ -76,7 +87,7 @@
 
 use std::collections::BTreeMap;
 use std::fs::File;
-use std::io::{BufWriter, Write as _};
+use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
@@ -88,6 +99,7 @@ use serde_json::json;
 
 pub use crate::proto::field_name;
 use crate::proto::*;
+pub use crate::scene::SchemaSpec;
 use isoswarm_core::component::{Causality, Component};
 use isoswarm_core::contour::{Bounds, ZeroContour};
 use isoswarm_core::controller::SwarmController;
@@ -97,8 +109,9 @@ use isoswarm_core::metrics::StepMetrics;
 use isoswarm_core::scenario::Scenario;
 use isoswarm_core::sim::{PhaseSummary, Plant, Runner, Truth};
 
-/// Version of the trace layout (channels, schemas, metadata). A reader refuses other versions.
-pub const TRACE_FORMAT_VERSION: u32 = 1;
+/// Version of the trace layout (channels, schemas, metadata). Readers take this one and every
+/// earlier one, and refuse later ones.
+pub const TRACE_FORMAT_VERSION: u32 = 2;
 
 /// Channel topics.
 pub mod topics {
@@ -319,6 +332,19 @@ pub fn shape_source_text(name: &str) -> Option<String> {
     }
 }
 
+/// One channel of a trace: what the MCAP file declares and a live viewer is advertised.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChannelSpec {
+    /// The topic.
+    pub topic: &'static str,
+    /// The schema.
+    pub schema: SchemaSpec,
+    /// `protobuf` or `json`.
+    pub message_encoding: &'static str,
+    /// Channel metadata.
+    pub metadata: BTreeMap<String, String>,
+}
+
 /// Rates and resolutions of a recording.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RecordOptions {
@@ -386,269 +412,6 @@ fn js_num(desc: &str) -> serde_json::Value {
     json!({"type": "number", "description": desc})
 }
 
-fn js_time(desc: &str) -> serde_json::Value {
-    json!({
-        "type": "object", "title": "time", "description": desc,
-        "properties": {
-            "sec": {"type": "integer", "minimum": 0},
-            "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}
-        }
-    })
-}
-
-fn js_duration(desc: &str) -> serde_json::Value {
-    json!({
-        "type": "object", "title": "duration", "description": desc,
-        "properties": {
-            "sec": {"type": "integer"},
-            "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}
-        }
-    })
-}
-
-fn js_vector3(desc: &str) -> serde_json::Value {
-    json!({
-        "title": "foxglove.Vector3", "description": desc, "type": "object",
-        "properties": {
-            "x": js_num("x coordinate length"),
-            "y": js_num("y coordinate length"),
-            "z": js_num("z coordinate length")
-        }
-    })
-}
-
-fn js_point3() -> serde_json::Value {
-    json!({
-        "title": "foxglove.Point3",
-        "description": "A point representing a position in 3D space",
-        "type": "object",
-        "properties": {
-            "x": js_num("x coordinate position"),
-            "y": js_num("y coordinate position"),
-            "z": js_num("z coordinate position")
-        }
-    })
-}
-
-fn js_pose(desc: &str) -> serde_json::Value {
-    json!({
-        "title": "foxglove.Pose", "description": desc, "type": "object",
-        "properties": {
-            "position": js_vector3("Point denoting position in 3D space"),
-            "orientation": {
-                "title": "foxglove.Quaternion",
-                "description": "Quaternion denoting orientation in 3D space",
-                "type": "object",
-                "properties": {
-                    "x": js_num("x value"), "y": js_num("y value"),
-                    "z": js_num("z value"), "w": js_num("w value")
-                }
-            }
-        }
-    })
-}
-
-fn js_color(desc: &str) -> serde_json::Value {
-    json!({
-        "title": "foxglove.Color", "description": desc, "type": "object",
-        "properties": {
-            "r": js_num("Red value between 0 and 1"),
-            "g": js_num("Green value between 0 and 1"),
-            "b": js_num("Blue value between 0 and 1"),
-            "a": js_num("Alpha value between 0 and 1")
-        }
-    })
-}
-
-fn js_array(items: serde_json::Value, desc: &str) -> serde_json::Value {
-    json!({"type": "array", "items": items, "description": desc})
-}
-
-/// The `foxglove.SceneUpdate` JSON Schema, with the field names of Foxglove's published schema
-/// (the primitives this recorder writes in full; cylinders, triangles, texts and models as
-/// arrays of objects, which it leaves empty).
-pub fn scene_update_schema() -> serde_json::Value {
-    let other = |title: &str, desc: &str| {
-        js_array(
-            json!({"title": title, "type": "object"}),
-            &format!("{desc} primitives"),
-        )
-    };
-    let entity = json!({
-        "title": "foxglove.SceneEntity",
-        "description": "A visual element in a 3D scene. An entity may be composed of multiple primitives which all share the same frame of reference.",
-        "type": "object",
-        "properties": {
-            "timestamp": js_time("Timestamp of the entity"),
-            "frame_id": {"type": "string", "description": "Frame of reference"},
-            "id": {"type": "string", "description": "Identifier for the entity. A entity will replace any prior entity on the same topic with the same `id`."},
-            "lifetime": js_duration("Length of time (relative to `timestamp`) after which the entity should be automatically removed. Zero value indicates the entity should remain visible until it is replaced or deleted."),
-            "frame_locked": {"type": "boolean", "description": "Whether the entity should keep its location in the fixed frame (false) or follow the frame specified in `frame_id` as it moves relative to the fixed frame (true)"},
-            "metadata": js_array(json!({
-                "title": "foxglove.KeyValuePair",
-                "description": "A key with its associated value",
-                "type": "object",
-                "properties": {
-                    "key": {"type": "string", "description": "Key"},
-                    "value": {"type": "string", "description": "Value"}
-                }
-            }), "Additional user-provided metadata associated with the entity. Keys must be unique."),
-            "arrows": js_array(json!({
-                "title": "foxglove.ArrowPrimitive",
-                "description": "A primitive representing an arrow",
-                "type": "object",
-                "properties": {
-                    "pose": js_pose("Position of the arrow's tail and orientation of the arrow. Identity orientation means the arrow points in the +x direction."),
-                    "shaft_length": js_num("Length of the arrow shaft"),
-                    "shaft_diameter": js_num("Diameter of the arrow shaft"),
-                    "head_length": js_num("Length of the arrow head"),
-                    "head_diameter": js_num("Diameter of the arrow head"),
-                    "color": js_color("Color of the arrow")
-                }
-            }), "Arrow primitives"),
-            "cubes": js_array(json!({
-                "title": "foxglove.CubePrimitive",
-                "description": "A primitive representing a cube or rectangular prism",
-                "type": "object",
-                "properties": {
-                    "pose": js_pose("Position of the center of the cube and orientation of the cube"),
-                    "size": js_vector3("Size of the cube along each axis"),
-                    "color": js_color("Color of the cube")
-                }
-            }), "Cube primitives"),
-            "spheres": js_array(json!({
-                "title": "foxglove.SpherePrimitive",
-                "description": "A primitive representing a sphere or ellipsoid",
-                "type": "object",
-                "properties": {
-                    "pose": js_pose("Position of the center of the sphere and orientation of the sphere"),
-                    "size": js_vector3("Size (diameter) of the sphere along each axis"),
-                    "color": js_color("Color of the sphere")
-                }
-            }), "Sphere primitives"),
-            "cylinders": other("foxglove.CylinderPrimitive", "Cylinder"),
-            "lines": js_array(json!({
-                "title": "foxglove.LinePrimitive",
-                "description": "A primitive representing a series of points connected by lines",
-                "type": "object",
-                "properties": {
-                    "type": {
-                        "title": "foxglove.LineType",
-                        "description": "Drawing primitive to use for lines",
-                        "oneOf": [
-                            {"title": "LINE_STRIP", "const": 0, "description": "Connected line segments: 0-1, 1-2, ..., (n-1)-n"},
-                            {"title": "LINE_LOOP", "const": 1, "description": "Closed polygon: 0-1, 1-2, ..., (n-1)-n, n-0"},
-                            {"title": "LINE_LIST", "const": 2, "description": "Individual line segments: 0-1, 2-3, 4-5, ..."}
-                        ]
-                    },
-                    "pose": js_pose("Origin of lines relative to reference frame"),
-                    "thickness": js_num("Line thickness"),
-                    "scale_invariant": {"type": "boolean", "description": "Indicates whether `thickness` is a fixed size in screen pixels (true), or specified in world coordinates and scales with distance from the camera (false)"},
-                    "points": js_array(js_point3(), "Points along the line"),
-                    "color": js_color("Solid color to use for the whole line. One of `color` or `colors` must be provided."),
-                    "colors": js_array(js_color("A color in RGBA format"), "Per-point colors (if specified, must have the same length as `points`). One of `color` or `colors` must be provided."),
-                    "indices": js_array(json!({"type": "integer", "minimum": 0}), "Indices into the `points` and `colors` attribute arrays, which can be used to avoid duplicating attribute data.")
-                }
-            }), "Line primitives"),
-            "triangles": other("foxglove.TriangleListPrimitive", "Triangle list"),
-            "texts": other("foxglove.TextPrimitive", "Text"),
-            "models": other("foxglove.ModelPrimitive", "Model")
-        }
-    });
-    json!({
-        "title": "foxglove.SceneUpdate",
-        "description": "An update to the entities displayed in a 3D scene",
-        "type": "object",
-        "properties": {
-            "deletions": js_array(json!({
-                "title": "foxglove.SceneEntityDeletion",
-                "description": "Command to remove previously published entities",
-                "type": "object",
-                "properties": {
-                    "timestamp": js_time("Timestamp of the deletion. Only matching entities earlier than this timestamp will be deleted."),
-                    "type": {
-                        "title": "foxglove.SceneEntityDeletionType",
-                        "description": "Type of deletion action to perform",
-                        "oneOf": [
-                            {"title": "MATCHING_ID", "const": 0, "description": "Delete the existing entity on the same topic that has the provided `id`"},
-                            {"title": "ALL", "const": 1, "description": "Delete all existing entities on the same topic"}
-                        ]
-                    },
-                    "id": {"type": "string", "description": "Identifier which must match if `type` is `MATCHING_ID`."}
-                }
-            }), "Scene entities to delete"),
-            "entities": js_array(entity, "Scene entities to add or replace")
-        }
-    })
-}
-
-/// The `foxglove.Grid` JSON Schema (Foxglove's published field names).
-pub fn grid_schema() -> serde_json::Value {
-    json!({
-        "title": "foxglove.Grid",
-        "description": "A 2D grid of data",
-        "type": "object",
-        "properties": {
-            "timestamp": js_time("Timestamp of grid"),
-            "frame_id": {"type": "string", "description": "Frame of reference"},
-            "pose": js_pose("Origin of grid's corner relative to frame of reference; grid is positioned in the x-y plane relative to this origin"),
-            "column_count": {"type": "integer", "minimum": 0, "description": "Number of grid columns"},
-            "cell_size": {
-                "title": "foxglove.Vector2",
-                "description": "Size of single grid cell along x and y axes, relative to `pose`",
-                "type": "object",
-                "properties": {
-                    "x": js_num("x coordinate length"),
-                    "y": js_num("y coordinate length")
-                }
-            },
-            "row_stride": {"type": "integer", "minimum": 0, "description": "Number of bytes between rows in `data`"},
-            "cell_stride": {"type": "integer", "minimum": 0, "description": "Number of bytes between cells within a row in `data`"},
-            "fields": js_array(json!({
-                "title": "foxglove.PackedElementField",
-                "description": "A field present within each element in a byte array of packed elements.",
-                "type": "object",
-                "properties": {
-                    "name": {"type": "string", "description": "Name of the field"},
-                    "offset": {"type": "integer", "minimum": 0, "description": "Byte offset from start of data buffer"},
-                    "type": {
-                        "title": "foxglove.NumericType",
-                        "description": "Type of data in the field. Integers are stored using little-endian byte order.",
-                        "oneOf": [
-                            {"title": "UNKNOWN", "const": 0}, {"title": "UINT8", "const": 1},
-                            {"title": "INT8", "const": 2}, {"title": "UINT16", "const": 3},
-                            {"title": "INT16", "const": 4}, {"title": "UINT32", "const": 5},
-                            {"title": "INT32", "const": 6}, {"title": "FLOAT32", "const": 7},
-                            {"title": "FLOAT64", "const": 8}
-                        ]
-                    }
-                }
-            }), "Fields in `data`"),
-            "data": {"type": "string", "contentEncoding": "base64", "description": "Grid cell data, interpreted using `fields`, in row-major (y-major) order"}
-        }
-    })
-}
-
-/// The `isoswarm.StepMetrics` JSON Schema (non-finite values are written as `null`).
-pub fn metrics_schema() -> serde_json::Value {
-    let num = |d: &str| json!({"type": ["number", "null"], "description": d});
-    json!({
-        "title": "isoswarm.StepMetrics",
-        "description": "Per-step formation metrics (ground truth)",
-        "type": "object",
-        "required": ["t", "robots", "energy", "lyapunov", "mean_distance", "max_distance", "fraction_within"],
-        "properties": {
-            "t": {"type": "number", "description": "simulated time (s)"},
-            "robots": {"type": "integer", "minimum": 0, "description": "active robots"},
-            "energy": num("E = 1/2 sum f^2 (eq. 4)"),
-            "lyapunov": num("V = k sum f^2 + 1/2 sum |dq/dt|^2 (eq. 6)"),
-            "mean_distance": num("mean distance to the curve (m)"),
-            "max_distance": num("largest distance to the curve (m); null when infinite"),
-            "fraction_within": num("fraction of active robots within delta of the curve")
-        }
-    })
-}
-
 /// The `isoswarm.FunctionBroadcast` JSON Schema.
 pub fn function_schema() -> serde_json::Value {
     let reals = |d: &str| json!({"type": "array", "items": {"type": "number"}, "description": d});
@@ -685,121 +448,6 @@ pub fn function_schema() -> serde_json::Value {
         }
     })
 }
-
-// ---------------------------------------------------------------------------------------------
-// Hand-written JSON for the per-step messages (no allocation beyond the reused buffer)
-
-fn jnum(buf: &mut Vec<u8>, v: f64) {
-    // ryu writes the shortest form that reads back to the same number, with an exponent for
-    // tiny or huge values, which JSON accepts; scene geometry never carries non-finite
-    // values. (`{v:?}` writes the same numbers, at several times the cost: the formatting of
-    // the robots' scene was a tenth of a 1,000-robot run's processor time.)
-    jfinite(buf, if v.is_finite() { v } else { 0.0 });
-}
-
-fn jnum_or_null(buf: &mut Vec<u8>, v: f64) {
-    if v.is_finite() {
-        jfinite(buf, v);
-    } else {
-        buf.extend_from_slice(b"null");
-    }
-}
-
-/// A finite number in its shortest round-trip form.
-fn jfinite(buf: &mut Vec<u8>, v: impl ryu::Float) {
-    buf.extend_from_slice(ryu::Buffer::new().format_finite(v).as_bytes());
-}
-
-fn jtime(buf: &mut Vec<u8>, ns: u64) {
-    let _ = write!(
-        buf,
-        "{{\"sec\":{},\"nsec\":{}}}",
-        ns / 1_000_000_000,
-        ns % 1_000_000_000
-    );
-}
-
-fn jvec3(buf: &mut Vec<u8>, x: f64, y: f64, z: f64) {
-    buf.extend_from_slice(b"{\"x\":");
-    jnum(buf, x);
-    buf.extend_from_slice(b",\"y\":");
-    jnum(buf, y);
-    buf.extend_from_slice(b",\"z\":");
-    jnum(buf, z);
-    buf.push(b'}');
-}
-
-/// A pose at (x, y, z) with heading `yaw` about +z.
-fn jpose(buf: &mut Vec<u8>, x: f64, y: f64, z: f64, yaw: f64) {
-    buf.extend_from_slice(b"{\"position\":");
-    jvec3(buf, x, y, z);
-    let (s, c) = (0.5 * yaw).sin_cos();
-    buf.extend_from_slice(b",\"orientation\":{\"x\":0.0,\"y\":0.0,\"z\":");
-    jnum(buf, s);
-    buf.extend_from_slice(b",\"w\":");
-    jnum(buf, c);
-    buf.extend_from_slice(b"}}");
-}
-
-fn jcolor(buf: &mut Vec<u8>, [r, g, b, a]: [f64; 4]) {
-    let _ = write!(buf, "{{\"r\":{r:?},\"g\":{g:?},\"b\":{b:?},\"a\":{a:?}}}");
-}
-
-/// Opens a scene update with one entity `id`; the caller writes the primitive arrays, then
-/// [`jentity_close`].
-fn jentity_open(buf: &mut Vec<u8>, ns: u64, id: &str) {
-    buf.extend_from_slice(b"{\"deletions\":[],\"entities\":[{\"timestamp\":");
-    jtime(buf, ns);
-    let _ = write!(
-        buf,
-        ",\"frame_id\":\"{FRAME_ID}\",\"id\":\"{id}\",\"lifetime\":{{\"sec\":0,\"nsec\":0}},\
-         \"frame_locked\":false,\"metadata\":[]"
-    );
-}
-
-fn jentity_close(buf: &mut Vec<u8>, written: &[&str]) {
-    for key in [
-        "arrows",
-        "cubes",
-        "spheres",
-        "cylinders",
-        "lines",
-        "triangles",
-        "texts",
-        "models",
-    ] {
-        if !written.contains(&key) {
-            let _ = write!(buf, ",\"{key}\":[]");
-        }
-    }
-    buf.extend_from_slice(b"}]}");
-}
-
-const BASE64: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-
-/// Standard base64 (with padding) of `data`, appended to `out`.
-fn base64_into(out: &mut Vec<u8>, data: &[u8]) {
-    for c in data.chunks(3) {
-        let b = [c[0], *c.get(1).unwrap_or(&0), *c.get(2).unwrap_or(&0)];
-        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
-        out.push(BASE64[(n >> 18) as usize & 63]);
-        out.push(BASE64[(n >> 12) as usize & 63]);
-        out.push(if c.len() > 1 {
-            BASE64[(n >> 6) as usize & 63]
-        } else {
-            b'='
-        });
-        out.push(if c.len() > 2 {
-            BASE64[n as usize & 63]
-        } else {
-            b'='
-        });
-    }
-}
-
-const ROBOT_COLOR: [f64; 4] = [0.2, 0.55, 0.95, 1.0];
-const ARROW_COLOR: [f64; 4] = [0.95, 0.6, 0.1, 1.0];
-const CONTOUR_COLOR: [f64; 4] = [0.1, 0.8, 0.3, 1.0];
 
 // ---------------------------------------------------------------------------------------------
 // The recorder
@@ -926,6 +574,14 @@ pub struct Recorder {
     sink: Sink,
     path: PathBuf,
     ids: ChannelIds,
+    /// Every channel's topic, schema and metadata, in [`topics::ALL`] order.
+    specs: Vec<ChannelSpec>,
+    /// The live viewers' mirror of every channel, when streaming.
+    live: Option<crate::live::LiveChannels>,
+    /// Library shapes the trace holds so far (the metadata's, then those broadcast in full).
+    library_len: usize,
+    /// Whether the next message stays true until replaced (the zero contour on `/scene`).
+    latch_next: bool,
     /// Per channel: the next sequence number and the last log time (ns).
     sequence: BTreeMap<u16, (u32, u64)>,
     /// The length of each variable of the component the recording was created for.
@@ -937,93 +593,12 @@ pub struct Recorder {
     last_parameters: Option<Vec<u8>>,
     scratch: Scratch,
     options: RecordOptions,
-    glyph: RobotGlyph,
-    scene_text: SceneText,
+    scene: crate::scene::SceneBuilder,
     arena: Bounds,
     next_truth: Option<u64>,
     next_scene: Option<u64>,
     /// Whether [`log_start`] has recorded the starting state.
     started: bool,
-}
-
-/// The parts of a robot's scene primitives that are the same for every robot and every
-/// message, formatted once: per robot only the pose (and a point mass's arrow length) is left
-/// to format, which is what keeps the scene cheap for thousands of robots.
-#[derive(Debug, Clone)]
-struct SceneText {
-    /// `"spheres"` or `"cubes"`.
-    key: &'static str,
-    /// `,"z":<z>}` closing the glyph's position.
-    z: Vec<u8>,
-    /// `,"z":<z>}` closing the arrow's position (above the glyph).
-    z_arrow: Vec<u8>,
-    /// `,"size":…,"color":…}` closing a glyph.
-    glyph_tail: Vec<u8>,
-    /// `,"shaft_diameter":…,"color":…}` closing an arrow (after its shaft length).
-    arrow_tail: Vec<u8>,
-}
-
-impl SceneText {
-    fn new(glyph: RobotGlyph) -> Self {
-        let (key, size, z) = match glyph {
-            RobotGlyph::Sphere { diameter } => ("spheres", [diameter; 3], 0.5 * diameter),
-            RobotGlyph::Box {
-                length,
-                width,
-                height,
-            } => ("cubes", [length, width, height], 0.5 * height),
-        };
-        let close_z = |z: f64| {
-            let mut b = b",\"z\":".to_vec();
-            jnum(&mut b, z);
-            b.push(b'}');
-            b
-        };
-        let mut glyph_tail = b",\"size\":".to_vec();
-        jvec3(&mut glyph_tail, size[0], size[1], size[2]);
-        glyph_tail.extend_from_slice(b",\"color\":");
-        jcolor(&mut glyph_tail, ROBOT_COLOR);
-        glyph_tail.push(b'}');
-        let d = 0.25 * size[1];
-        let mut arrow_tail = b",\"shaft_diameter\":".to_vec();
-        jnum(&mut arrow_tail, 0.4 * d);
-        arrow_tail.extend_from_slice(b",\"head_length\":");
-        jnum(&mut arrow_tail, d);
-        arrow_tail.extend_from_slice(b",\"head_diameter\":");
-        jnum(&mut arrow_tail, d);
-        arrow_tail.extend_from_slice(b",\"color\":");
-        jcolor(&mut arrow_tail, ARROW_COLOR);
-        arrow_tail.push(b'}');
-        Self {
-            key,
-            z: close_z(z),
-            z_arrow: close_z(2.0 * z),
-            glyph_tail,
-            arrow_tail,
-        }
-    }
-}
-
-/// A scene coordinate in single precision (shortest form, at most 9 significant digits):
-/// ample for drawing (1e-5 m at 100 m), half the text, and quicker to format; the exact
-/// poses are on `/truth/poses`.
-fn jnum32(buf: &mut Vec<u8>, v: f64) {
-    jfinite(buf, if v.is_finite() { v as f32 } else { 0.0 });
-}
-
-/// `{"pose":{"position":{"x":…,"y":…` + `z_close` + the orientation of heading `yaw`.
-fn jpose32(buf: &mut Vec<u8>, x: f64, y: f64, z_close: &[u8], yaw: f64) {
-    buf.extend_from_slice(b"{\"pose\":{\"position\":{\"x\":");
-    jnum32(buf, x);
-    buf.extend_from_slice(b",\"y\":");
-    jnum32(buf, y);
-    buf.extend_from_slice(z_close);
-    let (s, c) = (0.5 * yaw).sin_cos();
-    buf.extend_from_slice(b",\"orientation\":{\"x\":0.0,\"y\":0.0,\"z\":");
-    jnum32(buf, s);
-    buf.extend_from_slice(b",\"w\":");
-    jnum32(buf, c);
-    buf.extend_from_slice(b"}}");
 }
 
 impl std::fmt::Debug for Recorder {
@@ -1041,6 +616,28 @@ pub fn time_ns(t: f64, topic: &'static str) -> Result<u64, RecordError> {
         return Err(RecordError::BadTime { t, topic });
     }
     Ok((t * 1e9).round() as u64)
+}
+
+/// The `isoswarm.StepMetrics` message of `m` (protobuf: `t` 1, `robots` 2, then `energy`,
+/// `lyapunov`, `mean_distance`, `max_distance` and `fraction_within`; infinite and NaN values
+/// are written as they are).
+fn encode_metrics(m: &StepMetrics, buf: &mut Vec<u8>) {
+    buf.clear();
+    put_double(buf, 1, m.t);
+    put_tag(buf, 2, 0);
+    put_varint(buf, zigzag(m.robots as i64));
+    for (k, v) in [
+        m.energy,
+        m.lyapunov,
+        m.mean_distance,
+        m.max_distance,
+        m.fraction_within,
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        put_double(buf, k as u32 + 3, v);
+    }
 }
 
 impl Recorder {
@@ -1160,59 +757,51 @@ impl Recorder {
             }
         }
 
-        let json_schema = |v: serde_json::Value| serde_json::to_vec_pretty(&v).expect("json");
-        let schemas: [(&str, &str, Vec<u8>, &str); 8] = [
-            (schema_names::INPUTS, "protobuf", inputs_desc, "protobuf"),
-            (schema_names::OUTPUTS, "protobuf", outputs_desc, "protobuf"),
-            (
-                schema_names::PARAMETERS,
-                "protobuf",
-                parameters_desc,
-                "protobuf",
-            ),
-            (
-                schema_names::FUNCTION,
-                "jsonschema",
-                json_schema(function_schema()),
-                "json",
-            ),
-            (
-                schema_names::TRUTH,
-                "protobuf",
-                truth_descriptor(),
-                "protobuf",
-            ),
-            (
-                schema_names::SCENE,
-                "jsonschema",
-                json_schema(scene_update_schema()),
-                "json",
-            ),
-            (
-                schema_names::GRID,
-                "jsonschema",
-                json_schema(grid_schema()),
-                "json",
-            ),
-            (
-                schema_names::METRICS,
-                "jsonschema",
-                json_schema(metrics_schema()),
-                "json",
-            ),
+        let proto = |name: &str, data: Vec<u8>| SchemaSpec {
+            name: name.into(),
+            encoding: "protobuf".into(),
+            data,
+        };
+        let schemas = [
+            proto(schema_names::INPUTS, inputs_desc),
+            proto(schema_names::OUTPUTS, outputs_desc),
+            proto(schema_names::PARAMETERS, parameters_desc),
+            SchemaSpec {
+                name: schema_names::FUNCTION.into(),
+                encoding: "jsonschema".into(),
+                data: serde_json::to_vec_pretty(&function_schema()).expect("json"),
+            },
+            proto(schema_names::TRUTH, truth_descriptor()),
+            crate::scene::scene_update_schema(),
+            crate::scene::grid_schema(),
+            proto(schema_names::METRICS, metrics_descriptor()),
         ];
+        let specs: Vec<ChannelSpec> = schemas
+            .into_iter()
+            .enumerate()
+            .map(|(k, schema)| ChannelSpec {
+                topic: topics::ALL[k],
+                message_encoding: if schema.encoding == "protobuf" {
+                    "protobuf"
+                } else {
+                    "json"
+                },
+                // The controller channels say how many robot and neighbour slots they carry.
+                metadata: if k <= 2 {
+                    counts.clone()
+                } else {
+                    BTreeMap::new()
+                },
+                schema,
+            })
+            .collect();
         let mut ids = [0u16; 8];
-        for (k, (name, enc, data, msg_enc)) in schemas.iter().enumerate() {
+        for (k, c) in specs.iter().enumerate() {
             let sid = writer
-                .add_schema(name, enc, data)
+                .add_schema(&c.schema.name, &c.schema.encoding, &c.schema.data)
                 .map_err(mcap_err("adding schemas"))?;
-            let md = if k <= 2 {
-                counts.clone()
-            } else {
-                BTreeMap::new()
-            };
             ids[k] = writer
-                .add_channel(sid, topics::ALL[k], msg_enc, &md)
+                .add_channel(sid, c.topic, c.message_encoding, &c.metadata)
                 .map_err(mcap_err("adding channels"))?;
         }
         let [
@@ -1242,6 +831,10 @@ impl Recorder {
                 grid,
                 metrics,
             },
+            specs,
+            live: None,
+            library_len: meta.shapes.len(),
+            latch_next: false,
             sequence: BTreeMap::new(),
             lengths: table.variables().iter().map(|v| v.len()).collect(),
             inputs,
@@ -1251,8 +844,7 @@ impl Recorder {
             last_parameters: None,
             scratch: Scratch::default(),
             options,
-            glyph: meta.robot_glyph,
-            scene_text: SceneText::new(meta.robot_glyph),
+            scene: crate::scene::SceneBuilder::new(meta.robot_glyph),
             arena: meta.arena,
             next_truth: None,
             next_scene: None,
@@ -1293,6 +885,18 @@ impl Recorder {
         })
     }
 
+    /// Every channel the recording writes, in [`topics::ALL`] order.
+    pub fn channels(&self) -> &[ChannelSpec] {
+        &self.specs
+    }
+
+    /// From now on every message also goes to the viewers of `live`, on channels with the
+    /// same topics and schemas as the file's. The file gets every message whatever the
+    /// viewers do; a viewer that falls behind loses its oldest messages, never the file.
+    pub fn stream_to(&mut self, live: &crate::live::LiveServer) {
+        self.live = Some(live.channels(&self.specs));
+    }
+
     /// The file being written.
     pub fn path(&self) -> &Path {
         &self.path
@@ -1317,6 +921,10 @@ impl Recorder {
             publish_time: ns,
         };
         *seq = seq.wrapping_add(1);
+        if let Some(live) = &self.live {
+            let latch = std::mem::take(&mut self.latch_next) || crate::live::latched_topic(context);
+            live.log(context, &self.buf, ns, latch);
+        }
         let mut spare = self
             .sink
             .recycled
@@ -1432,46 +1040,37 @@ impl Recorder {
             .and_then(|i| c.library().get(i))
             .map_or("custom", |e| e.name.as_str());
         let tr = c.transform();
-        let msg = json!({
+        let mut msg = json!({
             "t": t,
             "shape_index": index,
             "name": name,
             "transform": {"tx": tr.tx, "ty": tr.ty, "rotation": tr.rotation, "scale": tr.scale},
             "function": c.function(),
         });
+        // Library shapes added during the run (switched to by name, drawn, steered) are not in
+        // the metadata written at the start: their first broadcast carries them in full, in
+        // the shape frame, so that a replay can add them to its library.
+        if let Ok(i) = usize::try_from(index)
+            && i >= self.library_len
+            && let Some(entry) = c.library().get(i)
+        {
+            msg["shape_function"] = json!(entry.function);
+            self.library_len = c.library().len();
+        }
         self.buf.clear();
         serde_json::to_writer(&mut self.buf, &msg).expect("json");
         self.emit(self.ids.function, ns, topics::FUNCTION)?;
 
-        // Grid of f at cell centres, FLOAT32, row-major with y outer.
         let a = self.arena;
-        let res = self.options.grid_resolution;
-        let nx = ((a.width() / res).ceil() as usize).max(1);
-        let ny = ((a.height() / res).ceil() as usize).max(1);
-        let values =
-            c.function()
-                .sample_grid(a.min_x + 0.5 * res, a.min_y + 0.5 * res, res, res, nx, ny);
-        let bytes: Vec<u8> = values
-            .iter()
-            .flat_map(|&v| (v as f32).to_le_bytes())
-            .collect();
-        self.buf.clear();
-        self.buf.extend_from_slice(b"{\"timestamp\":");
-        jtime(&mut self.buf, ns);
-        let _ = write!(self.buf, ",\"frame_id\":\"{FRAME_ID}\",\"pose\":");
-        jpose(&mut self.buf, a.min_x, a.min_y, -0.01, 0.0);
-        let _ = write!(
-            self.buf,
-            ",\"column_count\":{nx},\"cell_size\":{{\"x\":{res:?},\"y\":{res:?}}},\
-             \"row_stride\":{},\"cell_stride\":4,\
-             \"fields\":[{{\"name\":\"f\",\"offset\":0,\"type\":7}}],\"data\":\"",
-            nx * 4
+        crate::scene::encode_grid(
+            ns,
+            c.function(),
+            &a,
+            self.options.grid_resolution,
+            &mut self.buf,
         );
-        base64_into(&mut self.buf, &bytes);
-        self.buf.extend_from_slice(b"\"}");
         self.emit(self.ids.grid, ns, topics::GRID)?;
 
-        // The zero contour as line strips (a closed piece repeats its first point).
         let extracted;
         let contour = match contour {
             Some(k) => k,
@@ -1486,32 +1085,8 @@ impl Recorder {
                 &extracted
             }
         };
-        self.buf.clear();
-        jentity_open(&mut self.buf, ns, "contour");
-        self.buf.extend_from_slice(b",\"lines\":[");
-        for (k, piece) in contour.pieces.iter().enumerate() {
-            if k > 0 {
-                self.buf.push(b',');
-            }
-            self.buf.extend_from_slice(b"{\"type\":0,\"pose\":");
-            jpose(&mut self.buf, 0.0, 0.0, 0.0, 0.0);
-            self.buf
-                .extend_from_slice(b",\"thickness\":0.04,\"scale_invariant\":false,\"points\":[");
-            let first = piece.points.first().copied();
-            let closing = if piece.closed { first } else { None };
-            for (j, p) in piece.points.iter().chain(closing.iter()).enumerate() {
-                if j > 0 {
-                    self.buf.push(b',');
-                }
-                jvec3(&mut self.buf, p[0], p[1], 0.0);
-            }
-            self.buf.extend_from_slice(b"],\"color\":");
-            jcolor(&mut self.buf, CONTOUR_COLOR);
-            self.buf
-                .extend_from_slice(b",\"colors\":[],\"indices\":[]}");
-        }
-        self.buf.push(b']');
-        jentity_close(&mut self.buf, &["lines"]);
+        crate::scene::encode_contour(ns, contour, &mut self.buf);
+        self.latch_next = true;
         self.emit(self.ids.scene, ns, topics::SCENE)
     }
 
@@ -1566,47 +1141,7 @@ impl Recorder {
         if !Self::due(&mut self.next_scene, ns, self.options.scene_hz) {
             return Ok(false);
         }
-        let b = &mut self.buf;
-        b.clear();
-        jentity_open(b, ns, "robots");
-        let active = |i: usize| truth.active.get(i).copied().unwrap_or(false);
-        let n = truth.x.len();
-        let st = &self.scene_text;
-        let glyph_key = st.key;
-        let _ = write!(b, ",\"{glyph_key}\":[");
-        let mut first = true;
-        for i in (0..n).filter(|&i| active(i)) {
-            if !first {
-                b.push(b',');
-            }
-            first = false;
-            jpose32(b, truth.x[i], truth.y[i], &st.z, truth.theta[i]);
-            b.extend_from_slice(&st.glyph_tail);
-        }
-        b.extend_from_slice(b"],\"arrows\":[");
-        let mut first = true;
-        for i in (0..n).filter(|&i| active(i)) {
-            let (yaw, shaft) = match self.glyph {
-                RobotGlyph::Sphere { diameter } => {
-                    let speed = truth.vx[i].hypot(truth.vy[i]);
-                    if speed < 1e-3 {
-                        continue;
-                    }
-                    (truth.vy[i].atan2(truth.vx[i]), speed.max(0.5 * diameter))
-                }
-                RobotGlyph::Box { length, .. } => (truth.theta[i], 0.6 * length),
-            };
-            if !first {
-                b.push(b',');
-            }
-            first = false;
-            jpose32(b, truth.x[i], truth.y[i], &st.z_arrow, yaw);
-            b.extend_from_slice(b",\"shaft_length\":");
-            jnum32(b, shaft);
-            b.extend_from_slice(&st.arrow_tail);
-        }
-        b.push(b']');
-        jentity_close(b, &[glyph_key, "arrows"]);
+        self.scene.encode_robots(ns, truth, &mut self.buf);
         self.emit(self.ids.scene, ns, topics::SCENE)?;
         Ok(true)
     }
@@ -1614,22 +1149,7 @@ impl Recorder {
     /// Logs one step's metrics at `m.t` (non-finite values as `null`).
     pub fn log_metrics(&mut self, m: &StepMetrics) -> Result<(), RecordError> {
         let ns = time_ns(m.t, topics::METRICS)?;
-        let b = &mut self.buf;
-        b.clear();
-        b.extend_from_slice(b"{\"t\":");
-        jnum_or_null(b, m.t);
-        let _ = write!(b, ",\"robots\":{}", m.robots);
-        for (k, v) in [
-            ("energy", m.energy),
-            ("lyapunov", m.lyapunov),
-            ("mean_distance", m.mean_distance),
-            ("max_distance", m.max_distance),
-            ("fraction_within", m.fraction_within),
-        ] {
-            let _ = write!(b, ",\"{k}\":");
-            jnum_or_null(b, v);
-        }
-        b.push(b'}');
+        encode_metrics(m, &mut self.buf);
         self.emit(self.ids.metrics, ns, topics::METRICS)
     }
 
@@ -1690,7 +1210,7 @@ pub fn run_recorded<P: Plant>(
     rec: &mut Recorder,
     until: f64,
     stop: &AtomicBool,
-    mut observe: impl FnMut(&Runner<P>, &isoswarm_core::sim::MacroStep),
+    mut observe: impl FnMut(&mut Runner<P>, &isoswarm_core::sim::MacroStep),
 ) -> Result<(RunOutcome, Vec<PhaseSummary>), RecordError> {
     log_start(rec, runner)?;
     let dt = runner.settings.control_dt;
@@ -1778,21 +1298,6 @@ mod tests {
         assert_eq!(zigzag(-1), 1);
         assert_eq!(zigzag(1), 2);
         assert_eq!(zigzag(i64::MIN), u64::MAX);
-    }
-
-    #[test]
-    fn base64_matches_known_vectors() {
-        for (i, o) in [
-            ("", ""),
-            ("f", "Zg=="),
-            ("fo", "Zm8="),
-            ("foo", "Zm9v"),
-            ("foobar", "Zm9vYmFy"),
-        ] {
-            let mut b = Vec::new();
-            base64_into(&mut b, i.as_bytes());
-            assert_eq!(String::from_utf8(b).unwrap(), o);
-        }
     }
 
     #[test]

@@ -404,7 +404,7 @@ pub fn replay(
             "no 'shape' metadata: the controller's library is unknown".into(),
         ));
     }
-    let library: Vec<LibraryEntry> = meta
+    let mut library: Vec<LibraryEntry> = meta
         .shapes
         .iter()
         .map(|s| LibraryEntry {
@@ -489,6 +489,28 @@ pub fn replay(
             TraceEvent::Function(f) if f.shape_index < 0 => {
                 custom = Some(f.function);
                 custom_changed = true;
+            }
+            // A shape added to the library during the run arrives with its first broadcast.
+            TraceEvent::Function(f) if f.shape_function.is_some() => {
+                let entry = LibraryEntry {
+                    name: f.name.clone(),
+                    function: f.shape_function.expect("checked"),
+                };
+                let index = match ctrl.as_mut() {
+                    Some(c) => c.add_shape(entry.clone()),
+                    None => library.len() as i64,
+                };
+                library.push(entry);
+                if index != f.shape_index {
+                    return Err(content(format!(
+                        "{} at t = {} s adds shape '{}' as index {}, the library holds {}",
+                        topics::FUNCTION,
+                        f.t,
+                        f.name,
+                        f.shape_index,
+                        index
+                    )));
+                }
             }
             TraceEvent::Controller(mut rec) => {
                 let refused = |step: u64, t: f64, e: isoswarm_core::error::ComponentError| {

@@ -40,7 +40,12 @@ fn trace_round_trips_controller_values_bit_exactly() {
     assert_eq!(topics_found, topics::ALL);
     let scene = channels.iter().find(|c| c.topic == topics::SCENE).unwrap();
     assert_eq!(scene.schema_name, schema_names::SCENE);
-    assert_eq!(scene.message_encoding, "json");
+    assert_eq!(scene.message_encoding, "protobuf");
+    let metrics_channel = channels
+        .iter()
+        .find(|c| c.topic == topics::METRICS)
+        .unwrap();
+    assert_eq!(metrics_channel.schema_encoding, "protobuf");
 
     let mut controller = 0;
     let (mut parameters, mut functions, mut truth, mut metrics, mut other) = (0, 0, 0, 0, 0);

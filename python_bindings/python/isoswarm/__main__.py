@@ -49,7 +49,14 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--robots", type=int, default=None,
                      help="override the number of robots (more robots grow the start region "
                           "and arena to keep the scenario's density)")
-    run.add_argument("--duration", type=float, default=None, help="override the simulated duration (s)")
+    run.add_argument("--duration", type=float, default=None,
+                     help="override the simulated duration (s); with --live and none, run until Ctrl-C")
+    run.add_argument("--live", nargs="?", const="127.0.0.1:8765", default=None, metavar="ADDR",
+                     help="serve the run live to Foxglove at ADDR (default 127.0.0.1:8765) and take its steering")
+    run.add_argument("--live-public", action="store_true",
+                     help="let --live bind an address other than loopback (anyone who reaches it can steer)")
+    run.add_argument("--speed", default=None, metavar="X",
+                     help="with --live: simulated seconds per wall second (default 1), or max")
     sw = sub.add_parser("sweep", help="run a sweep file on Dask distributed (needs isoswarm[sweep])")
     sw.add_argument("file", type=Path, help="sweep file (TOML)")
     sw.add_argument("--out", type=Path, required=True,
@@ -72,8 +79,16 @@ def run(args: argparse.Namespace) -> int:
     """Runs one scenario as ``isoswarm run`` does; returns the exit code."""
     previous = signal.signal(signal.SIGTERM, _on_sigterm)
     try:
+        if args.speed is not None and args.live is None:
+            print("isoswarm: error: --speed needs --live", file=sys.stderr)
+            return 2
+        speed = None if args.speed is None else (args.speed if args.speed == "max" else float(args.speed))
         r = run_scenario(args.scenario, out=args.out, seed=args.seed, robots=args.robots,
-                         duration=args.duration)
+                         duration=args.duration, live=args.live, speed=speed,
+                         public=args.live_public)
+    except ValueError as e:
+        print(f"isoswarm: error: {e}", file=sys.stderr)
+        return 2
     except (KeyboardInterrupt, _Terminated) as e:
         stopped = getattr(e, "run", None)
         if stopped is None:

@@ -246,7 +246,13 @@ class Recorder:
     def __init__(self, path: StrPath, controller: SwarmController, *, name: str = "python",
                  arena: tuple[float, float, float, float] = (-12.0, -12.0, 12.0, 12.0),
                  truth_hz: float = 10.0, scene_hz: float = 10.0,
-                 robot: Literal["box", "sphere"] = "box", control_dt: float | None = None) -> None: ...
+                 robot: Literal["box", "sphere"] = "box", control_dt: float | None = None,
+                 live: bool | str | None = None, public: bool = False) -> None:
+        """Create the trace; with `live` (True for 127.0.0.1:8765, or "HOST:PORT") every
+        message also streams to Foxglove viewers as it is logged."""
+    @property
+    def live_address(self) -> str | None:
+        """The ws:// address the recording streams to, or None."""
     def log_controller(self, t: float, controller: SwarmController) -> None:
         """Log the step that started at t: switch, parameters, inputs and outputs."""
     def log_truth(self, t: float, poses: ArrayLike, velocities: ArrayLike | None = None,
@@ -362,6 +368,12 @@ class Simulation:
     def record(self, path: StrPath, *, truth_hz: float | None = None,
                scene_hz: float | None = None) -> None:
         """Start recording every later step to the MCAP file `path`, as `isoswarm run` does."""
+    def serve(self, addr: str | None = None, *, public: bool = False,
+              speed: float | Literal["max"] | None = None) -> str:
+        """Serve the recording to Foxglove live (call record first): `run` is paced at `speed`
+        and viewers' requests apply at the next controller period. Returns the ws:// URL."""
+    def stop_serving(self) -> None:
+        """Stop serving (the recording goes on)."""
     @property
     def recording(self) -> str | None:
         """The path being recorded to, or None."""
@@ -419,10 +431,18 @@ def run_scenario(
     seed: int | None = None,
     robots: int | None = None,
     duration: float | None = None,
+    live: bool | str | None = None,
+    speed: float | Literal["max"] | None = None,
+    public: bool = False,
 ) -> dict[str, Any]:
     """Runs a scenario into a folder as ``isoswarm run`` does (``trace.mcap``, ``summary.json``);
     returns ``summary``, ``table``, ``trace`` and ``summary_path``. Ctrl-C stops it, finishes
-    both files and raises ``KeyboardInterrupt`` with the dict as its ``run`` attribute."""
+    both files and raises ``KeyboardInterrupt`` with the dict as its ``run`` attribute.
+
+    With ``live`` (``True`` for ``127.0.0.1:8765``, or ``"HOST:PORT"``) the run is served to
+    Foxglove as it goes and steered from it, paced at ``speed`` (default 1; ``"max"`` runs
+    free); without a ``duration`` it goes on until Ctrl-C. ``public=True`` allows an address
+    other than loopback."""
 
 def summary_table(summary: dict[str, Any] | str) -> str:
     """The table ``isoswarm run`` prints for a run summary (a dict or ``summary.json`` text)."""
