@@ -9,6 +9,7 @@ use isoswarm_core::scenario::{Overrides, RobotModel, Scenario};
 use isoswarm_core::shapes::Shape;
 use isoswarm_core::sim::PhaseSummary;
 use isoswarm_core::{Component, LibraryEntry};
+use isoswarm_run::steer::Slots;
 use isoswarm_run::{Coupled, with_runner};
 use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
@@ -17,7 +18,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 
 use crate::convert::{from_py, to_py};
-use isoswarm_world::{Er1Params, RobotPose};
+use isoswarm_world::Er1Params;
 
 use crate::errors::{PyResultExt, catch, internal};
 use crate::recorder::{finite_rate, summary_dict};
@@ -506,26 +507,8 @@ impl PySimulation {
                 ));
             }
         }
-        Ok(match &mut self.coupled {
-            Coupled::PointMass(r) => {
-                let slot = r.plant.add_robot(x, y);
-                if r.plant.len() > r.controller.robots() {
-                    r.controller.resize(r.plant.len());
-                }
-                slot
-            }
-            Coupled::Er1(r) => {
-                let id = r
-                    .plant
-                    .world
-                    .add_robot(RobotPose::new(x, y, theta))
-                    .map_err(|e| crate::errors::ComponentError::new_err(e.to_string()))?;
-                if r.plant.world.slot_count() > r.controller.robots() {
-                    r.controller.resize(r.plant.world.slot_count());
-                }
-                id.index()
-            }
-        })
+        with_runner!(&mut self.coupled, r => r.add_robot(x, y, theta, true))
+            .map_err(crate::errors::ComponentError::new_err)
     }
 
     /// Removes the robot in `slot` (the slot becomes inactive; robots are anonymous).
@@ -536,15 +519,8 @@ impl PySimulation {
                 "slot {slot} is not a robot slot (0..{n})"
             )));
         }
-        match &mut self.coupled {
-            Coupled::PointMass(r) => r.plant.remove_robot(slot),
-            Coupled::Er1(r) => r
-                .plant
-                .world
-                .remove_robot(isoswarm_world::RobotId(slot as u32))
-                .map_err(|e| crate::errors::ComponentError::new_err(e.to_string()))?,
-        }
-        Ok(())
+        with_runner!(&mut self.coupled, r => r.remove_robot(slot))
+            .map_err(crate::errors::ComponentError::new_err)
     }
 
     /// Starts recording this simulation to the MCAP file `path`, as `isoswarm run` does: the

@@ -26,6 +26,8 @@ pub trait Slots {
     fn add_robot(&mut self, x: f64, y: f64, theta: f64, grow: bool) -> Result<usize, String>;
     /// Takes the robot out of `slot` (the slot becomes free).
     fn remove_robot(&mut self, slot: usize) -> Result<(), String>;
+    /// Whether `slot` holds a robot now (the plant's truth may say so only after a step).
+    fn occupied(&self, slot: usize) -> bool;
 }
 
 fn check_pose(x: f64, y: f64, theta: f64) -> Result<(), String> {
@@ -68,6 +70,15 @@ impl Slots for Runner<PointMassWorld> {
         self.plant.remove_robot(slot);
         Ok(())
     }
+
+    fn occupied(&self, slot: usize) -> bool {
+        self.plant
+            .truth()
+            .active
+            .get(slot)
+            .copied()
+            .unwrap_or(false)
+    }
 }
 
 impl Slots for Runner<Er1Plant> {
@@ -94,6 +105,10 @@ impl Slots for Runner<Er1Plant> {
             .world
             .remove_robot(RobotId(slot as u32))
             .map_err(|e| e.to_string())
+    }
+
+    fn occupied(&self, slot: usize) -> bool {
+        slot < self.plant.world.slot_count() && self.plant.world.is_active(RobotId(slot as u32))
     }
 }
 
@@ -294,7 +309,7 @@ where
             Ok(format!("robot added in slot {slot}"))
         }
         Steer::RemoveRobot { slot } => {
-            if !r.plant.truth().active.get(*slot).copied().unwrap_or(false) {
+            if !r.occupied(*slot) {
                 return Err(format!("slot {slot} holds no robot"));
             }
             r.remove_robot(*slot)?;

@@ -197,7 +197,8 @@ fn er1_robots_leave_and_join_through_free_slots_and_replay() {
     let path = record_steered(&s, runner, "er1.mcap", |step, r| match step {
         5 => {
             r.remove_robot(2).unwrap();
-            assert!(!r.plant.truth().active[2]);
+            assert!(!r.occupied(2));
+            assert!(steer::apply(r, &Steer::RemoveRobot { slot: 2 }).is_err());
         }
         10 => {
             let slot = r.add_robot(0.0, -2.0, 1.0, false).unwrap();
