@@ -137,10 +137,8 @@ where
                 server.status(StatusLevel::Info, &done);
                 req.succeed(&done);
             }
-            Err(why) => {
-                server.status(StatusLevel::Error, &why);
-                req.fail(&why);
-            }
+            // Told to the viewer that asked (a failed call, an error status), not to all.
+            Err(why) => req.fail(&why),
         }
     }
 }

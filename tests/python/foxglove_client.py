@@ -18,8 +18,9 @@ class FoxgloveClient:
     """One connection; :meth:`pump` reads what the server sends into the attributes."""
 
     def __init__(self, url: str, timeout: float = 20.0) -> None:
-        self.ws = connect(url, subprotocols=[SUBPROTOCOL], open_timeout=timeout,
-                          max_size=2**27, close_timeout=1)
+        self._connection = connect(url, subprotocols=[SUBPROTOCOL], open_timeout=timeout,
+                                   max_size=2**27, close_timeout=1)
+        self.ws = self._connection.__enter__()
         self.server_info: dict[str, Any] | None = None
         self.channels: dict[int, dict[str, Any]] = {}
         self.services: dict[str, dict[str, Any]] = {}
@@ -130,4 +131,6 @@ class FoxgloveClient:
         self.ws.send(struct.pack("<BBfBQI", 3, 1 if pause else 0, speed, 0, 0, len(rid)) + rid)
 
     def close(self) -> None:
-        self.ws.close()
+        if self._connection is not None:
+            self._connection.__exit__(None, None, None)
+            self._connection = None

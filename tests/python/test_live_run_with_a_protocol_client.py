@@ -125,9 +125,9 @@ def test_parameters_are_listed_and_set_at_the_next_period(client):
     assert client.pump(lambda: "all" in client.parameter_replies)
     names = {p["name"] for p in client.parameter_replies["all"]}
     assert {"k", "c", "metrics.delta"} <= names, names
-    client.set_parameters({"k": 2.5}, "set-k")
+    client.set_parameters({"k": 2.75}, "set-k")
     assert client.pump(lambda: "set-k" in client.parameter_replies)
-    assert client.parameters["k"] == 2.5
+    assert client.parameters["k"] == 2.75
 
 
 def test_bad_parameters_are_refused_and_change_nothing(client):
@@ -136,9 +136,10 @@ def test_bad_parameters_are_refused_and_change_nothing(client):
     for i, values in enumerate([{"seed": 3.0}, {"k": "fast"}, {"no_such_gain": 1.0},
                                 {"metrics.delta": -1.0}, {"c": -5.0}]):
         client.set_parameters(values, f"bad-{i}")
-    assert client.pump(lambda: len(client.statuses) >= n + 5)
-    errors = [s["message"] for s in client.statuses[n:] if s["level"] == 2]
-    assert len(errors) >= 5, client.statuses[n:]
+    def errors():
+        return {s["message"] for s in client.statuses[n:] if s["level"] == 2}
+    assert client.pump(lambda: len(errors()) >= 5), client.statuses[n:]
+    errors = errors()
     assert any("not tunable" in e or "fixed" in e for e in errors), errors
     assert any("unknown parameter 'no_such_gain'" in e for e in errors), errors
     client.get_parameters("after")
@@ -189,10 +190,18 @@ def test_garbage_floods_and_a_huge_frame_leave_the_run_going(run, client):
     # Random bytes and unknown operations on the steering client's own connection.
     client.ws.send(os.urandom(64))
     client.ws.send(json.dumps({"op": "launchMissiles"}))
-    # A flood: far more requests than the rate allows, answered or refused, never queued
-    # without bound.
-    for i in range(2000):
-        client.set_parameters({"k": 2.5}, f"flood-{i}")
+    # A burst above the rate is refused, request by request.
+    for i in range(100):
+        client.set_parameters({"k": 2.75}, f"burst-{i}")
+    assert client.pump(lambda: any("too many" in s["message"].lower() for s in client.statuses))
+    # A flood from a client that never reads its answers: answered or dropped (the server
+    # drops a client whose answers pile up), never queued without bound.
+    flood = FoxgloveClient(run.url)
+    try:
+        for i in range(10_000):
+            flood.set_parameters({"k": 2.75}, f"flood-{i}")
+    except Exception:
+        pass
     # A 100 MB frame on another connection: the server drops that connection.
     big = FoxgloveClient(run.url)
     try:
@@ -210,7 +219,6 @@ def test_garbage_floods_and_a_huge_frame_leave_the_run_going(run, client):
     # Meanwhile the run goes on and the steering client is still served.
     t0 = client.times[-1] if client.times else 0
     assert client.pump(lambda: client.times and client.times[-1] > t0 + 2e9, timeout=60)
-    assert any("too many requests" in s["message"] for s in client.statuses)
     half.close()
 
 
@@ -218,7 +226,7 @@ def test_a_second_client_sees_the_same_run_and_may_leave(run):
     other = FoxgloveClient(run.url)
     sub = other.subscribe("/metrics")
     assert other.pump(lambda: len(other.received(sub)) >= 3, timeout=30)
-    other.ws.close()
+    other.close()
 
 
 def test_pause_stops_simulated_time_and_resume_restarts_it(client):
