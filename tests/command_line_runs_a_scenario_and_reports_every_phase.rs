@@ -98,7 +98,14 @@ fn bad_input_is_one_line_and_a_non_zero_exit() {
     ] {
         let out = isoswarm(&args);
         assert_eq!(out.status.code(), Some(1), "{args:?}");
+        // A set-up stage that outlasts a second is named on its own line first (a loaded
+        // machine); the error itself is one line.
         let err = String::from_utf8_lossy(&out.stderr);
+        let err: String = err
+            .lines()
+            .filter(|l| !l.starts_with("set-up: "))
+            .collect::<Vec<_>>()
+            .join("\n");
         assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
         assert!(
             err.contains(needle) && !err.contains("panicked"),
