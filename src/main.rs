@@ -3,7 +3,6 @@
 //! `cargo run --release` runs the embedded default scenario and prints a table per phase.
 
 mod interrupt;
-mod render;
 mod seeds;
 
 use std::path::PathBuf;
@@ -12,9 +11,10 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use isoswarm_core::contour::ZeroContour;
-use isoswarm_core::scenario::{Overrides, RobotModel, Scenario};
+use isoswarm_core::scenario::{Overrides, Scenario};
 use isoswarm_core::shapes::Shape;
 use isoswarm_core::sim::contour_resolution;
+use isoswarm_figures::Framing;
 
 /// Prints a line to stdout; a closed pipe (`isoswarm … | head`) ends the program quietly
 /// instead of panicking as `println!` would.
@@ -51,9 +51,11 @@ enum Command {
     Run(RunArgs),
     /// Run a scenario over many seeds in parallel and report each phase over the seeds: a
     /// Markdown table (`table.md`), the figures as JSON (`seeds.json`), and the fraction
-    /// within δ against time per phase, median and spread (`fraction_within.png`).
+    /// within δ against time per phase, median and spread (`fraction_within.png` and
+    /// `.svg`).
     Seeds(SeedsArgs),
-    /// Render a recorded trace as an animated GIF.
+    /// Render a recorded trace as an animated GIF, drawn as the phase figures are and framed
+    /// on the shapes and the swarm over the whole run; the last frame is the run's end.
     Render {
         /// The trace (`trace.mcap` of `isoswarm run`).
         trace: PathBuf,
@@ -69,6 +71,9 @@ enum Command {
         /// Width in pixels.
         #[arg(long, default_value_t = 480)]
         width: u32,
+        /// What the frames show: `swarm` (the shapes and the robots) or `arena`.
+        #[arg(long, default_value = "swarm")]
+        frame: String,
     },
     /// Package an FMU (FMI 2.0 or 3.0 co-simulation) that FMI tools load.
     Fmu {
@@ -148,6 +153,12 @@ struct RunArgs {
     /// Override the simulated duration (s).
     #[arg(long)]
     duration: Option<f64>,
+    /// What the phase figures show: `swarm` (the shape and the robots) or `arena`.
+    #[arg(long, default_value = "swarm")]
+    frame: String,
+    /// Width of the phase figures in pixels.
+    #[arg(long, default_value_t = isoswarm_figures::DEFAULT_WIDTH)]
+    width: u32,
 }
 
 #[derive(clap::Args)]
@@ -231,7 +242,8 @@ fn real_main() -> Result<i32> {
             every,
             fps,
             width,
-        } => render_gif(&trace, &out, every, fps, width),
+            frame,
+        } => render_gif(&trace, &out, every, fps, width, Framing::parse(&frame)?),
         Command::Fmu {
             model,
             fmi,
@@ -304,7 +316,9 @@ fn run(args: RunArgs) -> Result<i32> {
         .out
         .clone()
         .unwrap_or_else(|| isoswarm_run::default_out_dir(&s.name));
-    remove_old_pictures(&out)?;
+    let framing = Framing::parse(&args.frame)?;
+    isoswarm_figures::check_width(args.width)?;
+    isoswarm_figures::remove_old_pictures(&out)?;
     let stop =
         interrupt::stop_on_signals().context("cannot register the Ctrl-C/SIGTERM handler")?;
     let bar = indicatif::ProgressBar::new((s.duration_s() * 10.0).round() as u64);
@@ -336,7 +350,7 @@ fn run(args: RunArgs) -> Result<i32> {
         run.trace.total_messages()
     );
     let drawing = Instant::now();
-    draw_phases(&s, &run, &out)?;
+    isoswarm_figures::save_phase_figures(&s, &run, &out, args.width, framing)?;
     let summary = &mut run.summary;
     summary.time.pictures_s = drawing.elapsed().as_secs_f64();
     summary.wall_seconds += summary.time.pictures_s;
@@ -369,104 +383,99 @@ fn run(args: RunArgs) -> Result<i32> {
     Ok(0)
 }
 
-/// Removes the phase pictures (`NN_<shape>.png`) a previous run left in `out`, so none of them
-/// sits beside this run's files.
-fn remove_old_pictures(out: &std::path::Path) -> Result<()> {
-    let Ok(entries) = std::fs::read_dir(out) else {
-        return Ok(());
-    };
-    for e in entries.flatten() {
-        let name = e.file_name();
-        let name = name.to_string_lossy();
-        let b = name.as_bytes();
-        if b.len() > 7
-            && b[0].is_ascii_digit()
-            && b[1].is_ascii_digit()
-            && b[2] == b'_'
-            && name.ends_with(".png")
-        {
-            std::fs::remove_file(e.path())
-                .with_context(|| format!("cannot remove {}", e.path().display()))?;
-        }
-    }
-    Ok(())
-}
-
-/// Draws each phase as it ended: its function, zero contour and robots, with its figures.
-fn draw_phases(s: &Scenario, run: &isoswarm_run::FolderRun, out: &std::path::Path) -> Result<()> {
-    let glyph = render_glyph(s);
-    for end in &run.phase_ends {
-        let contour = end.contour.clone().unwrap_or_else(|| {
-            ZeroContour::extract(&end.function, s.arena, contour_resolution(&s.arena))
-        });
-        let scene = render::Scene {
-            function: &end.function,
-            contour: &contour,
-            view: s.arena,
-            robots: &end.poses,
-            glyph,
-            label: run.summary.phase_label(&run.summary.phases[end.phase]),
-        };
-        render::save_png(
-            &scene,
-            800,
-            &out.join(format!("{:02}_{}.png", end.phase + 1, end.name)),
-        )?;
-    }
-    Ok(())
-}
-
-/// How robots are drawn in pictures: the point-mass disc or the ER1 footprint.
-fn render_glyph(s: &Scenario) -> render::RobotGlyph {
-    match s.robots.model {
-        RobotModel::PointMass => render::RobotGlyph::Disc(s.point_mass.radius),
-        RobotModel::Er1 => {
-            let r = isoswarm_world::Er1Params::default();
-            render::RobotGlyph::Box(r.footprint_length, r.footprint_width, r.footprint_center_x)
-        }
-    }
-}
-
-/// Draws the ground truth of a trace frame by frame over the function of the moment.
+/// Draws the ground truth of a trace frame by frame over the function of the moment, as the
+/// phase figures are drawn. A first pass over the trace finds the run's end and the frame
+/// (every zero contour and every robot position), so that all frames share one view and the
+/// last frame shows the end of the run. The duration is the recorded run's, and the arena
+/// grows with the recorded robot count as `--robots` grows it.
 fn render_gif(
     trace: &std::path::Path,
     out: &std::path::Path,
     every: Option<f64>,
     fps: u16,
     width: u32,
+    framing: Framing,
 ) -> Result<()> {
     use isoswarm_trace::read::{TraceEvent, TraceReader};
-    if fps == 0 || !(16..=4096).contains(&width) {
-        bail!("--fps must be at least 1 and --width between 16 and 4096");
+    if fps == 0 || fps > 100 || !(240..=4096).contains(&width) {
+        bail!("--fps must be between 1 and 100 and --width between 240 and 4096");
     }
-    let reader = TraceReader::open(trace)?;
-    let meta = reader.meta().clone();
-    let scenario = Scenario::from_toml_str(
-        &meta.scenario_text,
-        &format!("{} (scenario in the trace)", trace.display()),
-    )?;
-    let glyph = render_glyph(&scenario);
-    let every = every.unwrap_or(scenario.duration_s() / 150.0);
-    if !(every.is_finite() && every > 0.0) {
-        bail!("--every must be a positive number of seconds");
-    }
-    let view = scenario.arena;
     if isoswarm_trace::output::same_file(out, trace) {
         bail!(
             "--out {} is the trace itself: choose another file",
             out.display()
         );
     }
+    let reader = TraceReader::open(trace)?;
+    let meta = reader.meta().clone();
+    let mut scenario = Scenario::from_toml_str(
+        &meta.scenario_text,
+        &format!("{} (scenario in the trace)", trace.display()),
+    )?;
+    if meta.robots != scenario.robot_count() {
+        scenario
+            .apply(&Overrides {
+                robots: Some(meta.robots),
+                ..Overrides::default()
+            })
+            .map_err(|e| anyhow::anyhow!("{}: {}", trace.display(), e.message))?;
+    }
+    let glyph = isoswarm_figures::robot_glyph(&scenario);
+    let arena = scenario.arena;
+    // First pass: the run's end, the shapes' contours and the robots' extent.
+    let (mut t_end, mut truths) = (None::<f64>, 0usize);
+    let mut points: Vec<[f64; 2]> = Vec::new();
+    let mut extent: Option<[f64; 4]> = None;
+    for event in reader {
+        match event {
+            Err(_) => break,
+            Ok(TraceEvent::Function(f)) => {
+                let c = ZeroContour::extract(&f.function, arena, contour_resolution(&arena));
+                points.extend(c.pieces.iter().flat_map(|p| p.points.iter().copied()));
+            }
+            Ok(TraceEvent::Truth(t)) => {
+                t_end = Some(t.t);
+                truths += 1;
+                for i in (0..t.x.len()).filter(|&i| t.active[i]) {
+                    let e = extent.get_or_insert([t.x[i], t.y[i], t.x[i], t.y[i]]);
+                    *e = [
+                        e[0].min(t.x[i]),
+                        e[1].min(t.y[i]),
+                        e[2].max(t.x[i]),
+                        e[3].max(t.y[i]),
+                    ];
+                }
+            }
+            Ok(_) => {}
+        }
+    }
+    let Some(t_end) = t_end else {
+        bail!(
+            "{}: no ground-truth poses: nothing to draw",
+            trace.display()
+        );
+    };
+    if let Some(e) = extent {
+        points.extend([[e[0], e[1]], [e[2], e[3]]]);
+    }
+    let view = isoswarm_figures::frame(points, arena, framing);
+    let every = every.unwrap_or(t_end / 150.0);
+    if !(every.is_finite() && every > 0.0) {
+        bail!("--every must be a positive number of seconds");
+    }
     // Drawn under a temporary name and renamed once complete: a failure leaves no broken GIF.
     let partial = isoswarm_trace::output::Partial::new(out);
     let file = std::fs::File::create(partial.path())
         .with_context(|| format!("cannot create {}", out.display()))?;
-    let mut encoder: Option<gif::Encoder<std::io::BufWriter<std::fs::File>>> = None;
-    let mut file = Some(std::io::BufWriter::new(file));
-    let mut background: Option<tiny_skia::Pixmap> = None;
-    let mut name = String::new();
-    let (mut next, mut frames) = (0.0, 0usize);
-    for event in reader {
+    let mut gif = isoswarm_figures::GifWriter::new(std::io::BufWriter::new(file), fps)?;
+    let mut current: Option<(
+        isoswarm_core::implicit::ImplicitFunction,
+        ZeroContour,
+        String,
+    )> = None;
+    let mut backdrop = None;
+    let (mut next, mut seen) = (0.0, 0usize);
+    for event in TraceReader::open(trace)? {
         match event {
             Err(e) => {
                 // A truncated trace still renders up to its last complete chunk.
@@ -474,52 +483,53 @@ fn render_gif(
                 break;
             }
             Ok(TraceEvent::Function(f)) => {
-                let contour = ZeroContour::extract(&f.function, view, contour_resolution(&view));
-                background = Some(render::background(&f.function, &contour, view, width)?);
-                name = f.name.clone();
+                let contour = ZeroContour::extract(&f.function, arena, contour_resolution(&arena));
+                current = Some((f.function.clone(), contour, f.name.clone()));
+                backdrop = None;
             }
-            Ok(TraceEvent::Truth(t)) if t.t + 1e-9 >= next => {
-                let Some(bg) = &background else { continue };
+            Ok(TraceEvent::Truth(t)) => {
+                seen += 1;
+                // Every `every` seconds, and the run's last pose whenever it falls.
+                if t.t + 1e-9 < next && seen < truths {
+                    continue;
+                }
+                let Some((function, contour, name)) = &current else {
+                    continue;
+                };
                 next = t.t + every;
                 let poses: Vec<[f64; 3]> = (0..t.x.len())
                     .filter(|&i| t.active[i])
                     .map(|i| [t.x[i], t.y[i], t.theta[i]])
                     .collect();
-                let mut pm = bg.clone();
-                let label = vec![
-                    format!("{name}  t = {:.1} s", t.t),
-                    format!("{} robots", poses.len()),
-                ];
-                render::overlay(&mut pm, view, &poses, glyph, &label);
-                let (w, h) = (pm.width() as u16, pm.height() as u16);
-                if encoder.is_none() {
-                    let mut e =
-                        gif::Encoder::new(file.take().expect("file taken once"), w, h, &[])?;
-                    e.set_repeat(gif::Repeat::Infinite)?;
-                    encoder = Some(e);
+                let figure = isoswarm_figures::PhaseFigure {
+                    function,
+                    contour,
+                    robots: &poses,
+                    glyph,
+                    caption: vec![format!(
+                        "{name}  ·  t = {:.1} s  ·  {} robots",
+                        t.t,
+                        poses.len()
+                    )],
+                    arena,
+                    framing: Framing::Fixed(view),
+                };
+                if backdrop.is_none() {
+                    backdrop = Some(figure.backdrop(width)?);
                 }
-                let mut rgba = pm.take();
-                let mut frame = gif::Frame::from_rgba_speed(w, h, &mut rgba, 20);
-                frame.delay = (100 / fps).max(1);
-                encoder
-                    .as_mut()
-                    .expect("encoder created above")
-                    .write_frame(&frame)?;
-                frames += 1;
+                let bd = backdrop.as_ref().expect("set above");
+                gif.push(&figure.to_rgb_on(bd)?)?;
             }
             Ok(_) => {}
         }
     }
-    if frames == 0 {
+    let frames = gif.frames();
+    let Some(file) = gif.finish()? else {
         bail!(
             "{}: no ground-truth poses after a function broadcast: nothing to draw",
             trace.display()
         );
-    }
-    let file = encoder
-        .expect("a frame was written")
-        .into_inner()
-        .with_context(|| format!("cannot write {}", out.display()))?;
+    };
     file.into_inner()
         .map_err(|e| e.into_error())
         .and_then(|f| f.sync_all())

@@ -11,9 +11,6 @@ use isoswarm_core::scenario::{Overrides, RobotModel, Scenario};
 use isoswarm_core::sim::{PhaseSummary, Plant, Runner};
 use isoswarm_run::{Coupled, percent};
 use serde::Serialize;
-use tiny_skia::{FillRule, PathBuilder, Pixmap, Rect, Stroke, StrokeDash, Transform};
-
-use crate::render::{solid, text};
 
 /// Parses `A..B` (inclusive), `A..=B`, or a comma-separated list of seeds.
 pub fn parse_seeds(s: &str) -> Result<Vec<u64>> {
@@ -277,203 +274,26 @@ pub fn table(s: &Scenario, seeds: &[u64], runs: &[SeedRun], stats: &[PhaseStats]
     o
 }
 
-/// Quantile `q` of sorted `v` (linear interpolation).
-fn quantile(v: &[f64], q: f64) -> f64 {
-    let x = q * (v.len() - 1) as f64;
-    let (i, t) = (x.floor() as usize, x - x.floor());
-    if i + 1 < v.len() {
-        v[i] + t * (v[i + 1] - v[i])
-    } else {
-        v[i]
-    }
-}
-
-/// The fraction within δ against time since the switch, one panel per phase: the median over
-/// the seeds as a line, the inter-quartile range and the full range as bands, 95% dashed.
+/// The fraction within δ against time since the switch, one panel per phase (see
+/// [`isoswarm_figures::fraction_within_plot`]), into `path` and its SVG twin.
 pub fn plot(runs: &[SeedRun], stats: &[PhaseStats], path: &Path) -> Result<()> {
-    let phases = stats.len();
-    let cols = phases.clamp(1, 3);
-    let rows = phases.div_ceil(cols).max(1);
-    let (pw, ph) = (480u32, 300u32);
-    let mut pm = Pixmap::new(pw * cols as u32, ph * rows as u32).context("picture size")?;
-    pm.fill(tiny_skia::Color::WHITE);
-    for (p, st) in stats.iter().enumerate() {
-        let (ox, oy) = ((p % cols) as f32 * pw as f32, (p / cols) as f32 * ph as f32);
-        let (left, right, top, bottom) = (
-            ox + 50.0,
-            ox + pw as f32 - 15.0,
-            oy + 50.0,
-            oy + ph as f32 - 35.0,
-        );
-        let len = st.length_s.max(1e-9);
-        let px = |t: f64| left + (t / len) as f32 * (right - left);
-        let py = |f: f64| bottom - f.clamp(0.0, 1.0) as f32 * (bottom - top);
-        // Per step k, the seeds' fractions, sorted (all seeds share the controller period).
-        let steps = runs.iter().map(|r| r.series[p].len()).min().unwrap_or(0);
-        let mut qs: Vec<[f64; 5]> = Vec::with_capacity(steps);
-        let mut times = Vec::with_capacity(steps);
-        let mut col = Vec::with_capacity(runs.len());
-        for k in 0..steps {
-            col.clear();
-            col.extend(runs.iter().map(|r| r.series[p][k].1));
-            col.sort_by(f64::total_cmp);
-            qs.push([0.0, 0.25, 0.5, 0.75, 1.0].map(|q| quantile(&col, q)));
-            times.push(runs[0].series[p][k].0);
-        }
-        // Grid lines every 25% and every 10 s.
-        let grid = solid(220, 220, 220, 255);
-        let thin = Stroke {
-            width: 1.0,
-            ..Stroke::default()
-        };
-        let mut pb = PathBuilder::new();
-        for q in [0.0, 0.25, 0.5, 0.75, 1.0] {
-            pb.move_to(left, py(q));
-            pb.line_to(right, py(q));
-        }
-        let mut t = 0.0;
-        while t <= len + 1e-9 {
-            pb.move_to(px(t), top);
-            pb.line_to(px(t), bottom);
-            t += 10.0;
-        }
-        if let Some(path) = pb.finish() {
-            pm.stroke_path(&path, &grid, &thin, Transform::identity(), None);
-        }
-        let band = |lo: usize, hi: usize| {
-            let mut pb = PathBuilder::new();
-            for (k, q) in qs.iter().enumerate() {
-                let (x, y) = (px(times[k]), py(q[hi]));
-                if k == 0 {
-                    pb.move_to(x, y)
-                } else {
-                    pb.line_to(x, y)
-                }
-            }
-            for (k, q) in qs.iter().enumerate().rev() {
-                pb.line_to(px(times[k]), py(q[lo]));
-            }
-            pb.close();
-            pb.finish()
-        };
-        if let Some(path) = band(0, 4) {
-            let paint = solid(60, 110, 200, 50);
-            pm.fill_path(
-                &path,
-                &paint,
-                FillRule::Winding,
-                Transform::identity(),
-                None,
-            );
-        }
-        if let Some(path) = band(1, 3) {
-            let paint = solid(60, 110, 200, 90);
-            pm.fill_path(
-                &path,
-                &paint,
-                FillRule::Winding,
-                Transform::identity(),
-                None,
-            );
-        }
-        let mut pb = PathBuilder::new();
-        for (k, q) in qs.iter().enumerate() {
-            let (x, y) = (px(times[k]), py(q[2]));
-            if k == 0 {
-                pb.move_to(x, y)
-            } else {
-                pb.line_to(x, y)
-            }
-        }
-        if let Some(path) = pb.finish() {
-            let stroke = Stroke {
-                width: 2.0,
-                ..Stroke::default()
-            };
-            pm.stroke_path(
-                &path,
-                &solid(20, 50, 140, 255),
-                &stroke,
-                Transform::identity(),
-                None,
-            );
-        }
-        // The convergence threshold.
-        let mut pb = PathBuilder::new();
-        pb.move_to(left, py(CONVERGED_FRACTION));
-        pb.line_to(right, py(CONVERGED_FRACTION));
-        if let Some(path) = pb.finish() {
-            let stroke = Stroke {
-                width: 1.5,
-                dash: StrokeDash::new(vec![6.0, 4.0], 0.0),
-                ..Stroke::default()
-            };
-            pm.stroke_path(
-                &path,
-                &solid(200, 30, 30, 255),
-                &stroke,
-                Transform::identity(),
-                None,
-            );
-        }
-        if let Some(r) = Rect::from_ltrb(left, top, right, bottom) {
-            let path = PathBuilder::from_rect(r);
-            pm.stroke_path(
-                &path,
-                &solid(0, 0, 0, 255),
-                &thin,
-                Transform::identity(),
-                None,
-            );
-        }
-        let (x0, y0) = (ox as u32, oy as u32);
-        text(
-            &mut pm,
-            &format!(
-                "{}: {}/{}, median {} s",
+    let panels: Vec<isoswarm_figures::SeedPanel> = stats
+        .iter()
+        .enumerate()
+        .map(|(p, st)| isoswarm_figures::SeedPanel {
+            title: format!(
+                "{}: {}/{} converged, median {} s",
                 st.shape,
                 st.converged,
                 st.seeds,
                 fmt_s(st.median_convergence_s)
             ),
-            x0 + 10,
-            y0 + 8,
-            2,
-        );
-        text(
-            &mut pm,
-            "within δ: median, 25-75%, range",
-            x0 + 10,
-            y0 + 30,
-            1,
-        );
-        for q in [0.0, 0.5, 1.0] {
-            text(
-                &mut pm,
-                &format!("{:>3.0}%", 100.0 * q),
-                x0 + 12,
-                py(q) as u32 - 4,
-                1,
-            );
-        }
-        text(&mut pm, "0", px(0.0) as u32 - 3, bottom as u32 + 6, 1);
-        text(
-            &mut pm,
-            &format!("{len:.0} s"),
-            px(len) as u32 - 24,
-            bottom as u32 + 6,
-            1,
-        );
-        text(
-            &mut pm,
-            "s since the switch",
-            (left as u32 + right as u32) / 2 - 72,
-            bottom as u32 + 18,
-            1,
-        );
-    }
-    pm.save_png(path)
-        .with_context(|| format!("cannot write {}", path.display()))
+            length_s: st.length_s,
+            series: runs.iter().map(|r| r.series[p].clone()).collect(),
+        })
+        .collect();
+    isoswarm_figures::fraction_within_plot(&panels, CONVERGED_FRACTION, path)?;
+    Ok(())
 }
 
 /// JSON beside the table: the per-phase statistics and every seed's phase summaries.

@@ -63,7 +63,13 @@ fn command_line_runs_a_scenario_over_many_seeds() {
             "{key}"
         );
     }
-    let png = tiny_skia::Pixmap::load_png(dir.join("fraction_within.png")).unwrap();
-    assert_eq!((png.width(), png.height()), (2 * 480, 300));
+    let png = png::Decoder::new(std::io::BufReader::new(
+        std::fs::File::open(dir.join("fraction_within.png")).unwrap(),
+    ))
+    .read_info()
+    .unwrap();
+    // Two phases, two panels side by side; the vector twin beside it.
+    assert_eq!((png.info().width, png.info().height), (2 * 460, 330));
+    assert!(dir.join("fraction_within.svg").exists());
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -83,7 +83,7 @@ fn er1_group_splits_onto_two_ellipses() {
             "--out",
             gif.to_str().unwrap(),
             "--width",
-            "200",
+            "240",
         ])
         .output()
         .unwrap();
@@ -97,9 +97,10 @@ fn er1_group_splits_onto_two_ellipses() {
     let mut d = decoder
         .read_info(std::fs::File::open(&gif).unwrap())
         .unwrap();
+    assert_eq!(d.width(), 240);
     let mut frames = 0;
     while let Some(f) = d.read_next_frame().unwrap() {
-        assert_eq!((f.width, f.height), (200, 200));
+        assert!(f.left + f.width <= 240 && f.top + f.height <= d.height());
         frames += 1;
     }
     assert!(frames >= 100, "{frames} frames");

@@ -102,6 +102,17 @@ impl IntoPyErr for isoswarm_run::RunError {
     }
 }
 
+impl IntoPyErr for isoswarm_figures::FigureError {
+    fn into_py_err(self) -> PyErr {
+        use isoswarm_figures::FigureError as E;
+        match self {
+            e @ E::Io { .. } => pyo3::exceptions::PyOSError::new_err(e.to_string()),
+            e @ E::Invalid(_) => pyo3::exceptions::PyValueError::new_err(e.to_string()),
+            e => InternalError::new_err(e.to_string()),
+        }
+    }
+}
+
 impl IntoPyErr for CoreScenarioError {
     fn into_py_err(self) -> PyErr {
         ScenarioError::new_err(self.to_string())

@@ -61,17 +61,20 @@ fn to_dict<'py>(py: Python<'py>, s: &RunSummary) -> PyResult<Bound<'py, PyAny>> 
     py.import("json")?.call_method1("loads", (s.to_json(),))
 }
 
-/// `run_scenario(scenario="grasp", *, out=None, seed=None, robots=None, duration=None)`:
-/// runs a shipped scenario or a scenario file as `isoswarm run` does, with the same
-/// overrides, into `out` (default `out/<name>/`): `trace.mcap` and `summary.json`, byte for
-/// byte those of the command line apart from wall times (the PNGs are the command line's
-/// own). Returns a dict: `summary` (what `summary.json` holds), `table` (the lines `isoswarm
-/// run` prints), `trace` and `summary_path`. A set-up stage that lasts over a second is named
+/// `run_scenario(scenario="grasp", *, out=None, seed=None, robots=None, duration=None,
+/// frame="swarm", width=1200)`: runs a shipped scenario or a scenario file as `isoswarm run`
+/// does, with the same overrides, into `out` (default `out/<name>/`): `trace.mcap` and
+/// `summary.json`, byte for byte those of the command line apart from wall times, and the
+/// same phase figures (`NN_<shape>.png` and `.svg`, from the same drawing code; `frame` and
+/// `width` as `--frame` and `--width`). Returns a dict: `summary` (what `summary.json`
+/// holds), `table` (the lines `isoswarm run` prints), `trace`, `summary_path` and `figures`
+/// (the PNGs' paths). A set-up stage that lasts over a second is named
 /// on standard error, as the command line does. The GIL is released; Ctrl-C stops the run at the
 /// next step, finishes both files (`interrupted` is true in the summary) and raises
 /// `KeyboardInterrupt` with that dict as its `run` attribute.
 #[pyfunction]
-#[pyo3(signature = (scenario = None, *, out = None, seed = None, robots = None, duration = None))]
+#[pyo3(signature = (scenario = None, *, out = None, seed = None, robots = None, duration = None, frame = "swarm", width = isoswarm_figures::DEFAULT_WIDTH))]
+#[allow(clippy::too_many_arguments)]
 pub fn run_scenario<'py>(
     py: Python<'py>,
     scenario: Option<PathBuf>,
@@ -79,7 +82,11 @@ pub fn run_scenario<'py>(
     seed: Option<u64>,
     robots: Option<usize>,
     duration: Option<f64>,
+    frame: &str,
+    width: u32,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let framing = isoswarm_figures::Framing::parse(frame).py()?;
+    isoswarm_figures::check_width(width).py()?;
     let name = scenario
         .map(|p| p.to_string_lossy().into_owned())
         .unwrap_or_else(|| "grasp".to_string());
@@ -91,6 +98,8 @@ pub fn run_scenario<'py>(
     let out = out.unwrap_or_else(|| isoswarm_run::default_out_dir(&s.name));
     let mut signals = SignalCheck::new();
     let stop = AtomicBool::new(false);
+    py.detach(|| isoswarm_figures::remove_old_pictures(&out))
+        .py()?;
     let (run, path) = py
         .detach(|| {
             catch(|| -> Result<_, isoswarm_run::RunError> {
@@ -110,11 +119,18 @@ pub fn run_scenario<'py>(
         })
         .map_err(internal)?
         .py()?;
+    // The same figures as the command line's, from the same call.
+    let figures = py
+        .detach(|| catch(|| isoswarm_figures::save_phase_figures(&s, &run, &out, width, framing)))
+        .map_err(internal)?
+        .py()?;
     let d = PyDict::new(py);
     d.set_item("summary", to_dict(py, &run.summary)?)?;
     d.set_item("table", run.summary.table())?;
     d.set_item("trace", run.trace_path.display().to_string())?;
     d.set_item("summary_path", path.display().to_string())?;
+    let figures: Vec<String> = figures.iter().map(|p| p.display().to_string()).collect();
+    d.set_item("figures", figures)?;
     if let Some(e) = signals.raised {
         // What the stopped run wrote travels with the exception.
         e.value(py).setattr("run", &d)?;
@@ -139,9 +155,18 @@ pub fn summary_table(py: Python<'_>, summary: &Bound<'_, PyAny>) -> PyResult<Str
     Ok(s.table())
 }
 
+/// `figure_style()`: the project's plot style as matplotlib `rcParams` (a dict for
+/// `matplotlib.rcParams.update`): the font, sizes and colours the Rust pictures use.
+#[pyfunction]
+pub fn figure_style(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    py.import("json")?
+        .call_method1("loads", (isoswarm_figures::style::matplotlib_rc(),))
+}
+
 /// Adds the functions to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run_scenario, m)?)?;
+    m.add_function(wrap_pyfunction!(figure_style, m)?)?;
     m.add_function(wrap_pyfunction!(summary_table, m)?)?;
     Ok(())
 }

@@ -385,6 +385,62 @@ impl PySimulation {
         to_py(py, &out)
     }
 
+    /// `save_figure(path, *, width=1200, frame="swarm")`: the current state as the phase
+    /// figure `isoswarm run` draws (the same drawing code): PNG at `path`, SVG beside it.
+    /// `frame` is `"swarm"` (the shape and the robots) or `"arena"`. The GIL is released.
+    #[pyo3(signature = (path, *, width = isoswarm_figures::DEFAULT_WIDTH, frame = "swarm"))]
+    fn save_figure(
+        &mut self,
+        py: Python<'_>,
+        path: PathBuf,
+        width: u32,
+        frame: &str,
+    ) -> PyResult<()> {
+        let framing = isoswarm_figures::Framing::parse(frame).py()?;
+        let glyph = isoswarm_figures::robot_glyph(&self.scenario);
+        let arena = self.scenario.arena;
+        with_runner!(&mut self.coupled, r => {
+            let r = &mut **r;
+            py.detach(|| catch(|| -> Result<(), isoswarm_figures::FigureError> {
+                use isoswarm_core::sim::Plant as _;
+                let caption = match r.phase() {
+                    Some(p) => {
+                        let summary = r.summarize(p);
+                        let robots = r.plant.truth().active.iter().filter(|&&a| a).count();
+                        isoswarm_figures::phase_caption(robots, &summary)
+                    }
+                    None => vec![format!("t = {:.1} s: no phase has started", r.time())],
+                };
+                let function = r.controller.function().clone();
+                let contour = match r.contour() {
+                    Some(c) if r.settings.metric_bounds == Some(arena) => c.clone(),
+                    _ => isoswarm_core::contour::ZeroContour::extract(
+                        &function,
+                        arena,
+                        isoswarm_core::sim::contour_resolution(&arena),
+                    ),
+                };
+                let t = r.plant.truth();
+                let poses: Vec<[f64; 3]> = (0..t.x.len())
+                    .filter(|&i| t.active[i])
+                    .map(|i| [t.x[i], t.y[i], t.theta[i]])
+                    .collect();
+                isoswarm_figures::PhaseFigure {
+                    function: &function,
+                    contour: &contour,
+                    robots: &poses,
+                    glyph,
+                    caption,
+                    arena,
+                    framing,
+                }
+                .save(&path, width)
+            }))
+            .map_err(internal)?
+            .py()
+        })
+    }
+
     /// The figures of the current phase as of now (a dict like those `run` returns).
     fn summary<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let s = with_runner!(&mut self.coupled, r => {

@@ -73,11 +73,18 @@ def test_both_faces_write_the_same_run(tmp_path, args):
         assert x == y, f"message {k} on {x[0]} at {x[1]} ns differs"
     # The table printed is the summary's own.
     assert isoswarm.summary_table(b).splitlines()[1:] == done.stdout.splitlines()[2:-1]
+    # The same phase figures, byte for byte: one drawing code for both faces.
+    figures = sorted(p.name for p in native.iterdir() if p.suffix in (".png", ".svg"))
+    assert figures and figures == sorted(p.name for p in python.iterdir() if p.suffix in (".png", ".svg"))
+    for name in figures:
+        assert (native / name).read_bytes() == (python / name).read_bytes(), name
 
 
 def test_run_scenario_returns_what_it_wrote(tmp_path):
     r = isoswarm.run_scenario("er1_split", out=tmp_path, seed=1, duration=1.0)
     assert r["summary"] == json.loads(Path(r["summary_path"]).read_text())
+    assert r["figures"] and all(Path(p).is_file() and Path(p).with_suffix(".svg").is_file()
+                                for p in r["figures"])
     assert Path(r["trace"]) == tmp_path / "trace.mcap"
     assert r["summary"]["robots"] == 6 and r["summary"]["model"] == "er1"
     assert r["table"] == isoswarm.summary_table(r["summary"])

@@ -35,7 +35,7 @@ use std::path::{Path, PathBuf};
 
 pub use coupled::{Coupled, robot_glyph};
 pub use folder::{FolderRun, PhaseEnd, Progress, run_in_folder};
-pub use summary::{RunSummary, WallTime, fmt_opt, percent};
+pub use summary::{RunSummary, WallTime, fmt_opt, percent, phase_label};
 
 /// Why a run failed.
 #[derive(Debug, thiserror::Error)]

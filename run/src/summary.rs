@@ -125,27 +125,32 @@ impl RunSummary {
 
     /// The lines drawn on a phase's picture.
     pub fn phase_label(&self, p: &PhaseSummary) -> Vec<String> {
-        vec![
-            format!("{}  t = {:.0}-{:.0} s", p.shape, p.start_s, p.end_s),
-            format!(
-                "{} robots, {} within {:.2} m",
-                self.robots,
-                percent(p.fraction_within_delta),
-                p.delta_m
-            ),
-            format!(
-                "converged: {}",
-                p.convergence_time_s
-                    .map_or("no".to_string(), |t| format!("{t:.1} s"))
-            ),
-            format!(
-                "spacing CV {} (along contours {})",
-                fmt_opt(p.spacing_cv, 2),
-                fmt_opt(p.spacing_cv_along_contour, 2)
-            ),
-            format!("coverage {:.0}%", 100.0 * p.coverage),
-        ]
+        phase_label(self.robots, p)
     }
+}
+
+/// The lines drawn on the picture of phase `p` of a run of `robots` robots.
+pub fn phase_label(robots: usize, p: &PhaseSummary) -> Vec<String> {
+    vec![
+        format!("{}  t = {:.0}-{:.0} s", p.shape, p.start_s, p.end_s),
+        format!(
+            "{} robots, {} within {:.2} m",
+            robots,
+            percent(p.fraction_within_delta),
+            p.delta_m
+        ),
+        format!(
+            "converged: {}",
+            p.convergence_time_s
+                .map_or("no".to_string(), |t| format!("{t:.1} s"))
+        ),
+        format!(
+            "spacing CV {} (along contours {})",
+            fmt_opt(p.spacing_cv, 2),
+            fmt_opt(p.spacing_cv_along_contour, 2)
+        ),
+        format!("coverage {:.0}%", 100.0 * p.coverage),
+    ]
 }
 
 /// `v` with `digits` decimals, `-` for none.

@@ -1,10 +1,11 @@
-"""``python -m isoswarm run [SCENARIO] [--out DIR] [--seed N] [--robots N] [--duration S]``
+"""``python -m isoswarm run [SCENARIO] [--out DIR] [--seed N] [--robots N] [--duration S]
+[--frame swarm|arena] [--width PX]``
 and ``python -m isoswarm sweep FILE --out DIR [--scheduler ADDRESS] [--workers N]``.
 
 ``run`` is the ``isoswarm run`` command line from Python: the same native run into a folder
 (:func:`isoswarm.run_scenario`), so the same scenario and overrides write the same
-``trace.mcap`` and ``summary.json`` and print the same table. The command line's PNGs are not
-drawn here. Ctrl-C or SIGTERM stops the run and still leaves a valid trace and summary of the
+``trace.mcap`` and ``summary.json``, draw the same phase figures (PNG and SVG, from the same
+drawing code) and print the same table. Ctrl-C or SIGTERM stops the run and still leaves a valid trace and summary of the
 part it ran (exit status 130 or 143).
 
 ``sweep`` runs a sweep file (:class:`isoswarm.Sweep`) on Dask distributed: a local cluster of
@@ -50,6 +51,9 @@ def _parser() -> argparse.ArgumentParser:
                      help="override the number of robots (more robots grow the start region "
                           "and arena to keep the scenario's density)")
     run.add_argument("--duration", type=float, default=None, help="override the simulated duration (s)")
+    run.add_argument("--frame", choices=("swarm", "arena"), default="swarm",
+                     help="what the phase figures show: the shape and the robots, or the arena")
+    run.add_argument("--width", type=int, default=1200, help="width of the phase figures in pixels")
     sw = sub.add_parser("sweep", help="run a sweep file on Dask distributed (needs isoswarm[sweep])")
     sw.add_argument("file", type=Path, help="sweep file (TOML)")
     sw.add_argument("--out", type=Path, required=True,
@@ -73,7 +77,7 @@ def run(args: argparse.Namespace) -> int:
     previous = signal.signal(signal.SIGTERM, _on_sigterm)
     try:
         r = run_scenario(args.scenario, out=args.out, seed=args.seed, robots=args.robots,
-                         duration=args.duration)
+                         duration=args.duration, frame=args.frame, width=args.width)
     except (KeyboardInterrupt, _Terminated) as e:
         stopped = getattr(e, "run", None)
         if stopped is None:

@@ -356,6 +356,9 @@ class Simulation:
     def step(self) -> StepMetrics: ...
     def run(self, until: float | None = None) -> list[PhaseSummary]: ...
     def summary(self) -> PhaseSummary: ...
+    def save_figure(self, path: StrPath, *, width: int = 1200, frame: str = "swarm") -> None:
+        """The current state as the phase figure ``isoswarm run`` draws: PNG at ``path``, SVG
+        beside it; ``frame`` is ``"swarm"`` or ``"arena"``."""
     def switch(self, shape: int | str | Shape | ImplicitFunction, transform: Transform = None) -> None: ...
     def add_robot(self, x: float, y: float, theta: float = 0.0) -> int: ...
     def remove_robot(self, slot: int) -> None: ...
@@ -419,10 +422,17 @@ def run_scenario(
     seed: int | None = None,
     robots: int | None = None,
     duration: float | None = None,
+    frame: str = "swarm",
+    width: int = 1200,
 ) -> dict[str, Any]:
-    """Runs a scenario into a folder as ``isoswarm run`` does (``trace.mcap``, ``summary.json``);
-    returns ``summary``, ``table``, ``trace`` and ``summary_path``. Ctrl-C stops it, finishes
-    both files and raises ``KeyboardInterrupt`` with the dict as its ``run`` attribute."""
+    """Runs a scenario into a folder as ``isoswarm run`` does (``trace.mcap``, ``summary.json``
+    and the same phase figures, ``NN_<shape>.png`` and ``.svg``); returns ``summary``,
+    ``table``, ``trace``, ``summary_path`` and ``figures``. Ctrl-C stops it, finishes both
+    files and raises ``KeyboardInterrupt`` with the dict as its ``run`` attribute."""
+
+def figure_style() -> dict[str, Any]:
+    """The project's plot style as matplotlib ``rcParams``: the font, sizes and colours of the
+    Rust pictures."""
 
 def summary_table(summary: dict[str, Any] | str) -> str:
     """The table ``isoswarm run`` prints for a run summary (a dict or ``summary.json`` text)."""

@@ -754,6 +754,14 @@ def plot(table: pandas.DataFrame, sweep: Sweep, folder: str | os.PathLike[str]) 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from . import figure_style
+
+    # The Rust pictures' font, sizes and colours, so every plot reads as one product.
+    with plt.rc_context(figure_style()):
+        return _plot(table, sweep, folder, plt)
+
+
+def _plot(table, sweep, folder, plt) -> list[Path]:
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     ok = table[table["error"].isna()]
@@ -789,23 +797,22 @@ def plot(table: pandas.DataFrame, sweep: Sweep, folder: str | os.PathLike[str]) 
                         _spread(ax, part, metric, pos, key_of, ci, combo, other_keys, pooled)
                     ax.set_xticks([pos[x[0] if len(axis) == 1 else x] for x in xs], ticks,
                                   rotation=30 if len(ticks) > 6 else 0)
-                ax.set_title(f"phase {p}: {shape}", fontsize=10)
+                ax.set_title(f"phase {p}: {shape}")
                 ax.set_xlabel(_axis_name(axis))
-                ax.grid(alpha=0.3)
+                ax.grid(True)
             panels[0][0].set_ylabel(_metric_label(metric))
             if metric != "robots_per_contour" and (len(combos) > 1 or pooled):
-                panels[0][-1].legend(fontsize=7, loc="best")
+                panels[0][-1].legend(loc="best")
             seeds = len(sweep.seeds) if sweep.seeds else 1
             what = ("share of runs by how many robots ended within δ of each contour"
                     if metric == "robots_per_contour"
                     else f"median and quartiles over {seeds} seed{'s' * (seeds > 1)}"
                     + (" and the other varied keys" if pooled else ""))
             title = "robots on each contour" if metric == "robots_per_contour" else _metric_label(metric)
-            fig.suptitle(f"{sweep.scenario}: {title} against {_axis_name(axis)}\n{what}",
-                         fontsize=10)
+            fig.suptitle(f"{sweep.scenario}: {title} against {_axis_name(axis)}\n{what}")
             fig.tight_layout()
             path = folder / f"{metric}-vs-{'+'.join(axis)}.png"
-            fig.savefig(path, dpi=110)
+            fig.savefig(path)
             plt.close(fig)
             written.append(path)
     return written
