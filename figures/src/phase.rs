@@ -211,15 +211,27 @@ impl PhaseFigure<'_> {
         let layout = Layout::new(view, width, self.caption.len())?;
         let limit = colour_limit(self.function, self.contour);
         let (w, h) = (layout.plot_w as usize, layout.plot_h as usize);
-        let (dx, dy) = (view.width() / w as f64, view.height() / h as f64);
-        let vals =
-            self.function
-                .sample_grid(view.min_x + 0.5 * dx, view.min_y + 0.5 * dy, dx, dy, w, h);
+        // f is smooth: sampled every other pixel (corners of 2×2 cells) and interpolated
+        // bilinearly, a quarter of the evaluations for the same picture.
+        let (nx, ny) = (w.div_ceil(2) + 1, h.div_ceil(2) + 1);
+        let (dx, dy) = (
+            2.0 * view.width() / w as f64,
+            2.0 * view.height() / h as f64,
+        );
+        let vals = self
+            .function
+            .sample_grid(view.min_x, view.min_y, dx, dy, nx, ny);
         let mut heat = vec![0u8; 3 * w * h];
         for j in 0..h {
             // Image rows run top to bottom, grid rows bottom to top.
-            let row = &vals[(h - 1 - j) * w..(h - j) * w];
-            for (i, &f) in row.iter().enumerate() {
+            let gy = (h as f64 - j as f64 - 0.5) / 2.0;
+            let (y0, ty) = ((gy.floor() as usize).min(ny - 2), gy - gy.floor());
+            for i in 0..w {
+                let gx = (i as f64 + 0.5) / 2.0;
+                let (x0, tx) = ((gx.floor() as usize).min(nx - 2), gx - gx.floor());
+                let at = |x: usize, y: usize| vals[y * nx + x];
+                let f = (1.0 - ty) * ((1.0 - tx) * at(x0, y0) + tx * at(x0 + 1, y0))
+                    + ty * ((1.0 - tx) * at(x0, y0 + 1) + tx * at(x0 + 1, y0 + 1));
                 heat[3 * (j * w + i)..3 * (j * w + i) + 3].copy_from_slice(&diverging(f, limit));
             }
         }
@@ -259,13 +271,17 @@ impl PhaseFigure<'_> {
     /// The figure as SVG text, `width` pixels wide; the heat map is embedded as a PNG, the
     /// rest (axes, text, contour, robots) is vector.
     pub fn to_svg(&self, width: u32) -> Result<String, FigureError> {
+        self.to_svg_on(&self.backdrop(width)?)
+    }
+
+    /// The SVG drawn over a [`Backdrop`] made by [`Self::backdrop`].
+    pub fn to_svg_on(&self, bd: &Backdrop) -> Result<String, FigureError> {
         register_font()?;
-        let bd = self.backdrop(width)?;
         let l = bd.layout;
         let mut out = String::new();
         {
             let root = SVGBackend::with_string(&mut out, (l.width, l.height)).into_drawing_area();
-            self.draw(&root, &bd)?;
+            self.draw(&root, bd)?;
             root.present().map_err(draw_err("the phase figure"))?;
         }
         // plotters-svg 0.3.7 labels its embedded bitmaps `data:png`, a media type viewers do
@@ -275,9 +291,10 @@ impl PhaseFigure<'_> {
 
     /// Writes the figure as PNG to `png` and as SVG beside it (same name, `.svg`).
     pub fn save(&self, png: &Path, width: u32) -> Result<(), FigureError> {
-        let img = self.to_rgb(width)?;
+        let bd = self.backdrop(width)?;
+        let img = self.to_rgb_on(&bd)?;
         write_file(png, &img.to_png()?)?;
-        write_file(&png.with_extension("svg"), self.to_svg(width)?.as_bytes())
+        write_file(&png.with_extension("svg"), self.to_svg_on(&bd)?.as_bytes())
     }
 
     fn draw<DB: DrawingBackend>(

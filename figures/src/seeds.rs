@@ -129,7 +129,7 @@ fn draw<DB: DrawingBackend>(
             .margin(10)
             .margin_right(16)
             .x_label_area_size(44)
-            .y_label_area_size(52)
+            .y_label_area_size(64)
             .build_cartesian_2d(0.0..len, 0.0..1.0)
             .map_err(&err)?;
         chart
