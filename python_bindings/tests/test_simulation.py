@@ -288,3 +288,22 @@ def test_simulation_recording_replays_bit_for_bit(tmp_path):
     sim.finish_recording()
     report = isoswarm.replay(tmp_path / "s.mcap")
     assert report, report.summary()
+
+
+def test_a_simulation_saves_the_phase_figure_of_its_state(tmp_path):
+    import struct
+
+    sim = isoswarm.Simulation.from_scenario("er1_split", duration=2.0)
+    sim.run(1.0)
+    path = tmp_path / "now.png"
+    sim.save_figure(path, width=480)
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    width, _height = struct.unpack(">II", data[16:24])
+    assert width == 480
+    svg = path.with_suffix(".svg").read_text()
+    assert "x (m)" in svg and "f (0 on the curve)" in svg and "6 robots" in svg
+    with pytest.raises(ValueError, match="frame must be 'swarm' or 'arena'"):
+        sim.save_figure(path, frame="everything")
+    with pytest.raises(ValueError, match="figure width"):
+        sim.save_figure(path, width=10)
