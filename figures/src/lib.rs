@@ -52,8 +52,8 @@ use std::path::PathBuf;
 pub use anim::GifWriter;
 pub use colour::{ColourRange, colour_limit, diverging};
 pub use folder::{phase_caption, remove_old_pictures, robot_glyph, save_phase_figures};
-pub use phase::{Framing, PhaseFigure, RobotGlyph, frame};
-pub use seeds::{SeedPanel, fraction_within_plot};
+pub use phase::{Backdrop, Framing, PhaseFigure, RobotGlyph, frame};
+pub use seeds::{MAX_SEED_LINES, SeedPanel, fraction_within_plot};
 
 /// The width of the phase figures `isoswarm run` and `run_scenario` write (px).
 pub const DEFAULT_WIDTH: u32 = 1200;

@@ -36,7 +36,7 @@ fn quantile(v: &[f64], q: f64) -> f64 {
 
 /// Draws the panels (those with at least two samples; no empty panel) into `png` and its SVG
 /// twin: the median over the seeds, the quartiles and the full range as bands, each seed's
-/// line when there are at most [`MAX_SEED_LINES`], the convergence `threshold` dashed and in
+/// line when there are at most [`MAX_SEED_LINES`](crate::MAX_SEED_LINES), the convergence `threshold` dashed and in
 /// the legend, time ticks every 10 s.
 pub fn fraction_within_plot(
     panels: &[SeedPanel],
