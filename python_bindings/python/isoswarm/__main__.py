@@ -1,10 +1,11 @@
-"""``python -m isoswarm run [SCENARIO] [--out DIR] [--seed N] [--robots N] [--duration S]``
+"""``python -m isoswarm run [SCENARIO] [--out DIR] [--seed N] [--robots N] [--duration S]
+[--frame swarm|arena] [--width PX]``
 and ``python -m isoswarm sweep FILE --out DIR [--scheduler ADDRESS] [--workers N]``.
 
 ``run`` is the ``isoswarm run`` command line from Python: the same native run into a folder
 (:func:`isoswarm.run_scenario`), so the same scenario and overrides write the same
-``trace.mcap`` and ``summary.json`` and print the same table. The command line's PNGs are not
-drawn here. Ctrl-C or SIGTERM stops the run and still leaves a valid trace and summary of the
+``trace.mcap`` and ``summary.json``, draw the same phase figures (PNG and SVG, from the same
+drawing code) and print the same table. Ctrl-C or SIGTERM stops the run and still leaves a valid trace and summary of the
 part it ran (exit status 130 or 143).
 
 ``sweep`` runs a sweep file (:class:`isoswarm.Sweep`) on Dask distributed: a local cluster of
@@ -57,6 +58,9 @@ def _parser() -> argparse.ArgumentParser:
                      help="let --live bind an address other than loopback (anyone who reaches it can steer)")
     run.add_argument("--speed", default=None, metavar="X",
                      help="with --live: simulated seconds per wall second (default 1), or max")
+    run.add_argument("--frame", choices=("swarm", "arena"), default="swarm",
+                     help="what the phase figures show: the shape and the robots, or the arena")
+    run.add_argument("--width", type=int, default=1200, help="width of the phase figures in pixels")
     sw = sub.add_parser("sweep", help="run a sweep file on Dask distributed (needs isoswarm[sweep])")
     sw.add_argument("file", type=Path, help="sweep file (TOML)")
     sw.add_argument("--out", type=Path, required=True,
@@ -84,7 +88,8 @@ def run(args: argparse.Namespace) -> int:
             return 2
         speed = None if args.speed is None else (args.speed if args.speed == "max" else float(args.speed))
         r = run_scenario(args.scenario, out=args.out, seed=args.seed, robots=args.robots,
-                         duration=args.duration, live=args.live, speed=speed,
+                         duration=args.duration, frame=args.frame, width=args.width,
+                         live=args.live, speed=speed,
                          public=args.live_public)
     except ValueError as e:
         print(f"isoswarm: error: {e}", file=sys.stderr)
