@@ -321,6 +321,58 @@ pub struct SwarmController {
     gy: Vec<f64>,
     /// Per step: robots whose trap logic runs in the serial pass.
     deferred: Vec<bool>,
+    /// The field last evaluated through [`Self::eval_field`], kept for the next step.
+    memo: FieldMemo,
+}
+
+/// The current function's value and gradient at positions evaluated for the run's metrics
+/// (the true poses after the physics), kept because the next step senses exactly those
+/// positions when the plant reports its truth: a chunk whose every position is the same bits
+/// takes the values instead of a second evaluation (the kernel computes each position on its
+/// own, so they are the bits it would compute). Emptied with every new function.
+#[derive(Debug, Clone, Default)]
+struct FieldMemo {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    f: Vec<f64>,
+    gx: Vec<f64>,
+    gy: Vec<f64>,
+}
+
+impl FieldMemo {
+    fn clear(&mut self) {
+        for v in [
+            &mut self.x,
+            &mut self.y,
+            &mut self.f,
+            &mut self.gx,
+            &mut self.gy,
+        ] {
+            v.clear();
+        }
+    }
+
+    /// The remembered value and gradients of `range` if `xs`, `ys` there are the remembered
+    /// positions, bit for bit.
+    fn get(
+        &self,
+        range: std::ops::Range<usize>,
+        xs: &[f64],
+        ys: &[f64],
+    ) -> Option<(&[f64], &[f64], &[f64])> {
+        if self.x.len() < range.end || xs.len() != range.len() {
+            return None;
+        }
+        let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(a, b)| a.to_bits() == b.to_bits());
+        if !(same(&self.x[range.clone()], xs) && same(&self.y[range.clone()], ys)) {
+            return None;
+        }
+        Some((
+            &self.f[range.clone()],
+            &self.gx[range.clone()],
+            &self.gy[range],
+        ))
+    }
 }
 
 /// The controller's serialisable state (what FMI's FMU state and Python's rollback carry).
@@ -402,6 +454,7 @@ impl SwarmController {
             gx: vec![0.0; robots],
             gy: vec![0.0; robots],
             deferred: vec![false; robots],
+            memo: FieldMemo::default(),
         })
     }
 
@@ -452,6 +505,36 @@ impl SwarmController {
         &self.function
     }
 
+    /// The current function's value and gradient at `xs, ys` (as
+    /// [`ImplicitFunction::eval_batch_par`]), remembered until the function changes: the next
+    /// [`Self::step`] takes them for robots whose inputs are exactly these positions instead of
+    /// evaluating the field again (a run's metrics evaluate it at the true poses, which the
+    /// controller senses next when the plant reports truth).
+    ///
+    /// # Panics
+    /// If the slices differ in length (a programming error, as in `eval_batch`).
+    pub fn eval_field(
+        &mut self,
+        xs: &[f64],
+        ys: &[f64],
+        f: &mut [f64],
+        gx: &mut [f64],
+        gy: &mut [f64],
+    ) {
+        self.function.eval_batch_par(xs, ys, f, gx, gy);
+        let m = &mut self.memo;
+        for (to, from) in [
+            (&mut m.x, xs),
+            (&mut m.y, ys),
+            (&mut m.f, &*f),
+            (&mut m.gx, &*gx),
+            (&mut m.gy, &*gy),
+        ] {
+            to.clear();
+            to.extend_from_slice(from);
+        }
+    }
+
     /// Simulated time (s) reached by the steps so far.
     pub fn time(&self) -> f64 {
         self.time
@@ -492,6 +575,7 @@ impl SwarmController {
     }
 
     fn refresh_function(&mut self) {
+        self.memo.clear();
         let base = self
             .custom
             .as_ref()
@@ -534,6 +618,7 @@ impl SwarmController {
         let fr = &self.inputs;
         let k = fr.max_neighbours;
         let function = &self.function;
+        let memo = &self.memo;
         let trap = p.trap;
         self.deferred.resize(n, false);
         // Two passes, so the per-robot work runs on every core while the trap escape's random
@@ -589,7 +674,15 @@ impl SwarmController {
                         jslide.range_mut(at, len),
                     )
                 };
-                function.eval_batch(&fr.x[r.clone()], &fr.y[r.clone()], fv, gxs, gys);
+                let (xs, ys) = (&fr.x[r.clone()], &fr.y[r.clone()]);
+                match memo.get(r.clone(), xs, ys) {
+                    Some((mf, mgx, mgy)) => {
+                        fv.copy_from_slice(mf);
+                        gxs.copy_from_slice(mgx);
+                        gys.copy_from_slice(mgy);
+                    }
+                    None => function.eval_batch(xs, ys, fv, gxs, gys),
+                }
                 for (o, i) in r.enumerate() {
                     if !fr.active[i] {
                         (ax[o], ay[o], gnorm[o], fv[o]) = (0.0, 0.0, 0.0, 0.0);
@@ -1284,5 +1377,31 @@ impl Component for SwarmController {
         self.time = s.time;
         self.refresh_function();
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::FieldMemo;
+
+    #[test]
+    fn the_memo_answers_only_for_the_same_bits_over_the_whole_range() {
+        let memo = FieldMemo {
+            x: vec![0.0, 1.0, 2.0],
+            y: vec![5.0, 6.0, 7.0],
+            f: vec![10.0, 11.0, 12.0],
+            gx: vec![20.0, 21.0, 22.0],
+            gy: vec![30.0, 31.0, 32.0],
+        };
+        let got = memo.get(1..3, &[1.0, 2.0], &[6.0, 7.0]);
+        assert_eq!(
+            got,
+            Some((&[11.0, 12.0][..], &[21.0, 22.0][..], &[31.0, 32.0][..]))
+        );
+        // −0 is not +0; one position off; a range past the memo; an empty memo.
+        assert!(memo.get(0..1, &[-0.0], &[5.0]).is_none());
+        assert!(memo.get(1..3, &[1.0, 2.0], &[6.0, 7.5]).is_none());
+        assert!(memo.get(2..4, &[2.0, 3.0], &[7.0, 8.0]).is_none());
+        assert!(FieldMemo::default().get(0..1, &[0.0], &[5.0]).is_none());
     }
 }

@@ -544,13 +544,9 @@ impl<P: Plant> Runner<P> {
         self.tgx.resize(n, 0.0);
         self.tgy.resize(n, 0.0);
         self.tgn.resize(n, 0.0);
-        self.controller.function().eval_batch_par(
-            truth.x,
-            truth.y,
-            &mut self.tf,
-            &mut self.tgx,
-            &mut self.tgy,
-        );
+        // Remembered by the controller: without odometry its next step senses these positions.
+        self.controller
+            .eval_field(truth.x, truth.y, &mut self.tf, &mut self.tgx, &mut self.tgy);
         self.dist.resize(n, 0.0);
         self.piece.resize(n, 0);
         // The exact distance searches the contour's segment grid ring by ring, which costs the
