@@ -67,21 +67,9 @@ fn remember(c: &mut SwarmController) {
     );
 }
 
-fn outputs(c: &SwarmController) -> Vec<Vec<u64>> {
-    let o = &c.outputs;
-    [
-        &o.ax,
-        &o.ay,
-        &o.v,
-        &o.omega,
-        &o.wheel_left,
-        &o.wheel_right,
-        &o.f,
-        &o.grad_norm,
-    ]
-    .iter()
-    .map(|v| v.iter().map(|x| x.to_bits()).collect())
-    .collect()
+/// Every output, bit for bit (postcard writes each f64's bits).
+fn outputs(c: &SwarmController) -> Vec<u8> {
+    postcard::to_allocvec(&c.outputs).unwrap()
 }
 
 fn same_step(with: &mut SwarmController, without: &mut SwarmController, what: &str) {
