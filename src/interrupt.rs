@@ -34,3 +34,14 @@ pub fn stop_on_signals() -> std::io::Result<Stop> {
     signal_hook::flag::register(signal_hook::consts::SIGTERM, Arc::clone(&terminated))?;
     Ok(Stop { flag, terminated })
 }
+
+/// Makes a file-size limit (`ulimit -f`, RLIMIT_FSIZE) an error of the write that crosses it
+/// (EFBIG, reported in one line like a full disk) instead of SIGXFSZ killing the process
+/// mid-write with a core dump.
+pub fn file_size_limit_is_an_error() -> std::io::Result<()> {
+    signal_hook::flag::register(
+        signal_hook::consts::SIGXFSZ,
+        Arc::new(AtomicBool::new(false)),
+    )
+    .map(|_| ())
+}

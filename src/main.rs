@@ -12,6 +12,7 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use isoswarm_core::contour::ZeroContour;
+use isoswarm_core::pointmass::Bounds;
 use isoswarm_core::scenario::{Overrides, RobotModel, Scenario};
 use isoswarm_core::shapes::Shape;
 use isoswarm_core::sim::contour_resolution;
@@ -21,7 +22,10 @@ use isoswarm_core::sim::contour_resolution;
 macro_rules! say {
     ($($arg:tt)*) => {{
         use std::io::Write as _;
-        if let Err(e) = writeln!(std::io::stdout().lock(), $($arg)*) {
+        // User-given names (a scenario's, a shape's, a path) reach the terminal escaped.
+        let text = format!($($arg)*);
+        let line = $crate::terminal_safe(&text);
+        if let Err(e) = writeln!(std::io::stdout().lock(), "{line}") {
             if e.kind() == std::io::ErrorKind::BrokenPipe {
                 std::process::exit(0);
             }
@@ -168,20 +172,44 @@ struct SeedsArgs {
     duration: Option<f64>,
 }
 
+/// `text` with every control character but newline and tab escaped (`\u{1b}`, `\0`), so
+/// that no name from a file can move the cursor, recolour or clear the terminal.
+fn terminal_safe(text: &str) -> std::borrow::Cow<'_, str> {
+    if !text
+        .chars()
+        .any(|c| c.is_control() && c != '\n' && c != '\t')
+    {
+        return std::borrow::Cow::Borrowed(text);
+    }
+    let mut out = String::with_capacity(text.len() + 8);
+    for c in text.chars() {
+        if c.is_control() && c != '\n' && c != '\t' {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    std::borrow::Cow::Owned(out)
+}
+
 fn main() {
+    // Without a handler, SIGXFSZ would kill the process on a file-size cap with no message.
+    let _ = interrupt::file_size_limit_is_an_error();
     match real_main() {
         Ok(code) => std::process::exit(code),
         Err(e) => {
-            // One clear line: the error and its causes, never a panic trace.
-            let mut msg = e.to_string();
+            // One clear line: the error and its causes, each as its first line without colour
+            // codes (a parser's backtrace stays out), never a panic trace.
+            let one_line = |e: &dyn std::fmt::Display| isoswarm_trace::read::one_line(e);
+            let mut msg = one_line(&e);
             for cause in e.chain().skip(1) {
-                let c = cause.to_string();
+                let c = one_line(&cause);
                 if !msg.contains(&c) {
                     msg.push_str(": ");
                     msg.push_str(&c);
                 }
             }
-            eprintln!("isoswarm: error: {msg}");
+            eprintln!("isoswarm: error: {}", terminal_safe(&msg));
             std::process::exit(1);
         }
     }
@@ -194,7 +222,13 @@ fn real_main() -> Result<i32> {
         // The run loop on a pool thread: see `isoswarm_core::sim::on_pool`.
         Command::Run(args) => return isoswarm_core::sim::on_pool(|| run(args)),
         Command::Seeds(args) => run_seeds(args),
-        Command::Shape { shape } => shape_info(shape),
+        Command::Shape { shape } => {
+            // A shape of thousands of constraints fits for minutes: its stages are named.
+            let _watch = isoswarm_core::stage::watch(std::time::Duration::from_secs(1), |stage| {
+                eprintln!("set-up: {stage}…")
+            });
+            shape_info(shape)
+        }
         Command::Import {
             input,
             out,
@@ -410,7 +444,17 @@ fn draw_phases(s: &Scenario, run: &isoswarm_run::FolderRun, out: &std::path::Pat
         render::save_png(
             &scene,
             800,
-            &out.join(format!("{:02}_{}.png", end.phase + 1, end.name)),
+            &out.join(format!(
+                "{:02}_{}.png",
+                end.phase + 1,
+                // A shape given as a path is named by its file's stem: `sub/sq.toml` is `sq`.
+                isoswarm_run::safe_name(
+                    &std::path::Path::new(&end.name)
+                        .file_stem()
+                        .map_or(end.name.clone(), |s| s.to_string_lossy().into_owned()),
+                    "shape"
+                )
+            )),
         )?;
     }
     Ok(())
@@ -439,18 +483,37 @@ fn render_gif(
     if fps == 0 || !(16..=4096).contains(&width) {
         bail!("--fps must be at least 1 and --width between 16 and 4096");
     }
+    // It writes GIF only: a picture named .png holding a GIF would mislead every viewer.
+    if !out
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("gif"))
+    {
+        bail!(
+            "--out {}: render writes an animated GIF; name the file .gif",
+            out.display()
+        );
+    }
     let reader = TraceReader::open(trace)?;
     let meta = reader.meta().clone();
-    let scenario = Scenario::from_toml_str(
-        &meta.scenario_text,
-        &format!("{} (scenario in the trace)", trace.display()),
-    )?;
-    let glyph = render_glyph(&scenario);
-    let every = every.unwrap_or(scenario.duration_s() / 150.0);
+    let (view, glyph, duration) = if meta.scenario_text.is_empty() {
+        // A trace written by `isoswarm.Recorder` holds no scenario: the view is the robots'
+        // extent over the whole trace, read once before drawing.
+        robots_extent(trace)?
+    } else {
+        let scenario = Scenario::from_toml_str(
+            &meta.scenario_text,
+            &format!("{} (scenario in the trace)", trace.display()),
+        )?;
+        (
+            scenario.arena,
+            render_glyph(&scenario),
+            scenario.duration_s(),
+        )
+    };
+    let every = every.unwrap_or(duration / 150.0);
     if !(every.is_finite() && every > 0.0) {
         bail!("--every must be a positive number of seconds");
     }
-    let view = scenario.arena;
     if isoswarm_trace::output::same_file(out, trace) {
         bail!(
             "--out {} is the trace itself: choose another file",
@@ -458,8 +521,7 @@ fn render_gif(
         );
     }
     // Drawn under a temporary name and renamed once complete: a failure leaves no broken GIF.
-    let partial = isoswarm_trace::output::Partial::new(out);
-    let file = std::fs::File::create(partial.path())
+    let (partial, file) = isoswarm_trace::output::Partial::create(out)
         .with_context(|| format!("cannot create {}", out.display()))?;
     let mut encoder: Option<gif::Encoder<std::io::BufWriter<std::fs::File>>> = None;
     let mut file = Some(std::io::BufWriter::new(file));
@@ -527,6 +589,44 @@ fn render_gif(
         .with_context(|| format!("cannot write {}", out.display()))?;
     say!("wrote {} ({frames} frames)", out.display());
     Ok(())
+}
+
+/// The view, glyph and length of a trace with no scenario: the bounding box of every active
+/// robot's ground-truth position (padded by a tenth and a metre), point-mass discs, and the
+/// time of its last pose.
+fn robots_extent(trace: &std::path::Path) -> Result<(Bounds, render::RobotGlyph, f64)> {
+    use isoswarm_trace::read::{TraceEvent, TraceReader};
+    let (mut lo, mut hi, mut t_end) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2], 0.0f64);
+    for event in TraceReader::open(trace)? {
+        match event {
+            Ok(TraceEvent::Truth(t)) => {
+                t_end = t_end.max(t.t);
+                for i in (0..t.x.len()).filter(|&i| t.active[i]) {
+                    if t.x[i].is_finite() && t.y[i].is_finite() {
+                        lo = [lo[0].min(t.x[i]), lo[1].min(t.y[i])];
+                        hi = [hi[0].max(t.x[i]), hi[1].max(t.y[i])];
+                    }
+                }
+            }
+            Err(_) => break,
+            Ok(_) => {}
+        }
+    }
+    if lo[0] > hi[0] {
+        bail!(
+            "{}: no ground-truth poses: nothing to draw",
+            trace.display()
+        );
+    }
+    let pad = 0.1 * (hi[0] - lo[0]).max(hi[1] - lo[1]) + 1.0;
+    let view = Bounds {
+        min_x: lo[0] - pad,
+        min_y: lo[1] - pad,
+        max_x: hi[0] + pad,
+        max_y: hi[1] + pad,
+    };
+    let radius = isoswarm_core::pointmass::PointMassParams::default().radius;
+    Ok((view, render::RobotGlyph::Disc(radius), t_end.max(1e-3)))
 }
 
 /// `isoswarm replay`: prints the summary, writes the report, exits 2 on a mismatch.

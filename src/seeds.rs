@@ -31,14 +31,24 @@ pub fn parse_seeds(s: &str) -> Result<Vec<u64>> {
         if a > b {
             bail!("seed range {s:?} is empty");
         }
+        // Counted before anything is allocated: `0..10^12` is one line, not an abort.
+        isoswarm_core::limits::check_seeds(&format!("--seeds {s}"), (b - a) as u128 + 1)
+            .map_err(anyhow::Error::msg)?;
         (a..=b).collect()
     } else {
+        isoswarm_core::limits::check_seeds(&format!("--seeds {s}"), s.split(',').count() as u128)
+            .map_err(anyhow::Error::msg)?;
         s.split(',')
             .map(|t| t.trim().parse().with_context(|| format!("bad seed {t:?}")))
             .collect::<Result<_>>()?
     };
     if seeds.is_empty() {
         bail!("no seeds in {s:?}");
+    }
+    // A seed run twice would count twice in every median (sweeps refuse it too).
+    let mut seen = std::collections::BTreeSet::new();
+    if let Some(d) = seeds.iter().find(|&&x| !seen.insert(x)) {
+        bail!("seed {d} is listed twice in --seeds {s}");
     }
     Ok(seeds)
 }

@@ -371,6 +371,17 @@ impl SwarmController {
                 message,
             },
         )?;
+        let footprint = crate::limits::Footprint {
+            robots,
+            neighbours: max_neighbours,
+            ..Default::default()
+        };
+        crate::limits::check_memory("the controller", &footprint).map_err(|message| {
+            ComponentError::InvalidParameter {
+                field: "robots",
+                message,
+            }
+        })?;
         if library.is_empty() {
             return Err(ComponentError::InvalidParameter {
                 field: "library",

@@ -13,6 +13,15 @@ pub enum FitError {
         /// The limit.
         limit: usize,
     },
+    /// A fit whose dense system would not fit the memory a run may use
+    /// ([`crate::limits::max_memory`]); the message names the estimate.
+    #[error("{message}")]
+    TooLargeForMemory {
+        /// Number of constraints given.
+        count: usize,
+        /// The estimate and the budget, in words.
+        message: String,
+    },
     /// Fewer than three constraints: the affine part alone needs three.
     #[error("need at least 3 constraint points, got {count}")]
     TooFewPoints {

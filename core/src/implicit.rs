@@ -235,6 +235,22 @@ impl ImplicitFunction {
         if m > limit {
             return Err(FitError::TooManyPoints { count: m, limit });
         }
+        // The limit can be raised: the dense system's size is checked against memory as well.
+        let footprint = crate::limits::Footprint {
+            constraints: m,
+            ..Default::default()
+        };
+        crate::limits::check_memory("the fit", &footprint)
+            .map_err(|message| FitError::TooLargeForMemory { count: m, message })?;
+        if m >= 1000 {
+            // Seconds to minutes of dense factorisation: named for a face's progress report.
+            crate::stage::enter(|| {
+                format!(
+                    "fitting {m} constraints (a dense system of {})",
+                    crate::limits::human_bytes(footprint.bytes())
+                )
+            });
+        }
         if constraints.iter().all(|c| c.value == 0.0) {
             return Err(FitError::NoOffCurveConstraint { count: m });
         }

@@ -36,6 +36,7 @@ pub mod grid;
 pub mod implicit;
 pub mod limits;
 pub mod metrics;
+pub mod output;
 pub mod params;
 pub mod pointmass;
 pub mod scenario;

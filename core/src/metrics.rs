@@ -113,7 +113,8 @@ impl ConvergenceTracker {
 
 /// Coefficient of variation (std / mean) of each selected robot's distance to its nearest
 /// selected neighbour, looking no farther than `max_range` (robots with none are left out).
-/// `None` with fewer than two such robots.
+/// `None` with fewer than two such robots, or when they all sit on their neighbours (a mean
+/// distance of 0).
 pub fn spacing_cv(
     grid: &mut UniformGrid,
     xs: &[f64],
@@ -132,6 +133,10 @@ pub fn spacing_cv(
         return None;
     }
     let mean = s / n as f64;
+    if mean <= 0.0 {
+        // Robots on top of each other: no scale to be relative to (never a NaN in a table).
+        return None;
+    }
     let var = (s2 / n as f64 - mean * mean).max(0.0);
     Some(var.sqrt() / mean)
 }

@@ -127,6 +127,18 @@ impl InitialDistribution {
                 if let Some(i) = poses.iter().position(|p| !finite(p)) {
                     return Err(format!("pose {i} {:?} is not finite", poses[i]));
                 }
+                // Two robots in one place stay stacked (no direction separates them) and make
+                // spacing metrics meaningless: refused, named by both indices.
+                let mut seen = std::collections::HashMap::with_capacity(poses.len());
+                for (i, p) in poses.iter().enumerate() {
+                    let key = ((p[0] * 1e6).round() as i64, (p[1] * 1e6).round() as i64);
+                    if let Some(j) = seen.insert(key, i) {
+                        return Err(format!(
+                            "poses {j} and {i} are both at ({}, {}): robots must start apart",
+                            p[0], p[1]
+                        ));
+                    }
+                }
             }
         }
         Ok(())

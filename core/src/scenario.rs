@@ -29,6 +29,8 @@
 //! Every section but `robots` and `schedule` has defaults. Errors carry the file, line and
 //! column of the offending value.
 
+use std::path::{Path, PathBuf};
+
 use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
@@ -486,7 +488,7 @@ impl Scenario {
         if BUILTIN.iter().any(|(n, _)| *n == name_or_path) {
             return Self::builtin(name_or_path);
         }
-        let text = std::fs::read_to_string(name_or_path).map_err(|e| ScenarioError {
+        let text = limits::read_text(name_or_path.as_ref()).map_err(|e| ScenarioError {
             origin: name_or_path.to_string(),
             line: None,
             column: None,
@@ -495,7 +497,121 @@ impl Scenario {
                 Self::builtin_names().join(", ")
             ),
         })?;
-        Self::from_toml_str(&text, name_or_path)
+        let mut s = Self::from_toml_str(&text, name_or_path)?;
+        s.resolve_shape_paths(Path::new(name_or_path).parent().unwrap_or(Path::new("")));
+        Ok(s)
+    }
+
+    /// The scenario as it runs: its source text with every change made since it was read
+    /// applied ([`Self::apply`]'s seed, duration and robot count with the start region and
+    /// arena they grew, [`Self::resolve_shape_paths`]' shape paths), the text a trace stores
+    /// so that it holds what was run. The source text itself when nothing changed.
+    pub fn effective_text(&self) -> String {
+        let Ok(read) = Scenario::from_toml_str(&self.source_text, &self.origin) else {
+            return self.source_text.clone();
+        };
+        use toml::Value as V;
+        let mut edits: Vec<(String, V)> = Vec::new();
+        let bounds = |edits: &mut Vec<(String, V)>, key: &str, b: &Bounds| {
+            for (k, v) in [
+                ("min_x", b.min_x),
+                ("min_y", b.min_y),
+                ("max_x", b.max_x),
+                ("max_y", b.max_y),
+            ] {
+                edits.push((format!("{key}.{k}"), V::Float(v)));
+            }
+        };
+        if self.seed != read.seed
+            && let Ok(seed) = i64::try_from(self.seed)
+        {
+            edits.push(("seed".into(), V::Integer(seed)));
+        }
+        if self.duration_s() != read.duration_s() {
+            edits.push(("duration".into(), V::Float(self.duration_s())));
+        }
+        if self.robot_count() != read.robot_count() {
+            edits.push(("robots.count".into(), V::Integer(self.robot_count() as i64)));
+        }
+        if self.arena != read.arena {
+            bounds(&mut edits, "arena", &self.arena);
+        }
+        if let (
+            InitialDistribution::Uniform { region, .. },
+            InitialDistribution::Uniform { region: was, .. },
+        ) = (&self.robots.initial, &read.robots.initial)
+            && region != was
+        {
+            bounds(&mut edits, "robots.initial.region", region);
+        }
+        for (i, (e, was)) in self.schedule.iter().zip(&read.schedule).enumerate() {
+            if e.shape.get_ref() != was.shape.get_ref() {
+                edits.push((
+                    format!("schedule.{i}.shape"),
+                    V::String(e.shape.get_ref().clone()),
+                ));
+            }
+        }
+        if edits.is_empty() {
+            return self.source_text.clone();
+        }
+        let Ok(doc) = self.source_text.parse::<toml::Table>() else {
+            return self.source_text.clone();
+        };
+        let mut doc = V::Table(doc);
+        for (key, value) in edits {
+            let path = split_key(&key);
+            if set_in(&mut doc, &path, &path, value).is_err() {
+                return self.source_text.clone();
+            }
+        }
+        toml::to_string(&doc).unwrap_or_else(|_| self.source_text.clone())
+    }
+
+    /// The files this scenario was read from: its own file (when it was read from one) and
+    /// the shape files of its schedule. An output must be none of them.
+    pub fn input_files(&self) -> Vec<PathBuf> {
+        let mut out: Vec<PathBuf> = Vec::new();
+        let own = Path::new(&self.origin);
+        if !BUILTIN
+            .iter()
+            .any(|(n, _)| self.origin == format!("models/scenarios/{n}.toml"))
+            && own.is_file()
+        {
+            out.push(own.to_path_buf());
+        }
+        for e in &self.schedule {
+            let name = e.shape.get_ref();
+            if !crate::shapes::Shape::builtin_names().contains(&name.as_str())
+                && Path::new(name).is_file()
+            {
+                out.push(PathBuf::from(name));
+            }
+        }
+        out
+    }
+
+    /// Makes the schedule's relative shape paths relative to `folder` (the scenario file's),
+    /// as a scenario file means them: `shape = "sub/sq.toml"` beside the scenario, wherever
+    /// the run starts. Shipped names, absolute paths, and bare words that name no file there
+    /// (most likely a misspelt shipped name) are left as they are.
+    pub fn resolve_shape_paths(&mut self, folder: &Path) {
+        if folder.as_os_str().is_empty() {
+            return;
+        }
+        for e in &mut self.schedule {
+            let name = e.shape.get_ref();
+            let p = Path::new(name);
+            if crate::shapes::Shape::builtin_names().contains(&name.as_str()) || p.is_absolute() {
+                continue;
+            }
+            let looks_like_path = p.extension().is_some() || name.contains(['/', '\\']);
+            let joined = folder.join(p);
+            if looks_like_path || joined.is_file() {
+                let span = e.shape.span();
+                e.shape = Spanned::new(span, joined.to_string_lossy().into_owned());
+            }
+        }
     }
 
     /// Parses and validates scenario text.
@@ -576,18 +692,9 @@ impl Scenario {
             return Err(self.error_at(None, "[rates] physics_hz and controller_hz must be > 0"));
         }
         self.check_steps("duration")?;
-        if r.physics_hz / r.controller_hz > limits::MAX_SUBSTEPS as f64 {
-            return Err(self.error_at(
-                None,
-                format!(
-                    "[rates] physics_hz ({}) over controller_hz ({}) is more than {} physics \
-                     steps per controller period",
-                    r.physics_hz,
-                    r.controller_hz,
-                    limits::MAX_SUBSTEPS
-                ),
-            ));
-        }
+        limits::check_rates(r.controller_hz, r.physics_hz)
+            .map_err(|e| self.error_at(None, format!("[rates] {e}")))?;
+        self.check_memory()?;
         if self.robots.model == RobotModel::PointMass && !self.obstacles.is_empty() {
             return Err(self.error_at(
                 None,
@@ -650,6 +757,7 @@ impl Scenario {
             .initial
             .validate()
             .map_err(|m| self.error_at(None, format!("[robots] initial: {m}")))?;
+        self.check_start_inside_arena()?;
         for (i, o) in self.obstacles.iter().enumerate() {
             o.validate()
                 .map_err(|m| self.error_at(None, format!("[[obstacles]] {i}: {m}")))?;
@@ -677,6 +785,69 @@ impl Scenario {
             ));
         }
         Ok(())
+    }
+
+    /// Refuses a start region (or disc, or an explicit pose) reaching outside the arena: its
+    /// robots would be placed where the walls are, or clamped somewhere else unsaid.
+    fn check_start_inside_arena(&self) -> Result<(), ScenarioError> {
+        let a = self.arena;
+        let inside = |x: f64, y: f64| x >= a.min_x && x <= a.max_x && y >= a.min_y && y <= a.max_y;
+        let arena = format!(
+            "the arena x {}..{}, y {}..{}",
+            a.min_x, a.max_x, a.min_y, a.max_y
+        );
+        let outside = match &self.robots.initial {
+            InitialDistribution::Uniform { region: r, .. } => {
+                (!(inside(r.min_x, r.min_y) && inside(r.max_x, r.max_y))).then(|| {
+                    format!(
+                        "the start region x {}..{}, y {}..{} reaches outside {arena}",
+                        r.min_x, r.max_x, r.min_y, r.max_y
+                    )
+                })
+            }
+            InitialDistribution::Disc { x, y, radius } => (!(inside(x - radius, y - radius)
+                && inside(x + radius, y + radius)))
+            .then(|| {
+                format!("the start disc at ({x}, {y}) of radius {radius} reaches outside {arena}")
+            }),
+            InitialDistribution::Poses { poses } => {
+                poses.iter().position(|p| !inside(p[0], p[1])).map(|i| {
+                    format!(
+                        "start pose {i} ({}, {}) is outside {arena}",
+                        poses[i][0], poses[i][1]
+                    )
+                })
+            }
+            InitialDistribution::Grid { .. } => None,
+        };
+        match outside {
+            Some(m) => Err(self.error_at(None, format!("[robots] initial: {m}"))),
+            None => Ok(()),
+        }
+    }
+
+    /// The counts this scenario's run grows with: its robots and neighbours, and the function
+    /// grids sampled over its arena (the trace's grid of f, the metrics' zero contour).
+    pub fn footprint(&self) -> limits::Footprint {
+        let (w, h) = (self.arena.width(), self.arena.height());
+        // The recorder's default grid cell (0.2 m), and the contour's grid of at most 4096².
+        let trace = limits::grid_cells(w, h, 0.2);
+        let c = crate::sim::contour_resolution(&self.arena);
+        let side = |l: f64| ((l / c).ceil() + 1.0).clamp(2.0, 4096.0);
+        limits::Footprint {
+            robots: self.robot_count(),
+            neighbours: self.sensing.max_neighbours,
+            physics: self.robots.model == RobotModel::Er1,
+            grid_cells: trace + (side(w) * side(h)) as usize,
+            constraints: 0,
+        }
+    }
+
+    /// Refuses a run whose estimated memory ([`Self::footprint`]) is above
+    /// [`limits::max_memory`].
+    fn check_memory(&self) -> Result<(), ScenarioError> {
+        limits::check_memory(&format!("scenario '{}'", self.name), &self.footprint())
+            .map_err(|e| self.error_at(Some(self.robots.count.span()), e))
     }
 
     /// Refuses a run of no controller step, or of more than [`limits::MAX_STEPS`]; `what`
@@ -778,7 +949,17 @@ impl Scenario {
             self.duration = Spanned::new(0..0, d);
             self.check_steps("duration").map_err(|e| bad(e.message))?;
         }
-        Ok(o.robots.and_then(|n| self.set_robot_count(n)))
+        let grew = o.robots.and_then(|n| self.set_robot_count(n));
+        if let Some(n) = o.robots {
+            let what = format!("robots {n}");
+            limits::check_memory(&what, &self.footprint()).map_err(|message| ScenarioError {
+                origin: format!("scenario '{}'", self.name),
+                line: None,
+                column: None,
+                message,
+            })?;
+        }
+        Ok(grew)
     }
 
     /// The dotted keys ([`Self::with_values`]) this scenario has a value for, its defaults

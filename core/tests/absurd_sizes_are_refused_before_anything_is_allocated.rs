@@ -77,6 +77,11 @@ fn rates_that_never_step_or_never_end_are_refused() {
     let e = grasp_with("rates", "controller_hz", "1e-9").unwrap_err();
     assert!(e.contains("no controller step"), "{e}");
     let e = grasp_with("rates", "physics_hz", "1e9").unwrap_err();
+    assert!(
+        e.contains("physics_hz 1000000000 Hz is above the limit of 1e6 Hz"),
+        "{e}"
+    );
+    let e = grasp_with("rates", "physics_hz", "2e5").unwrap_err();
     assert!(e.contains("physics steps per controller period"), "{e}");
     let e = grasp_with("rates", "physics_hz", "nan").unwrap_err();
     assert!(e.contains("physics_hz"), "{e}");

@@ -97,7 +97,7 @@ impl FmuConfig {
     /// Reads `resources/isoswarm.toml`.
     pub fn read(resources: &Path) -> Result<Self, FmuError> {
         let p = resources.join(CONFIG_FILE);
-        let text = std::fs::read_to_string(&p).map_err(|source| FmuError::Io {
+        let text = isoswarm_core::limits::read_text(&p).map_err(|source| FmuError::Io {
             path: p.display().to_string(),
             source,
         })?;
@@ -111,9 +111,9 @@ impl FmuConfig {
     /// Refuses robot and neighbour counts beyond [`isoswarm_core::limits`], before anything
     /// is sized by them.
     pub fn validate(&self) -> Result<(), String> {
-        use isoswarm_core::limits::{check_neighbours, check_robots};
-        check_robots("robots", self.robots)?;
-        check_neighbours("max_neighbours", self.max_neighbours, self.robots)
+        let physics = self.model == ModelKind::Swarm;
+        isoswarm_core::limits::check_robots("robots", self.robots)?;
+        isoswarm_core::limits::check_swarm("FMU", self.robots, self.max_neighbours, physics)
     }
 
     /// The TOML text written into the FMU.

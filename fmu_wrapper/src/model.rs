@@ -24,10 +24,11 @@ pub fn load_library(
     if let Some(dir) = resources {
         let cached = dir.join(LIBRARY_FILE);
         if cached.exists() {
-            let text = std::fs::read_to_string(&cached).map_err(|source| FmuError::Io {
-                path: cached.display().to_string(),
-                source,
-            })?;
+            let text =
+                isoswarm_core::limits::read_text(&cached).map_err(|source| FmuError::Io {
+                    path: cached.display().to_string(),
+                    source,
+                })?;
             let lib: Vec<LibraryEntry> = serde_json::from_str(&text)
                 .map_err(|e| FmuError::Config(format!("{}: {e}", cached.display())))?;
             let names: Vec<&str> = lib.iter().map(|e| e.name.as_str()).collect();

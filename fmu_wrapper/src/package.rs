@@ -3,8 +3,6 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::Command;
-use std::time::SystemTime;
 
 use zip::write::SimpleFileOptions;
 
@@ -12,89 +10,59 @@ use crate::config::{CONFIG_FILE, FmiVersion, FmuConfig, ModelKind};
 use crate::error::FmuError;
 use crate::model::{LIBRARY_FILE, fit_library, instantiate};
 
-/// The workspace this crate was built in (its `models/` and `target/`).
-pub fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("fmu_wrapper sits in the workspace")
-        .to_path_buf()
-}
-
 /// File name of the cdylib cargo builds on this platform.
 pub const CDYLIB_NAME: &str = "libisoswarm_fmu.so";
 
-/// Where `cargo build --release -p isoswarm-fmu` puts the cdylib, or, when the environment
-/// variable `ISOSWARM_RELEASE_DIR` names a directory of prebuilt optimised artefacts (as
-/// `scripts/test-all.sh` sets it for the tests), the cdylib there.
-pub fn release_cdylib() -> PathBuf {
+/// The folders searched for the FMU's shared library, in order: `ISOSWARM_RELEASE_DIR` when
+/// set (a directory of prebuilt optimised artefacts, as `scripts/test-all.sh` sets it), then
+/// the running executable's own folder (where `cargo build` puts both, and where an
+/// installation puts the library beside the `isoswarm` binary), `../lib/isoswarm/` from it,
+/// and for an executable cargo keeps in `deps/` or `examples/`, the folder above.
+pub fn cdylib_dirs() -> Vec<PathBuf> {
+    let mut dirs = Vec::new();
     if let Some(dir) = std::env::var_os("ISOSWARM_RELEASE_DIR") {
-        return PathBuf::from(dir).join(CDYLIB_NAME);
+        dirs.push(PathBuf::from(dir));
     }
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| workspace_root().join("target"));
-    target.join("release").join(CDYLIB_NAME)
-}
-
-fn newest_source(dir: &Path, newest: &mut SystemTime) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for e in entries.flatten() {
-        let p = e.path();
-        if p.is_dir() {
-            newest_source(&p, newest);
-        } else if p.extension().is_some_and(|x| x == "rs" || x == "toml")
-            && let Ok(m) = e.metadata().and_then(|m| m.modified())
+    if let Some(exe_dir) = std::env::current_exe()
+        .ok()
+        .and_then(|e| e.canonicalize().ok())
+        .and_then(|e| e.parent().map(Path::to_path_buf))
+    {
+        dirs.push(exe_dir.clone());
+        dirs.push(exe_dir.join("../lib/isoswarm"));
+        if exe_dir
+            .file_name()
+            .is_some_and(|n| n == "deps" || n == "examples")
+            && let Some(up) = exe_dir.parent()
         {
-            *newest = (*newest).max(m);
+            dirs.push(up.to_path_buf());
         }
     }
+    dirs
 }
 
-/// The release cdylib, built first if it is missing or older than a source of the crates it
-/// contains.
+/// The FMU's shared library: the first [`CDYLIB_NAME`] in [`cdylib_dirs`]. Nothing is
+/// built: a missing library is an error naming where it was looked for.
 pub fn locate_cdylib() -> Result<PathBuf, FmuError> {
-    let lib = release_cdylib();
-    if std::env::var_os("ISOSWARM_RELEASE_DIR").is_some() {
-        // Prebuilt by whoever set the variable: never rebuilt here, into another directory.
-        return if lib.exists() {
-            Ok(lib)
-        } else {
-            Err(FmuError::Package(format!(
-                "{} does not exist (ISOSWARM_RELEASE_DIR is set, so it is not built here)",
-                lib.display()
-            )))
-        };
-    }
-    let root = workspace_root();
-    let mut newest = SystemTime::UNIX_EPOCH;
-    for d in ["fmu_wrapper/src", "core/src", "rapier_world/src"] {
-        newest_source(&root.join(d), &mut newest);
-    }
-    let fresh = std::fs::metadata(&lib)
-        .and_then(|m| m.modified())
-        .is_ok_and(|m| m >= newest);
-    if !fresh {
-        let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
-            .args(["build", "--release", "-p", "isoswarm-fmu"])
-            .current_dir(&root)
-            .status()
-            .map_err(|e| FmuError::Package(format!("could not run cargo: {e}")))?;
-        if !status.success() {
-            return Err(FmuError::Package(format!(
-                "cargo build --release -p isoswarm-fmu failed ({status})"
-            )));
-        }
-    }
-    if !lib.exists() {
-        return Err(FmuError::Package(format!(
-            "{} was not built",
-            lib.display()
-        )));
-    }
-    Ok(lib)
+    let dirs = cdylib_dirs();
+    dirs.iter()
+        .map(|d| d.join(CDYLIB_NAME))
+        .find(|p| p.is_file())
+        .ok_or_else(|| {
+            FmuError::Package(format!(
+                "{CDYLIB_NAME} is not in {}: install it beside the isoswarm binary \
+                 (cargo build --release -p isoswarm-fmu builds it), or set ISOSWARM_RELEASE_DIR \
+                 to its folder",
+                dirs.iter()
+                    .map(|d| d.display().to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ))
+        })
 }
+
+/// The ER1 parameters every FMU carries (the instance reads them back).
+const ER1_TOML: &str = include_str!("../../models/er1.toml");
 
 /// Options of [`build_fmu_with`].
 #[derive(Debug, Clone, Default)]
@@ -106,7 +74,7 @@ pub struct PackageOptions {
 }
 
 /// Packages `model` as an FMI `fmi_version` (2 or 3) co-simulation FMU for `robots` robots
-/// at `out_path`, building the cdylib first if needed.
+/// at `out_path`, with the shared library [`locate_cdylib`] finds.
 pub fn build_fmu(
     model: ModelKind,
     fmi_version: u32,
@@ -137,6 +105,8 @@ pub fn build_fmu_with(
     out_path: &Path,
     options: &PackageOptions,
 ) -> Result<(), FmuError> {
+    // Before seconds of fitting: an output that could never be written is refused first.
+    isoswarm_core::output::check_output(out_path).map_err(io(out_path))?;
     let mut config = FmuConfig::new(model, robots);
     if let Some(k) = options.max_neighbours {
         config.max_neighbours = k;
@@ -151,8 +121,10 @@ pub fn build_fmu_with(
     };
     let binary = std::fs::read(&lib).map_err(io(&lib))?;
 
-    let file = std::fs::File::create(out_path).map_err(io(out_path))?;
-    let mut zip = zip::ZipWriter::new(file);
+    // Written under a temporary name in --out's folder and renamed into place once complete:
+    // a kill or a full disk leaves an existing FMU as it was, and nothing else is written.
+    let (partial, file) = isoswarm_core::output::Partial::create(out_path).map_err(io(out_path))?;
+    let mut zip = zip::ZipWriter::new(std::io::BufWriter::new(file));
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     let zerr = |e: zip::result::ZipError| FmuError::Package(format!("{}: {e}", out_path.display()));
     let mut add = |name: &str, bytes: &[u8]| -> Result<(), FmuError> {
@@ -175,11 +147,13 @@ pub fn build_fmu_with(
     let json =
         serde_json::to_string(&library).map_err(|e| FmuError::Package(format!("library: {e}")))?;
     add(&format!("resources/{LIBRARY_FILE}"), json.as_bytes())?;
-    let shapes = workspace_root().join("models").join("shapes");
+    // The shipped shapes' texts are in the binary: no source tree is read.
     for name in &config.shapes {
-        let p = shapes.join(format!("{name}.toml"));
-        let text = std::fs::read(&p).map_err(io(&p))?;
-        add(&format!("resources/shapes/{name}.toml"), &text)?;
+        let (_, text) = isoswarm_core::shapes::BUILTIN
+            .iter()
+            .find(|(n, _)| *n == name.as_str())
+            .ok_or_else(|| FmuError::Package(format!("{name} is not a shipped shape")))?;
+        add(&format!("resources/shapes/{name}.toml"), text.as_bytes())?;
     }
     if model == ModelKind::Swarm {
         // The scenario the instance reads back (the shipped one, as text).
@@ -189,11 +163,12 @@ pub fn build_fmu_with(
             s.source_text.as_bytes(),
         )?;
     }
-    let er1 = workspace_root().join("models").join("er1.toml");
-    if model == ModelKind::Swarm || er1.exists() {
-        let text = std::fs::read(&er1).map_err(io(&er1))?;
-        add("resources/er1.toml", &text)?;
-    }
-    zip.finish().map_err(zerr)?;
+    add("resources/er1.toml", ER1_TOML.as_bytes())?;
+    let file = zip.finish().map_err(zerr)?;
+    file.into_inner()
+        .map_err(|e| e.into_error())
+        .and_then(|f| f.sync_all())
+        .and_then(|()| partial.commit().map(|_| ()))
+        .map_err(io(out_path))?;
     Ok(())
 }

@@ -67,7 +67,7 @@ pub fn scenario_for(base: &Scenario, config: &FmuConfig) -> Result<Scenario, Fmu
 pub fn base_scenario(resources: Option<&Path>) -> Result<Scenario, FmuError> {
     match resources.map(|d| d.join(SCENARIO_FILE)) {
         Some(p) if p.exists() => {
-            let text = std::fs::read_to_string(&p).map_err(|source| FmuError::Io {
+            let text = isoswarm_core::limits::read_text(&p).map_err(|source| FmuError::Io {
                 path: p.display().to_string(),
                 source,
             })?;
@@ -431,6 +431,9 @@ fn build_table(
 /// The scenario's own rule: physics_hz a whole multiple of controller_hz.
 fn check_rates(s: &Scenario) -> Result<(), ComponentError> {
     let r = s.rates;
+    // The limits every face shares: each rate, and the physics steps per controller period.
+    isoswarm_core::limits::check_rates(r.controller_hz, r.physics_hz)
+        .map_err(|e| invalid("physics_hz", e))?;
     let ratio = r.physics_hz / r.controller_hz;
     if !(ratio.round() >= 1.0 && (ratio - ratio.round()).abs() <= 1e-9 * ratio) {
         return Err(invalid(

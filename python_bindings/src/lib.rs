@@ -39,6 +39,23 @@ fn _panic_for_test(py: Python<'_>, message: &str) -> PyResult<()> {
         .map_err(errors::internal)
 }
 
+/// The limits of `isoswarm_core::limits` that the Python side checks itself (sweep sizes,
+/// input sizes), by name: one table for every face.
+#[pyfunction]
+fn limits() -> std::collections::BTreeMap<&'static str, f64> {
+    use isoswarm_core::limits as l;
+    [
+        ("max_seeds", l::MAX_SEEDS as f64),
+        ("max_sweep_values", l::MAX_SWEEP_VALUES as f64),
+        ("max_sweep_runs", l::MAX_SWEEP_RUNS as f64),
+        ("max_input_bytes", l::MAX_INPUT_BYTES as f64),
+        ("max_steps", l::MAX_STEPS),
+        ("max_rate_hz", l::MAX_RATE_HZ),
+    ]
+    .into_iter()
+    .collect()
+}
+
 /// The extension module.
 #[pymodule]
 fn _isoswarm(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -56,6 +73,7 @@ fn _isoswarm(m: &Bound<'_, PyModule>) -> PyResult<()> {
     run::register(m)?;
     sweep::register(m)?;
     m.add_function(wrap_pyfunction!(_panic_for_test, m)?)?;
+    m.add_function(wrap_pyfunction!(limits, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -32,6 +32,9 @@ pub struct PyRecorder {
     rec: Mutex<Option<Recorder>>,
     /// The (shape index, transform, robots) last broadcast, to log a switch when it changes.
     last_function: Option<(i64, Similarity, usize)>,
+    /// Robots of the controller the recorder was made for, or last logged: what
+    /// `log_truth` expects one pose each of.
+    robots: usize,
 }
 
 impl PyRecorder {
@@ -155,6 +158,7 @@ impl PyRecorder {
         Ok(Self {
             rec: Mutex::new(Some(rec)),
             last_function: None,
+            robots: c.robots(),
         })
     }
 
@@ -176,6 +180,7 @@ impl PyRecorder {
             })
         })?;
         self.last_function = Some(now);
+        self.robots = now.2;
         Ok(())
     }
 
@@ -229,6 +234,29 @@ impl PyRecorder {
             }
             _ => vec![true; n],
         };
+        // Checked as the controller's inputs are: one pose per robot of the last logged step,
+        // and finite values for every active robot.
+        if n != self.robots {
+            return Err(PyValueError::new_err(format!(
+                "poses has {n} rows, but the recorder's controller has {} robots",
+                self.robots
+            )));
+        }
+        for i in (0..n).filter(|&i| act[i]) {
+            for (name, v) in [
+                ("x", x[i]),
+                ("y", y[i]),
+                ("heading", th[i]),
+                ("vx", vx[i]),
+                ("vy", vy[i]),
+            ] {
+                if !v.is_finite() {
+                    return Err(PyValueError::new_err(format!(
+                        "robot {i}'s {name} is {v}: poses and velocities of active robots must be finite"
+                    )));
+                }
+            }
+        }
         let truth = Truth {
             x: &x,
             y: &y,

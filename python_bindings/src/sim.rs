@@ -349,6 +349,13 @@ impl PySimulation {
                 "until must be finite, got {until}"
             )));
         }
+        // The bound every face shares on the controller steps of one run.
+        isoswarm_core::limits::check_run_length(
+            "until",
+            until - self.coupled.time(),
+            self.scenario.rates.controller_hz,
+        )
+        .map_err(PyValueError::new_err)?;
         let mut last = self.last;
         let rec = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
         let mut signals = SignalCheck::new();
@@ -564,6 +571,21 @@ impl PySimulation {
                 rec.path().display()
             )));
         }
+        // As the command line refuses it: a trace written over one of the run's inputs.
+        if let Some(input) = self
+            .scenario
+            .input_files()
+            .into_iter()
+            .find(|i| isoswarm_trace::output::same_file(i, &path))
+        {
+            return Err(PyValueError::new_err(format!(
+                "{} is an input of this simulation ({}): record to another file",
+                path.display(),
+                input.display()
+            )));
+        }
+        isoswarm_trace::output::check_output(&path)
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
         let mut options = RecordOptions::from_scenario(&self.scenario);
         if let Some(v) = truth_hz {
             options.truth_hz = finite_rate("truth_hz", v)?;

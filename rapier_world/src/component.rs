@@ -116,9 +116,22 @@ fn plant(e: impl std::fmt::Display) -> ComponentError {
 impl WorldComponent {
     /// A world of `config` with one robot at each of `poses`.
     pub fn new(config: WorldConfig, poses: &[RobotPose]) -> Result<Self, ComponentError> {
-        let world = build_world(&config, poses)?;
         let n = poses.len();
         let k = config.sensing.max_neighbours;
+        // Before anything sized by the counts is allocated (the world's bodies, the frame).
+        isoswarm_core::limits::check_swarm("the world", n, k, true).map_err(|message| {
+            ComponentError::InvalidParameter {
+                field: "robots",
+                message,
+            }
+        })?;
+        isoswarm_core::limits::check_rate("physics_hz", 1.0 / config.dt).map_err(|message| {
+            ComponentError::InvalidParameter {
+                field: "physics_hz",
+                message,
+            }
+        })?;
+        let world = build_world(&config, poses)?;
         let (table, bindings) = build_table(n, k, config.dt);
         let mut c = Self {
             world,

@@ -75,7 +75,7 @@ impl Er1Params {
     /// Reads, parses and validates a parameter file.
     pub fn load(path: impl AsRef<Path>) -> Result<Self, WorldError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| WorldError::Io {
+        let text = isoswarm_core::limits::read_text(path).map_err(|source| WorldError::Io {
             path: path.to_path_buf(),
             source,
         })?;

@@ -63,6 +63,13 @@ pub enum RunError {
 /// (any character but letters, digits, `-`, `_` and inner dots becomes `_`), so that no name
 /// can lead outside `out/`.
 pub fn default_out_dir(name: &str) -> PathBuf {
+    Path::new("out").join(safe_name(name, "run"))
+}
+
+/// `name` made into one safe file name: any character but letters, digits, `-`, `_` and inner
+/// dots becomes `_` (so a shape given as `sub/sq.toml` names `sub_sq.toml`, never a folder),
+/// leading dots go, and an empty result is `fallback`.
+pub fn safe_name(name: &str, fallback: &str) -> String {
     let safe: String = name
         .chars()
         .map(|c| {
@@ -74,7 +81,11 @@ pub fn default_out_dir(name: &str) -> PathBuf {
         })
         .collect();
     let safe = safe.trim_start_matches('.');
-    Path::new("out").join(if safe.is_empty() { "run" } else { safe })
+    if safe.is_empty() {
+        fallback.to_string()
+    } else {
+        safe.to_string()
+    }
 }
 
 #[cfg(test)]

@@ -324,6 +324,21 @@ pub fn import_poses(
             ),
         });
     }
+    crate::output::check_output(output).map_err(|source| ImportError::Io {
+        path: output.display().to_string(),
+        source,
+    })?;
+    // A FIFO would block the open and a device never end: refused before opening.
+    let m = std::fs::metadata(input).map_err(io)?;
+    if !m.is_file() {
+        return Err(io(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            format!(
+                "not a regular file ({}): give an MCAP file",
+                isoswarm_core::limits::file_kind(&m)
+            ),
+        )));
+    }
     let file = File::open(input).map_err(io)?;
     // Written under a temporary name and renamed once complete: an input that turns bad half
     // way leaves an existing output as it was.

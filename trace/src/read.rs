@@ -73,7 +73,7 @@ pub enum TraceError {
         after: Option<f64>,
     },
     /// The MCAP structure is damaged.
-    #[error("{path}: corrupt MCAP near byte {offset}: {source}")]
+    #[error("{path}: corrupt MCAP near byte {offset}: {}", one_line(source))]
     Corrupt {
         /// The file.
         path: String,
@@ -410,6 +410,36 @@ impl std::fmt::Debug for TraceReader {
     }
 }
 
+/// A parser's error as one plain line: its first non-empty line, without terminal colour
+/// codes (the MCAP reader's binary parser reports a multi-line, coloured backtrace).
+pub fn one_line(e: &dyn std::fmt::Display) -> String {
+    let text = e.to_string();
+    let mut plain = String::with_capacity(text.len());
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        if c == '\u{1b}' {
+            // CSI: ESC [ parameters final-byte.
+            if chars.peek() == Some(&'[') {
+                chars.next();
+                for d in chars.by_ref() {
+                    if ('@'..='~').contains(&d) {
+                        break;
+                    }
+                }
+            }
+            continue;
+        }
+        plain.push(c);
+    }
+    plain
+        .lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty())
+        .unwrap_or("")
+        .trim_end_matches(':')
+        .to_string()
+}
+
 impl TraceReader {
     /// Opens a trace: reads its metadata and channels (which precede every message), and
     /// checks the format version and the controller channels' schemas.
@@ -423,6 +453,17 @@ impl TraceReader {
                 source,
             }
         };
+        // A FIFO would block the open and a device never end: refused before opening.
+        let m = std::fs::metadata(path).map_err(&io)?;
+        if !m.is_file() {
+            return Err(io(std::io::Error::new(
+                std::io::ErrorKind::InvalidInput,
+                format!(
+                    "not a regular file ({}): give a trace file",
+                    isoswarm_core::limits::file_kind(&m)
+                ),
+            )));
+        }
         let mut file = File::open(path).map_err(&io)?;
         let mut magic = [0u8; 8];
         let mut got = 0;

@@ -294,7 +294,7 @@ impl RecordingMeta {
             .collect();
         Self {
             scenario_name: s.name.clone(),
-            scenario_text: s.source_text.clone(),
+            scenario_text: s.effective_text(),
             shapes,
             robot_glyph: glyph,
             arena: s.arena,
@@ -313,7 +313,7 @@ pub fn shape_source_text(name: &str) -> Option<String> {
     }
     let p = Path::new(name);
     if p.is_file() {
-        std::fs::read_to_string(p).ok()
+        isoswarm_core::limits::read_text(p).ok()
     } else {
         None
     }
@@ -1445,7 +1445,9 @@ impl Recorder {
 
         // Grid of f at cell centres, FLOAT32, row-major with y outer.
         let a = self.arena;
-        let res = self.options.grid_resolution;
+        // Coarsened for a scaled-up arena to at most limits::MAX_GRID_CELLS cells.
+        let res =
+            isoswarm_core::limits::grid_cell(a.width(), a.height(), self.options.grid_resolution);
         let nx = ((a.width() / res).ceil() as usize).max(1);
         let ny = ((a.height() / res).ceil() as usize).max(1);
         let values =

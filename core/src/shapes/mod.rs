@@ -172,7 +172,7 @@ impl Shape {
     pub fn from_file(path: impl AsRef<Path>) -> Result<Shape, ShapeError> {
         let path = path.as_ref();
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| ShapeError::Io {
+        let text = crate::limits::read_text(path).map_err(|source| ShapeError::Io {
             path: shown.clone(),
             source,
         })?;

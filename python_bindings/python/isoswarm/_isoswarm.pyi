@@ -41,6 +41,10 @@ class TraceError(Error):
 def _panic_for_test(message: str) -> None:
     """Panics in Rust on purpose; raises InternalError (for the tests)."""
 
+def limits() -> dict[str, float]:
+    """The limits every face shares that Python checks itself, by name: ``max_seeds``,
+    ``max_sweep_values``, ``max_sweep_runs``, ``max_input_bytes``, ``max_steps``, ``max_rate_hz``."""
+
 class Similarity:
     """A similarity transform ``q = scale * R(rotation) * p + (tx, ty)``."""
 

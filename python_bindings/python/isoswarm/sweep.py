@@ -150,6 +150,42 @@ class _Where:
         return SweepError(message, origin=self.origin, key=key, line=line, column=column)
 
 
+# The sizes every face shares (isoswarm_core::limits), checked before a list is built.
+_LIMITS = _isoswarm.limits()
+_MAX_SEEDS = int(_LIMITS["max_seeds"])
+_MAX_VALUES = int(_LIMITS["max_sweep_values"])
+_MAX_RUNS = int(_LIMITS["max_sweep_runs"])
+_MAX_INPUT_BYTES = int(_LIMITS["max_input_bytes"])
+
+
+def _read_text(path: Path, origin: str) -> str:
+    """A text input read whole, as every face reads one: a regular file of at most
+    ``max_input_bytes``, checked before it is read (``/dev/zero`` or a FIFO is refused)."""
+    import stat
+
+    try:
+        st = path.stat()
+        if not stat.S_ISREG(st.st_mode):
+            kind = ("a folder" if stat.S_ISDIR(st.st_mode) else "a FIFO" if stat.S_ISFIFO(st.st_mode)
+                    else "a device" if stat.S_ISCHR(st.st_mode) or stat.S_ISBLK(st.st_mode)
+                    else "a special file")
+            raise SweepError(f"not a regular file ({kind}): give a file", origin=origin)
+        if st.st_size > _MAX_INPUT_BYTES:
+            raise SweepError(f"{st.st_size} bytes, above the limit of {_MAX_INPUT_BYTES} bytes for "
+                             "a text input", origin=origin)
+        with open(path, "rb") as f:
+            data = f.read(_MAX_INPUT_BYTES + 1)
+    except OSError as e:
+        raise SweepError(f"cannot read: {e.strerror or e}", origin=origin) from None
+    if len(data) > _MAX_INPUT_BYTES:
+        raise SweepError(f"above the limit of {_MAX_INPUT_BYTES} bytes for a text input",
+                         origin=origin)
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise SweepError(f"not UTF-8 text (byte {e.start} is not)", origin=origin) from None
+
+
 def _is_number(v: Any) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
@@ -175,6 +211,9 @@ def _expand_range(spec: Mapping[str, Any], where: _Where, path: Sequence[str], k
         n = spec["steps"]
         if not isinstance(n, int) or isinstance(n, bool) or n < 1:
             raise where.error(f"range `steps` must be a whole number >= 1, got {n!r}", [*path, "steps"], key)
+        if n > _MAX_VALUES:
+            raise where.error(f"range `steps` = {n} is above the limit of {_MAX_VALUES} values "
+                              "of one axis", [*path, "steps"], key)
         if n == 1:
             if a != b:
                 raise where.error("a range of 1 step must have from = to", [*path, "steps"], key)
@@ -187,6 +226,10 @@ def _expand_range(spec: Mapping[str, Any], where: _Where, path: Sequence[str], k
         raise where.error(f"range `step` must be a number > 0, got {step!r}", [*path, "step"], key)
     if b < a:
         raise where.error(f"range `to` ({b}) is below `from` ({a})", [*path, "to"], key)
+    count = math.floor((b - a) / step * (1 + 1e-12) + 1e-9) + 1
+    if count > _MAX_VALUES:
+        raise where.error(f"range from {a} to {b} by {step} makes {count} values, above the limit "
+                          f"of {_MAX_VALUES} values of one axis", path, key)
     if all(isinstance(x, int) for x in (a, b, step)):
         return list(range(a, b + 1, step))
     n = int(math.floor((b - a) / step * (1 + 1e-12) + 1e-9)) + 1
@@ -204,6 +247,9 @@ def _flatten_vary(vary: Mapping[str, Any], where: _Where, path: list[str], prefi
             _flatten_vary(v, where, here, key + ".", out)
             continue
         elif isinstance(v, list):
+            if len(v) > _MAX_VALUES:
+                raise where.error(f"{len(v)} values are above the limit of {_MAX_VALUES} values "
+                                  "of one axis", here, key)
             values = v
         else:
             raise where.error(f"give a list of values or a range {{ from, to, steps }}, not {v!r}",
@@ -245,8 +291,14 @@ def _seeds(spec: Any, where: _Where) -> list[int] | None:
         a, b = spec["from"], spec["to"]
         if not all(isinstance(x, int) and not isinstance(x, bool) for x in (a, b)) or b < a:
             raise where.error(f"seeds from {a!r} to {b!r}: whole numbers, from <= to", ["seeds"], "seeds")
+        if b - a + 1 > _MAX_SEEDS:
+            raise where.error(f"seeds from {a} to {b} make {b - a + 1} seeds, above the limit of "
+                              f"{_MAX_SEEDS} seeds of one sweep", ["seeds"], "seeds")
         seeds = list(range(a, b + 1))
     elif isinstance(spec, list):
+        if len(spec) > _MAX_SEEDS:
+            raise where.error(f"{len(spec)} seeds are above the limit of {_MAX_SEEDS} seeds of one "
+                              "sweep", ["seeds"], "seeds")
         seeds = spec
     else:
         raise where.error(f"give a list of seeds or {{ from = A, to = B }}, not {spec!r}", ["seeds"], "seeds")
@@ -256,7 +308,8 @@ def _seeds(spec: Any, where: _Where) -> list[int] | None:
         if not isinstance(s, int) or isinstance(s, bool) or not 0 <= s < 2**64:
             raise where.error(f"seed {s!r} is not a whole number in [0, 2^64)", ["seeds", str(i)], "seeds")
     if len(set(seeds)) != len(seeds):
-        dup = next(s for i, s in enumerate(seeds) if s in seeds[:i])
+        seen: set[int] = set()
+        dup = next(s for s in seeds if s in seen or seen.add(s))
         raise where.error(f"seed {dup} is listed twice", ["seeds"], "seeds")
     return seeds
 
@@ -279,7 +332,13 @@ class Sweep:
         spec = {"scenario": os.fspath(scenario), "vary": dict(vary or {}), "zip": [list(g) for g in zip],
                 "fixed": dict(fixed or {}), "keep": {"trace": keep_trace}, "description": description}
         if seeds is not None:
-            spec["seeds"] = dict(seeds) if isinstance(seeds, Mapping) else list(seeds)
+            n = len(seeds) if hasattr(seeds, "__len__") else None  # type: ignore[arg-type]
+            if not isinstance(seeds, Mapping) and n is not None and n > _MAX_SEEDS:
+                raise SweepError(f"{n} seeds are above the limit of {_MAX_SEEDS} seeds of one sweep",
+                                 origin="Sweep", key="seeds")
+            # One more than the limit is enough for `_seeds` to refuse an endless iterator.
+            spec["seeds"] = (dict(seeds) if isinstance(seeds, Mapping)
+                             else list(itertools.islice(seeds, _MAX_SEEDS + 1)))
         self._init(spec, _Where("Sweep(...)", None), base_dir=Path.cwd())
 
     @classmethod
@@ -288,10 +347,7 @@ class Sweep:
         naming the file, line, column and key of what is wrong."""
         path = Path(path)
         origin = os.fspath(path)
-        try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as e:
-            raise SweepError(f"cannot read: {e.strerror or e}", origin=origin) from None
+        text = _read_text(path, origin)
         try:
             spec = tomllib.loads(text)
         except tomllib.TOMLDecodeError as e:
@@ -395,6 +451,10 @@ class Sweep:
                 self.axes.append((key,))
         self.seeds = _seeds(spec.get("seeds"), where)
         self._where = where
+        if len(self) > _MAX_RUNS:
+            sizes = " x ".join(str(len(self.vary[axis[0]])) for axis in self.axes)
+            raise where.error(f"the grid ({sizes}) times {len(self.seeds or [0])} seeds makes "
+                              f"{len(self)} runs, above the limit of {_MAX_RUNS} runs of one sweep")
 
     # The grid.
 

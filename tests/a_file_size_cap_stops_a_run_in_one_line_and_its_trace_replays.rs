@@ -1,0 +1,83 @@
+//! A run that hits a file-size cap (RLIMIT_FSIZE, as a full disk would stop it) ends with one
+//! error line and exit code 1, not a signal; the trace it leaves replays up to its last
+//! complete chunk. An FMU packaged under the cap fails the same way and leaves the FMU that
+//! was there intact.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("isoswarm-fsize-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// isoswarm under `ulimit -f blocks` (512- or 1024-byte blocks, by shell: both far below
+/// what the commands write).
+fn capped(blocks: u32, args: &[&str]) -> (Option<i32>, String) {
+    let out = Command::new("sh")
+        .arg("-c")
+        .arg(format!("ulimit -f {blocks} && exec \"$0\" \"$@\""))
+        .arg(env!("CARGO_BIN_EXE_isoswarm"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn error_lines(err: &str) -> Vec<&str> {
+    err.lines()
+        .filter(|l| l.starts_with("isoswarm: error"))
+        .collect()
+}
+
+#[test]
+fn a_run_stopped_by_a_file_size_cap_says_so_and_its_trace_replays() {
+    let d = tmp("run");
+    let out = d.join("o");
+    let (code, err) = capped(
+        400,
+        &[
+            "run",
+            "grasp_point_mass",
+            "--duration",
+            "150",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+    );
+    assert_eq!(code, Some(1), "{err}");
+    let lines = error_lines(&err);
+    assert_eq!(lines.len(), 1, "{err}");
+    assert!(lines[0].contains("File too large"), "{err}");
+    let replay = Command::new(env!("CARGO_BIN_EXE_isoswarm"))
+        .args(["replay", out.join("trace.mcap").to_str().unwrap()])
+        .output()
+        .unwrap();
+    let rerr = String::from_utf8_lossy(&replay.stderr);
+    assert_eq!(replay.status.code(), Some(0), "{rerr}");
+    assert!(rerr.contains("last complete chunk"), "{rerr}");
+}
+
+#[test]
+fn an_fmu_packaged_under_a_file_size_cap_fails_and_the_old_one_stays() {
+    let d = tmp("fmu");
+    let fmu = d.join("x.fmu");
+    std::fs::write(&fmu, b"a good FMU").unwrap();
+    let (code, err) = capped(
+        100,
+        &["fmu", "--robots", "3", "--out", fmu.to_str().unwrap()],
+    );
+    assert_eq!(code, Some(1), "{err}");
+    assert_eq!(error_lines(&err).len(), 1, "{err}");
+    assert_eq!(std::fs::read(&fmu).unwrap(), b"a good FMU");
+    assert_eq!(
+        std::fs::read_dir(&d).unwrap().count(),
+        1,
+        "no partial file left"
+    );
+}
