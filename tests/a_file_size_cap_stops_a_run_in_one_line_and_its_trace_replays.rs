@@ -40,7 +40,7 @@ fn a_run_stopped_by_a_file_size_cap_says_so_and_its_trace_replays() {
     let d = tmp("run");
     let out = d.join("o");
     let (code, err) = capped(
-        400,
+        8000,
         &[
             "run",
             "grasp_point_mass",

@@ -99,7 +99,10 @@ fn bad_input_is_one_line_and_a_non_zero_exit() {
         let out = isoswarm(&args);
         assert_eq!(out.status.code(), Some(1), "{args:?}");
         let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        // A set-up stage that lasts over a second on a loaded machine is named on its own
+        // line (progress, not the error).
+        let errors = err.lines().filter(|l| !l.starts_with("set-up: ")).count();
+        assert_eq!(errors, 1, "{args:?}: {err}");
         assert!(
             err.contains(needle) && !err.contains("panicked"),
             "{args:?}: {err}"

@@ -79,7 +79,7 @@ fn a_copied_binary_without_the_library_says_where_it_looked() {
     let d = tmp("alone");
     std::fs::copy(env!("CARGO_BIN_EXE_isoswarm"), d.join("isoswarm")).unwrap();
     let out = run_copy(&d.join("isoswarm"), &d, Path::new("s.fmu"));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = without_progress(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert_eq!(err.trim().lines().count(), 1, "{err}");
     assert!(
@@ -87,4 +87,13 @@ fn a_copied_binary_without_the_library_says_where_it_looked() {
         "{err}"
     );
     assert_eq!(names(&d), ["isoswarm"]);
+}
+
+/// stderr without the set-up progress lines (a stage over a second on a loaded machine).
+fn without_progress(stderr: &[u8]) -> String {
+    String::from_utf8_lossy(stderr)
+        .lines()
+        .filter(|l| !l.starts_with("set-up: "))
+        .map(|l| format!("{l}\n"))
+        .collect()
 }

@@ -25,10 +25,7 @@ fn isoswarm(args: &[&str]) -> (Option<i32>, String) {
     for _ in 0..600 {
         if child.try_wait().unwrap().is_some() {
             let out = child.wait_with_output().unwrap();
-            return (
-                out.status.code(),
-                String::from_utf8_lossy(&out.stderr).into_owned(),
-            );
+            return (out.status.code(), without_progress(&out.stderr));
         }
         std::thread::sleep(Duration::from_millis(100));
     }
@@ -118,4 +115,13 @@ fn a_device_or_fifo_given_as_the_poses_to_import_is_refused() {
         );
     }
     assert!(!out.exists());
+}
+
+/// stderr without the set-up progress lines (a stage over a second on a loaded machine).
+fn without_progress(stderr: &[u8]) -> String {
+    String::from_utf8_lossy(stderr)
+        .lines()
+        .filter(|l| !l.starts_with("set-up: "))
+        .map(|l| format!("{l}\n"))
+        .collect()
 }

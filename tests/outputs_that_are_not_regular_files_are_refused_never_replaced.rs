@@ -18,10 +18,7 @@ fn isoswarm(args: &[&str]) -> (Option<i32>, String) {
         .args(args)
         .output()
         .unwrap();
-    (
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    (out.status.code(), without_progress(&out.stderr))
 }
 
 /// A short point-mass run's trace in `d`.
@@ -111,4 +108,13 @@ fn render_refuses_an_extension_it_does_not_write() {
     assert_eq!(code, Some(1), "{err}");
     assert!(err.contains("name the file .gif"), "{err}");
     assert!(!png.exists());
+}
+
+/// stderr without the set-up progress lines (a stage over a second on a loaded machine).
+fn without_progress(stderr: &[u8]) -> String {
+    String::from_utf8_lossy(stderr)
+        .lines()
+        .filter(|l| !l.starts_with("set-up: "))
+        .map(|l| format!("{l}\n"))
+        .collect()
 }

@@ -18,17 +18,14 @@ fn isoswarm(env: &[(&str, &str)], args: &[&str]) -> (Option<i32>, String) {
         .envs(env.iter().copied())
         .output()
         .unwrap();
-    (
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    (out.status.code(), without_progress(&out.stderr))
 }
 
 fn assert_refused_with_estimate(code: Option<i32>, err: &str) {
     assert_eq!(code, Some(1), "{err}");
     assert_eq!(err.trim().lines().count(), 1, "{err}");
     assert!(
-        err.contains("need an estimated")
+        err.contains("would need an estimated")
             && err.contains("GB")
             && err.contains("ISOSWARM_MAX_MEMORY"),
         "{err}"
@@ -36,22 +33,30 @@ fn assert_refused_with_estimate(code: Option<i32>, err: &str) {
 }
 
 #[test]
-fn fifty_million_robots_under_a_raised_robot_limit_are_refused_by_their_estimate() {
+fn eight_million_robots_under_a_raised_robot_limit_are_refused_by_their_estimate() {
     let d = tmp("robots");
+    let o = d.join("o");
     let (code, err) = isoswarm(
-        &[("ISOSWARM_MAX_ROBOTS", "100000000")],
+        &[
+            ("ISOSWARM_MAX_ROBOTS", "100000000"),
+            ("ISOSWARM_MAX_MEMORY", "16G"),
+        ],
         &[
             "run",
             "grasp",
             "--robots",
-            "50000000",
+            "8000000",
             "--out",
-            d.join("o").to_str().unwrap(),
+            o.to_str().unwrap(),
         ],
     );
     assert_refused_with_estimate(code, &err);
-    assert!(err.contains("50000000 ER1 robots × 8 neighbours"), "{err}");
-    assert!(!d.join("o").exists(), "nothing written");
+    assert!(err.contains("8000000 ER1 robots × 8 neighbours"), "{err}");
+    assert!(
+        err.contains("above the 17.2 GB this process may use"),
+        "{err}"
+    );
+    assert!(!o.exists(), "nothing written");
 }
 
 #[test]
@@ -92,7 +97,7 @@ fn a_fit_under_a_raised_constraint_limit_is_refused_by_its_estimate() {
     assert_eq!(code, Some(1), "{err}");
     assert_eq!(err.trim().lines().count(), 1, "{err}");
     assert!(
-        err.contains("a fit of 20016 constraints") && err.contains("6.4 GB"),
+        err.contains("a fit of 20017 constraints would need an estimated 6.5 GB"),
         "{err}"
     );
 }
@@ -105,4 +110,13 @@ fn an_unreadable_memory_budget_is_named() {
     );
     assert_eq!(code, Some(1), "{err}");
     assert!(err.contains("ISOSWARM_MAX_MEMORY = \"lots\""), "{err}");
+}
+
+/// stderr without the set-up progress lines (a stage over a second on a loaded machine).
+fn without_progress(stderr: &[u8]) -> String {
+    String::from_utf8_lossy(stderr)
+        .lines()
+        .filter(|l| !l.starts_with("set-up: "))
+        .map(|l| format!("{l}\n"))
+        .collect()
 }

@@ -19,10 +19,7 @@ fn seeds(list: &str) -> (Option<i32>, String) {
         .output()
         .unwrap();
     assert!(!d.exists(), "nothing written for {list}");
-    (
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    (out.status.code(), without_progress(&out.stderr))
 }
 
 #[test]
@@ -42,4 +39,13 @@ fn a_seed_listed_twice_is_refused() {
     let (code, err) = seeds("1,1");
     assert_eq!(code, Some(1), "{err}");
     assert!(err.contains("seed 1 is listed twice"), "{err}");
+}
+
+/// stderr without the set-up progress lines (a stage over a second on a loaded machine).
+fn without_progress(stderr: &[u8]) -> String {
+    String::from_utf8_lossy(stderr)
+        .lines()
+        .filter(|l| !l.starts_with("set-up: "))
+        .map(|l| format!("{l}\n"))
+        .collect()
 }

@@ -360,7 +360,7 @@ pub fn check_memory(what: &str, f: &Footprint) -> Result<(), String> {
             counts.push(format!("a fit of {} constraints", f.constraints));
         }
         return Err(format!(
-            "{what}: {} need an estimated {} of memory, above the {} this process may use \
+            "{what}: {} would need an estimated {} of memory, above the {} this process may use \
              (ISOSWARM_MAX_MEMORY sets it)",
             counts.join(", "),
             human_bytes(need),

@@ -123,8 +123,11 @@ pub fn build_fmu_with(
 
     // Written under a temporary name in --out's folder and renamed into place once complete:
     // a kill or a full disk leaves an existing FMU as it was, and nothing else is written.
-    let (partial, file) = isoswarm_core::output::Partial::create(out_path).map_err(io(out_path))?;
-    let mut zip = zip::ZipWriter::new(std::io::BufWriter::new(file));
+    // The archive is built in memory (a few MB), so that a failed write is one error of ours,
+    // never the zip writer's own report as it is dropped half-written.
+    let (partial, mut file) =
+        isoswarm_core::output::Partial::create(out_path).map_err(io(out_path))?;
+    let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     let zerr = |e: zip::result::ZipError| FmuError::Package(format!("{}: {e}", out_path.display()));
     let mut add = |name: &str, bytes: &[u8]| -> Result<(), FmuError> {
@@ -164,10 +167,9 @@ pub fn build_fmu_with(
         )?;
     }
     add("resources/er1.toml", ER1_TOML.as_bytes())?;
-    let file = zip.finish().map_err(zerr)?;
-    file.into_inner()
-        .map_err(|e| e.into_error())
-        .and_then(|f| f.sync_all())
+    let bytes = zip.finish().map_err(zerr)?.into_inner();
+    file.write_all(&bytes)
+        .and_then(|()| file.sync_all())
         .and_then(|()| partial.commit().map(|_| ()))
         .map_err(io(out_path))?;
     Ok(())
