@@ -62,11 +62,9 @@ mod py {
                     })?,
                 },
             };
-            if !(physics_hz.is_finite() && physics_hz > 0.0) {
-                return Err(PyValueError::new_err(format!(
-                    "physics_hz must be > 0, got {physics_hz}"
-                )));
-            }
+            // The rate as given (the world checks its step too, as 1/dt).
+            isoswarm_core::limits::check_rate("physics_hz", physics_hz)
+                .map_err(PyValueError::new_err)?;
             let mut config = WorldConfig {
                 dt: 1.0 / physics_hz,
                 arena: Arena {

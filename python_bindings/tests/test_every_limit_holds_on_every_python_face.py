@@ -22,7 +22,7 @@ def test_a_world_refuses_neighbour_and_robot_counts_beyond_the_limits():
     many = np.zeros((1_000_001, 3))
     with pytest.raises(isoswarm.Error, match="robots 1000001 is above the limit of 1000000"):
         isoswarm.World(many)
-    with pytest.raises(isoswarm.Error, match=r"physics_hz 1000000000 Hz is above the limit"):
+    with pytest.raises(ValueError, match=r"physics_hz 1000000000 Hz is above the limit"):
         isoswarm.World(POSES, physics_hz=1e9)
     assert isoswarm.World(POSES, max_neighbours=1024).max_neighbours == 1024
 
@@ -39,7 +39,7 @@ def test_sweeps_refuse_sizes_they_could_not_hold_in_one_line():
         Sweep("grasp_point_mass", seeds={"from": 1, "to": 10**12})
     with pytest.raises(SweepError, match="above the limit of 100000 seeds"):
         Sweep("grasp_point_mass", seeds=range(1, 10**12))
-    with pytest.raises(SweepError, match="1000000000 values, above the limit of 100000"):
+    with pytest.raises(SweepError, match="makes 1000000001 values, above the limit of 100000"):
         Sweep("grasp_point_mass", vary={"controller.k": {"from": 1.0, "to": 2.0, "step": 1e-9}})
     with pytest.raises(SweepError, match="`steps` = 1000000000 is above the limit"):
         Sweep("grasp_point_mass", vary={"controller.k": {"from": 1.0, "to": 2.0, "steps": 10**9}})
@@ -64,7 +64,7 @@ def test_a_sweep_file_that_is_a_device_or_too_large_is_refused(tmp_path):
         Sweep.from_file("/dev/zero")
     big = tmp_path / "big.toml"
     with open(big, "wb") as f:
-        f.truncate(isoswarm.limits()["max_input_bytes"] + 1)
+        f.truncate(int(isoswarm.limits()["max_input_bytes"]) + 1)
     with pytest.raises(SweepError, match="above the limit"):
         Sweep.from_file(big)
 
@@ -88,6 +88,6 @@ def test_log_truth_checks_its_poses_as_the_other_log_calls_do(tmp_path):
             rec.log_truth(0.0, np.zeros((3, 3)))
         bad = np.zeros((8, 3))
         bad[2, 1] = np.nan
-        with pytest.raises(ValueError, match="robot 2's y is nan"):
+        with pytest.raises(ValueError, match="robot 2's y is NaN"):
             rec.log_truth(0.0, bad)
         assert rec.log_truth(0.0, np.zeros((8, 3))) in (True, False)
