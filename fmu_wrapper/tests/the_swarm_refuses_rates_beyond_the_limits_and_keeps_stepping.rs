@@ -3,7 +3,6 @@
 //! controller period are refused when set, naming the limit, and the instance steps on at its
 //! old rates.
 
-use isoswarm_core::component::Component;
 use isoswarm_fmu::config::{FmuConfig, ModelKind};
 use isoswarm_fmu::model;
 
