@@ -57,7 +57,16 @@ pub fn save_phase_figures(
             arena: s.arena,
             framing,
         };
-        let path = out.join(format!("{:02}_{}.png", end.phase + 1, end.name));
+        // A shape given as a path is named by its file's stem (`sub/sq.toml` is `sq`), made
+        // safe for a file name.
+        let stem = std::path::Path::new(&end.name)
+            .file_stem()
+            .map_or(end.name.clone(), |s| s.to_string_lossy().into_owned());
+        let path = out.join(format!(
+            "{:02}_{}.png",
+            end.phase + 1,
+            isoswarm_run::safe_name(&stem, "shape")
+        ));
         figure.save(&path, width)?;
         written.push(path);
     }

@@ -35,6 +35,9 @@ pub struct PyRecorder {
     last_function: Option<(i64, Similarity, usize)>,
     /// The live server the recording also streams to (`live=`), if any.
     live: Option<LiveServer>,
+    /// Robots of the controller the recorder was made for, or last logged: what
+    /// `log_truth` expects one pose each of.
+    robots: usize,
 }
 
 impl PyRecorder {
@@ -174,6 +177,7 @@ impl PyRecorder {
             rec: Mutex::new(Some(rec)),
             last_function: None,
             live,
+            robots: c.robots(),
         })
     }
 
@@ -201,6 +205,7 @@ impl PyRecorder {
                 r.fail("this stream records a loop stepped from Python: it takes no steering");
             }
         }
+        self.robots = now.2;
         Ok(())
     }
 
@@ -260,6 +265,29 @@ impl PyRecorder {
             }
             _ => vec![true; n],
         };
+        // Checked as the controller's inputs are: one pose per robot of the last logged step,
+        // and finite values for every active robot.
+        if n != self.robots {
+            return Err(PyValueError::new_err(format!(
+                "poses has {n} rows, but the recorder's controller has {} robots",
+                self.robots
+            )));
+        }
+        for i in (0..n).filter(|&i| act[i]) {
+            for (name, v) in [
+                ("x", x[i]),
+                ("y", y[i]),
+                ("heading", th[i]),
+                ("vx", vx[i]),
+                ("vy", vy[i]),
+            ] {
+                if !v.is_finite() {
+                    return Err(PyValueError::new_err(format!(
+                        "robot {i}'s {name} is {v}: poses and velocities of active robots must be finite"
+                    )));
+                }
+            }
+        }
         let truth = Truth {
             x: &x,
             y: &y,

@@ -307,7 +307,7 @@ impl RecordingMeta {
             .collect();
         Self {
             scenario_name: s.name.clone(),
-            scenario_text: s.source_text.clone(),
+            scenario_text: s.effective_text(),
             shapes,
             robot_glyph: glyph,
             arena: s.arena,
@@ -326,7 +326,7 @@ pub fn shape_source_text(name: &str) -> Option<String> {
     }
     let p = Path::new(name);
     if p.is_file() {
-        std::fs::read_to_string(p).ok()
+        isoswarm_core::limits::read_text(p).ok()
     } else {
         None
     }
@@ -1062,13 +1062,10 @@ impl Recorder {
         self.emit(self.ids.function, ns, topics::FUNCTION)?;
 
         let a = self.arena;
-        crate::scene::encode_grid(
-            ns,
-            c.function(),
-            &a,
-            self.options.grid_resolution,
-            &mut self.buf,
-        );
+        // Coarsened for a scaled-up arena to at most limits::MAX_GRID_CELLS cells.
+        let res =
+            isoswarm_core::limits::grid_cell(a.width(), a.height(), self.options.grid_resolution);
+        crate::scene::encode_grid(ns, c.function(), &a, res, &mut self.buf);
         self.emit(self.ids.grid, ns, topics::GRID)?;
 
         let extracted;
