@@ -50,4 +50,4 @@ pub use controller::{LibraryEntry, SwarmController};
 pub use error::{ComponentError, FitError, ShapeError};
 pub use frame::{ControlOutput, SensorFrame, WheelSpeeds};
 pub use implicit::{Constraint, FitReport, ImplicitFunction, Similarity};
-pub use params::{ControllerParams, RobotKind};
+pub use params::{ControllerParams, Law, RobotKind};

@@ -4,6 +4,11 @@
 //! The defaults assume functions that approximate a signed distance in metres near their zero
 //! contour (|∇f| ≈ 1 there), which is how the shipped shapes are fitted: then `∇(f²) ≈ 2 d n`
 //! and the gradient term of eq. (3) is a spring of stiffness `2k` towards the curve.
+//!
+//! Two sets of defaults ([`Law`]): `spreading` (the default) adds the terms that spread
+//! physical robots along the curve (`repulsion.along_contour`, the jam watch) and, for ER1s,
+//! the gains that hold the curve in crowds; `paper` is the paper's law alone. A scenario's
+//! `[controller] law = "paper"` picks the second; the fields it sets override either.
 
 use serde::{Deserialize, Serialize};
 
@@ -19,6 +24,19 @@ pub enum RobotKind {
     /// A differential-drive robot such as the ER1, eq. (10): the command is forward speed and
     /// yaw rate, and the wheel rim speeds derived from them.
     Unicycle,
+}
+
+/// Which defaults the controller's unset fields take.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Law {
+    /// The paper's law with the terms that spread robots along the curve: repulsion only along
+    /// the contour with a slide past blocking neighbours, the jam watch, and (ER1s) a range
+    /// above the contour length per robot and a stiffer heading loop.
+    #[default]
+    Spreading,
+    /// The paper's law alone: isotropic repulsion, no jam watch, the paper's turning law.
+    Paper,
 }
 
 /// Repulsion between neighbours near the curve (the paper's `F_r`).
@@ -200,6 +218,9 @@ impl Default for Limits {
 pub struct ControllerParams {
     /// Which plant is driven.
     pub robot: RobotKind,
+    /// Which defaults the fields a scenario does not set were taken from (see [`Law`]);
+    /// the step reads the fields, not this.
+    pub law: Law,
     /// Gradient gain `k` (1/s² for distance-like f) of `−k ∇(f²)`.
     pub k: f64,
     /// Damping `C` (1/s) of `−C q̇`.
@@ -219,9 +240,18 @@ pub struct ControllerParams {
 }
 
 impl Default for ControllerParams {
+    /// Point-mass defaults of the `spreading` law ([`ControllerParams::preset`]).
     fn default() -> Self {
+        Self::preset(RobotKind::PointMass, Law::Spreading)
+    }
+}
+
+impl ControllerParams {
+    /// The paper's law for point masses: the base every other preset changes.
+    fn paper_point_mass() -> Self {
         Self {
             robot: RobotKind::PointMass,
+            law: Law::Paper,
             // A spring of 4 1/s² towards the curve, damped at ζ = 0.7.
             k: 2.0,
             c: 2.8,
@@ -232,6 +262,91 @@ impl Default for ControllerParams {
             limits: Limits::default(),
             seed: 0,
         }
+    }
+
+    /// The defaults of one robot kind and law.
+    ///
+    /// `spreading` for ER1s is the setting that forms the letters on 55 ER1s (and the shape
+    /// test set of `models/shapes/`): repulsion range R = 1.2 m (above the contour length per
+    /// robot, so robots along a contour stay in range and push until the spacing evens out),
+    /// k_r = 1, spreading along the contour with slide gain 4, the jam watch, k = 2.5, C = 3,
+    /// and a heading loop K_w = 12, C_w = 5 that drives backwards when the descent direction
+    /// is behind. For point masses it spreads along the contour over the paper's gains
+    /// (point masses slip past each other, so they need no jam watch).
+    pub fn preset(robot: RobotKind, law: Law) -> Self {
+        let base = Self {
+            robot,
+            law,
+            ..Self::paper_point_mass()
+        };
+        match (robot, law) {
+            (_, Law::Paper) => base,
+            (RobotKind::PointMass, Law::Spreading) => Self {
+                repulsion: RepulsionParams {
+                    along_contour: true,
+                    ..base.repulsion
+                },
+                ..base
+            },
+            (RobotKind::Unicycle, Law::Spreading) => Self {
+                k: 2.5,
+                c: 3.0,
+                unicycle: UnicycleGains {
+                    k_w: 12.0,
+                    c_w: 5.0,
+                    bidirectional: true,
+                    ..base.unicycle
+                },
+                repulsion: RepulsionParams {
+                    range: 1.2,
+                    gain: 1.0,
+                    along_contour: true,
+                    slide: 4.0,
+                    ..base.repulsion
+                },
+                jam: JamParams {
+                    enabled: true,
+                    ..base.jam
+                },
+                ..base
+            },
+        }
+    }
+
+    /// The defaults of `robot` and of the table's `law` (`spreading` when absent), with the
+    /// table's values over them: how a scenario's `[controller]` section, a Python `params`
+    /// dict or an FMU's parameters are read. The table's `robot`, if any, is ignored (the robot
+    /// model sets it).
+    pub fn from_table(robot: RobotKind, table: &toml::Table) -> Result<Self, String> {
+        let law = match table.get("law") {
+            None => Law::default(),
+            Some(v) => v
+                .clone()
+                .try_into::<Law>()
+                .map_err(|_| format!("law = {v}: must be \"spreading\" or \"paper\""))?,
+        };
+        let mut merged = toml::Value::try_from(Self::preset(robot, law))
+            .map_err(|e| format!("cannot write the defaults: {e}"))?;
+        overlay(&mut merged, table);
+        let mut p: Self = merged
+            .try_into()
+            .map_err(|e: toml::de::Error| e.message().trim().to_string())?;
+        p.robot = robot;
+        Ok(p)
+    }
+}
+
+/// Sets every value of `over` into `base`, table by table.
+fn overlay(base: &mut toml::Value, over: &toml::Table) {
+    let toml::Value::Table(b) = base else {
+        return;
+    };
+    for (k, v) in over {
+        if let (Some(inner @ toml::Value::Table(_)), toml::Value::Table(t)) = (b.get_mut(k), v) {
+            overlay(inner, t);
+            continue;
+        }
+        b.insert(k.clone(), v.clone());
     }
 }
 
@@ -246,12 +361,9 @@ fn check(field: &'static str, v: f64, ok: bool, what: &str) -> Result<(), Compon
 }
 
 impl ControllerParams {
-    /// Defaults for a unicycle (ER1) controller.
+    /// Defaults for a unicycle (ER1) controller: [`Law::Spreading`].
     pub fn unicycle() -> Self {
-        Self {
-            robot: RobotKind::Unicycle,
-            ..Self::default()
-        }
+        Self::preset(RobotKind::Unicycle, Law::Spreading)
     }
 
     /// Checks every field; the error names the first bad one.

@@ -327,6 +327,33 @@ pub struct Scenario {
     /// Where it was read from.
     #[serde(skip)]
     pub origin: String,
+    /// Shapes given as values rather than names (Python's `Simulation([shape])`): a schedule
+    /// entry naming one of them by [`Shape::name`](crate::shapes::Shape) takes it before any
+    /// shipped shape or file.
+    #[serde(skip)]
+    pub provided_shapes: ProvidedShapes,
+}
+
+/// Shapes a scenario carries as values. Two are equal when their names and constraints are.
+#[derive(Debug, Clone, Default)]
+pub struct ProvidedShapes(pub Vec<crate::shapes::Shape>);
+
+impl ProvidedShapes {
+    /// The shape of that name, if one was provided.
+    pub fn get(&self, name: &str) -> Option<&crate::shapes::Shape> {
+        self.0.iter().find(|s| s.name == name)
+    }
+}
+
+impl PartialEq for ProvidedShapes {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.len() == other.0.len()
+            && self
+                .0
+                .iter()
+                .zip(&other.0)
+                .all(|(a, b)| a.name == b.name && a.constraints == b.constraints)
+    }
 }
 
 /// Set from `robots.model`, never by a value.
@@ -517,12 +544,45 @@ impl Scenario {
         })?;
         s.source_text = text.to_string();
         s.origin = origin.to_string();
-        s.controller.robot = match s.robots.model {
+        let robot = match s.robots.model {
             RobotModel::Er1 => RobotKind::Unicycle,
             RobotModel::PointMass => RobotKind::PointMass,
         };
+        // Unset controller fields take the robot model's defaults, not one set for all.
+        let table = toml::from_str::<toml::Table>(text)
+            .ok()
+            .and_then(|mut t| match t.remove("controller") {
+                Some(toml::Value::Table(c)) => Some(c),
+                _ => None,
+            })
+            .unwrap_or_default();
+        let span = locate_key(text, &["controller"]);
+        s.controller =
+            ControllerParams::from_table(robot, &table).map_err(|message| ScenarioError {
+                origin: origin.to_string(),
+                line: span.map(|p| p.0),
+                column: span.map(|p| p.1),
+                message: format!("[controller] {message}"),
+            })?;
         s.validate()?;
         Ok(s)
+    }
+
+    /// Where a schedule entry's shape is read from: a shipped name as it is; a path as written
+    /// when it names a file, else relative to the folder of the scenario file (so a scenario
+    /// next to its shapes runs from any working directory).
+    pub fn shape_location(&self, shape: &str) -> String {
+        let path = std::path::Path::new(shape);
+        if crate::shapes::Shape::builtin_names().contains(&shape)
+            || path.is_absolute()
+            || path.is_file()
+        {
+            return shape.to_string();
+        }
+        match std::path::Path::new(&self.origin).parent() {
+            Some(dir) if dir.join(path).is_file() => dir.join(path).to_string_lossy().into_owned(),
+            _ => shape.to_string(),
+        }
     }
 
     /// An error located at a span of the source text.
@@ -919,6 +979,7 @@ impl Scenario {
         };
         s.apply(&carried)
             .map_err(|e| bad("robots.count", None, e.message))?;
+        s.provided_shapes = self.provided_shapes.clone();
         Ok(s)
     }
 

@@ -86,8 +86,8 @@ impl PySwarmController {
     /// `shapes` is the library the broadcast `shape` index selects from: shape names or paths,
     /// `Shape`s, `ImplicitFunction`s, or `(name, ImplicitFunction)` pairs. `params` is a dict
     /// of controller parameters in the scenario files' `[controller]` layout (`k`, `c`,
-    /// `repulsion = {range = …}`, …); missing keys keep their defaults, unknown keys are an
-    /// error. Raises `ComponentError` for invalid parameters.
+    /// `repulsion = {range = …}`, `law = "paper"`, …); missing keys keep the robot's defaults
+    /// (those of `law`), unknown keys are an error. Raises `ComponentError` for invalid parameters.
     #[new]
     #[pyo3(signature = (robots, shapes = None, *, max_neighbours = 8, robot = "point-mass", params = None, seed = 0))]
     fn new(
@@ -103,11 +103,17 @@ impl PySwarmController {
             Some(s) => library_arg(py, &s)?,
             None => library_arg(py, &[PyString::new(py, "er1_ellipse").into_any()])?,
         };
-        let mut p: ControllerParams = match params {
-            Some(d) if !d.is_none() => from_py(d, "params")?,
-            _ => ControllerParams::default(),
+        let kind = robot_kind_arg(robot)?;
+        let table: toml::Table = match params {
+            Some(d) if !d.is_none() => {
+                let v: serde_json::Value = from_py(d, "params")?;
+                toml::Table::try_from(v)
+                    .map_err(|e| PyValueError::new_err(format!("params: {e}")))?
+            }
+            _ => toml::Table::new(),
         };
-        p.robot = robot_kind_arg(robot)?;
+        let mut p = ControllerParams::from_table(kind, &table)
+            .map_err(|e| PyValueError::new_err(format!("params: {e}")))?;
         p.seed = seed;
         let inner = guard(|| SwarmController::new(robots, max_neighbours, p, library).py())?;
         Ok(Self { inner })
