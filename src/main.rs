@@ -578,20 +578,24 @@ fn shape_info(shape: Option<String>) -> Result<()> {
     match shape {
         None => {
             say!(
-                "{:<18} {:>11} {:>10} {:>10}  source",
+                "{:<18} {:>11} {:>10} {:>10} {:>6} {:>8}  source",
                 "shape",
                 "constraints",
                 "length m",
-                "condition"
+                "condition",
+                "well",
+                "strays m"
             );
             for name in Shape::builtin_names() {
                 let s = Shape::builtin(name)?;
                 say!(
-                    "{:<18} {:>11} {:>10.1} {:>10.1e}  {}",
+                    "{:<18} {:>11} {:>10.1} {:>10.1e} {:>6.2} {:>8.3}  {}",
                     s.name,
                     s.constraints.len(),
                     s.outline_length(),
                     s.report.condition,
+                    s.check.well_depth,
+                    s.check.max_deviation,
                     s.source
                 );
             }
@@ -618,6 +622,26 @@ fn shape_info(shape: Option<String>) -> Result<()> {
                 b.min_y,
                 b.max_y
             );
+            let c = &s.check;
+            say!(
+                "  |grad f|:    {:.2} min, {:.2} median on the outline",
+                c.min_gradient,
+                c.median_gradient
+            );
+            say!(
+                "  well:        |f| at {} m from the outline at least {:.2} of a signed \
+                 distance's",
+                isoswarm_core::shapes::CHECK_DELTA,
+                c.well_depth
+            );
+            say!(
+                "  contour:     {} piece(s), within {:.3} m of the outline",
+                c.pieces,
+                c.max_deviation
+            );
+            for w in &c.warnings {
+                say!("  warning:     {w}");
+            }
         }
     }
     Ok(())

@@ -176,7 +176,10 @@ fn outlines_that_would_densify_into_billions_of_points_are_refused() {
 #[test]
 fn offset_counts_whose_sum_overflows_are_refused() {
     let e = shape_error_with("G", "inside = 14", "inside = 18446744073709551615");
-    assert!(e.contains("exceeds sampling.on_curve"), "{e}");
+    assert!(
+        e.contains("sampling.inside = 18446744073709551615") && e.contains("at most"),
+        "{e}"
+    );
 }
 
 #[test]

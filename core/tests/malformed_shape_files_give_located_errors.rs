@@ -95,17 +95,6 @@ fn other_bad_values_are_refused_by_name() {
 }
 
 #[test]
-fn only_zero_values_is_a_fit_error_naming_the_origin() {
-    let e = Shape::from_toml_str(
-        &format!("name = \"x\"\n[sampling]\non_curve = 8\n{GOOD_OUTLINE}"),
-        "bad.toml",
-    )
-    .unwrap_err();
-    assert!(matches!(e, ShapeError::Fit { .. }), "{e:?}");
-    assert!(e.to_string().starts_with("bad.toml: "), "{e}");
-}
-
-#[test]
 fn a_missing_file_and_an_unknown_name_are_clear() {
     let e = Shape::from_file("/nonexistent/dir/shape.toml").unwrap_err();
     assert!(

@@ -562,7 +562,10 @@ impl PyShape {
     }
 
     /// A shape from closed polygon outlines (each `(K, 2)`, K >= 3, m): `on_curve` constraints
-    /// spread along them, `inside` and `outside` ones at `normal_offset` (m) from them.
+    /// spread along them, `inside` and `outside` ones at `normal_offset` (m) from them (shorter
+    /// where the outline is too thin or sharp for it). With `inside = outside = 0` a quarter of
+    /// `on_curve` of each is placed for you. `shape.check` says what the controller will feel,
+    /// and its warnings are issued as `UserWarning`s.
     #[staticmethod]
     #[pyo3(signature = (name, outlines, *, on_curve = 60, inside = 0, outside = 0, normal_offset = 0.5))]
     fn from_polygons(
@@ -595,7 +598,25 @@ impl PyShape {
             .detach(|| catch(|| Shape::from_polygons(name, &polys, &sampling)))
             .map_err(internal)?
             .py()?;
+        warn_fit(py, &inner)?;
         Ok(Self { inner })
+    }
+
+    /// What the controller will feel along the fit, as a dict: `min_gradient` and
+    /// `median_gradient` (|grad f| along the zero contour), `well_depth` (|f| at 0.2 m from
+    /// it over 0.2, 1 for a signed distance), `max_deviation` (m, between contour and outline),
+    /// `pieces` and `warnings` (each naming its fix).
+    #[getter]
+    fn check<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+        let c = &self.inner.check;
+        let d = pyo3::types::PyDict::new(py);
+        d.set_item("min_gradient", c.min_gradient)?;
+        d.set_item("median_gradient", c.median_gradient)?;
+        d.set_item("well_depth", c.well_depth)?;
+        d.set_item("max_deviation", c.max_deviation)?;
+        d.set_item("pieces", c.pieces)?;
+        d.set_item("warnings", c.warnings.clone())?;
+        Ok(d)
     }
 
     /// A circle of radius `r` (m) at (`cx`, `cy`), fitted through `on_curve` points.
@@ -716,4 +737,20 @@ impl PyShape {
             self.inner.constraints.len()
         )
     }
+}
+
+/// Issues each of a fit's warnings as a Python `UserWarning` at the caller's line.
+fn warn_fit(py: Python<'_>, shape: &Shape) -> PyResult<()> {
+    let warnings = py.import("warnings")?;
+    for w in &shape.check.warnings {
+        warnings.call_method1(
+            "warn",
+            (
+                format!("shape '{}': {w}", shape.name),
+                py.get_type::<pyo3::exceptions::PyUserWarning>(),
+                2,
+            ),
+        )?;
+    }
+    Ok(())
 }

@@ -198,14 +198,6 @@ pub(super) fn validate_sampling(s: &Sampling, outlines: usize) -> Result<(), Str
             crate::limits::MAX_REFINE
         ));
     }
-    if s.inside as u128 + s.outside as u128 > s.on_curve as u128 {
-        return Err(format!(
-            "sampling.inside + sampling.outside = {} exceeds sampling.on_curve = {}: the \
-             offsets are placed at on-curve points",
-            s.inside as u128 + s.outside as u128,
-            s.on_curve
-        ));
-    }
     if let Some(ff) = &s.far_field {
         if !(ff.radius.is_finite() && ff.radius > 0.0) {
             return Err(format!(

@@ -74,6 +74,7 @@
 //! letters use 80–101 constraints and `LUIZ` 180 (chosen with `examples/sampling_sweep.rs`).
 //! The ER1 shapes keep the paper's 7 and 14 and trace their ellipses to about 15 cm.
 
+mod check;
 mod format;
 mod geometry;
 mod sampling;
@@ -84,6 +85,7 @@ use crate::contour::Bounds;
 use crate::error::ShapeError;
 use crate::implicit::{Constraint, FitReport, ImplicitFunction};
 
+pub use check::{DELTA as CHECK_DELTA, FitCheck, MIN_WELL_DEPTH, check as check_fit};
 pub use format::{EllipseSpec, ExplicitConstraint, FarField, OutlineSpec, Sampling, ShapeSpec};
 
 /// The shapes shipped with the library: (name, TOML text).
@@ -131,6 +133,9 @@ pub struct Shape {
     pub function: ImplicitFunction,
     /// What the fit measured.
     pub report: FitReport,
+    /// What the controller will feel: the slope and well along the outline, the contour's
+    /// pieces and its distance from the outline, and warnings naming their fix.
+    pub check: FitCheck,
 }
 
 impl Shape {
@@ -315,6 +320,21 @@ fn build(
     origin: &str,
 ) -> Result<Shape, ShapeError> {
     let (constraints, function, report) = sampling::fit(&dense, sampling, explicit, origin)?;
+    let check = check::check(&function, &dense);
+    if check.stray_pieces > 0 {
+        return Err(ShapeError::Invalid {
+            origin: origin.to_string(),
+            message: format!(
+                "the fitted zero contour has {} piece(s) the outline does not have (of {} \
+                 pieces, each farther than {} m from the outline over most of its length), \
+                 where robots would settle: add inside and outside constraints \
+                 (sampling.inside, sampling.outside) or explicit ones where the stray arc lies",
+                check.stray_pieces,
+                check.pieces,
+                check::DELTA
+            ),
+        });
+    }
     Ok(Shape {
         name: name.to_string(),
         source: source.to_string(),
@@ -322,5 +342,6 @@ fn build(
         constraints,
         function,
         report,
+        check,
     })
 }

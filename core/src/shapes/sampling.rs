@@ -1,7 +1,7 @@
 //! Constraint sampling along outlines: on-curve, offset and far-field points, and the fit.
 
 use super::format::{ExplicitConstraint, Sampling, validate_sampling};
-use super::geometry::{bounds_of, contains, signed_distance, turning};
+use super::geometry::{bounds_of, closed_length, contains, signed_distance, turning};
 use crate::error::ShapeError;
 use crate::implicit::{Constraint, FitReport, ImplicitFunction};
 
@@ -18,6 +18,42 @@ pub(super) fn fit(
         message,
     };
     validate_sampling(sampling, dense.len()).map_err(invalid)?;
+    let b = bounds_of(dense);
+    let across = b.width().max(b.height());
+    if (sampling.inside > 0 || sampling.outside > 0) && sampling.normal_offset > across {
+        return Err(invalid(format!(
+            "sampling.normal_offset = {} m is too large for outlines {across:.2} m across",
+            sampling.normal_offset
+        )));
+    }
+    // Offsets closer than 2 cm along the outline would be duplicates of each other.
+    let length: f64 = dense.iter().map(|o| closed_length(o)).sum();
+    let most = (length / 0.02).floor() as usize;
+    for (field, count) in [("inside", sampling.inside), ("outside", sampling.outside)] {
+        if count > most {
+            return Err(invalid(format!(
+                "sampling.{field} = {count} would place {field} constraints less than 2 cm \
+                 apart along the {length:.2} m outline: at most {most}"
+            )));
+        }
+    }
+    // Only on-curve points would fit f = 0 everywhere: place inside and outside ones for the
+    // user, a quarter of the on-curve count each.
+    let placed;
+    let sampling = if sampling.inside == 0
+        && sampling.outside == 0
+        && sampling.far_field.is_none()
+        && explicit.iter().all(|c| c.value == Some(0.0))
+    {
+        placed = Sampling {
+            inside: (sampling.on_curve / 4).max(1),
+            outside: (sampling.on_curve / 4).max(1),
+            ..sampling.clone()
+        };
+        &placed
+    } else {
+        sampling
+    };
     let total = [
         sampling.on_curve,
         sampling.inside,
@@ -85,7 +121,7 @@ pub(super) fn fit(
     let mut best: Option<(f64, Vec<Constraint>, ImplicitFunction, FitReport)> = None;
     for iteration in 0..=sampling.refine {
         let on = place_on_curve(dense, sampling.on_curve, &density);
-        let constraints = match offset_constraints(dense, &on, sampling) {
+        let constraints = match offset_constraints(dense, &on, &sampling, &base) {
             Ok(mut c) => {
                 c.extend_from_slice(&fixed);
                 c
@@ -182,6 +218,7 @@ fn offset_constraints(
     dense: &[Vec<[f64; 2]>],
     on: &[OnCurve],
     sampling: &Sampling,
+    density: &[Vec<f64>],
 ) -> Result<Vec<Constraint>, String> {
     let mut constraints: Vec<Constraint> =
         on.iter().map(|p| Constraint::new(p.x, p.y, 0.0)).collect();
@@ -196,30 +233,53 @@ fn offset_constraints(
         } else {
             0.0
         };
+        // More offsets than on-curve points: their own anchors, spread the same way.
+        let anchors;
+        let at: &[OnCurve] = if count > on.len() {
+            anchors = place_on_curve(dense, count, density);
+            &anchors
+        } else {
+            on
+        };
         for i in 0..count {
-            let k = (((i as f64 + phase) * on.len() as f64 / count as f64).floor() as usize)
-                .min(on.len() - 1);
-            let p = &on[k];
-            let (nx, ny) = oriented_normal(dense, p, sign);
-            let (x, y) = (
-                p.x + sampling.normal_offset * nx,
-                p.y + sampling.normal_offset * ny,
-            );
-            let sd = signed_distance(dense, x, y);
-            if sd * sign < 0.25 * sampling.normal_offset {
+            let k = (((i as f64 + phase) * at.len() as f64 / count as f64).floor() as usize)
+                .min(at.len() - 1);
+            // Where the outline is too thin or too sharp for the full offset (a cusp, a tip,
+            // a neck), a shorter one that fits; none fits only at the very point of a cusp,
+            // and that pin is left out.
+            if let Some((x, y, sd)) = fitting_offset(dense, &at[k], sign, sampling.normal_offset) {
+                constraints.push(Constraint::new(x, y, sd));
+            } else if count == 1 {
                 return Err(format!(
-                    "generated {kind} constraint {i} at ({x:.3}, {y:.3}) m is only {:.3} m from \
-                     the outline, on the {} side: normal_offset {} m is too large for the \
-                     outline there",
-                    sd.abs(),
-                    if sd < 0.0 { "inside" } else { "outside" },
+                    "no {kind} constraint fits within {} m of the outline: it has no {kind}",
                     sampling.normal_offset
                 ));
             }
-            constraints.push(Constraint::new(x, y, sd));
         }
+        let _ = kind;
     }
     Ok(constraints)
+}
+
+/// The first of the offsets `d, 0.7 d, 0.5 d, …, d/8` along the outline's normal at `p` (to the
+/// `sign` side) whose point lies at least a quarter of its offset from the outline on that
+/// side, with its signed distance.
+fn fitting_offset(
+    dense: &[Vec<[f64; 2]>],
+    p: &OnCurve,
+    sign: f64,
+    d: f64,
+) -> Option<(f64, f64, f64)> {
+    let (nx, ny) = oriented_normal(dense, p, sign);
+    [1.0, 0.7, 0.5, 0.35, 0.25, 0.18, 0.125]
+        .iter()
+        .map(|s| s * d)
+        .map(|o| {
+            let (x, y) = (p.x + o * nx, p.y + o * ny);
+            (x, y, signed_distance(dense, x, y), o)
+        })
+        .find(|&(_, _, sd, o)| sd * sign >= 0.25 * o)
+        .map(|(x, y, sd, _)| (x, y, sd))
 }
 
 /// An on-curve sample: position and the outline it lies on, with its dense index.
