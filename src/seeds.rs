@@ -125,6 +125,15 @@ pub struct PhaseStats {
     pub median_robots_per_contour: Vec<f64>,
 }
 
+/// A median count: whole as an integer (`50`), else with its half (`30.5`).
+fn fmt_count(c: f64) -> String {
+    if c.fract() == 0.0 {
+        format!("{c:.0}")
+    } else {
+        format!("{c:.1}")
+    }
+}
+
 fn median(v: &mut [f64]) -> Option<f64> {
     if v.is_empty() {
         return None;
@@ -234,7 +243,7 @@ pub fn table(s: &Scenario, seeds: &[u64], runs: &[SeedRun], stats: &[PhaseStats]
     for p in stats {
         let _ = writeln!(
             o,
-            "| {} | {:.0} | {}/{} | {} | {} | {} | {} | {} | {} | {}/{} | {:?} |",
+            "| {} | {:.0} | {}/{} | {} | {} | {} | {} | {} | {} | {}/{} | [{}] |",
             p.shape,
             p.length_s,
             p.converged,
@@ -250,6 +259,10 @@ pub fn table(s: &Scenario, seeds: &[u64], runs: &[SeedRun], stats: &[PhaseStats]
             p.all_contours_held,
             p.seeds,
             p.median_robots_per_contour
+                .iter()
+                .map(|&c| fmt_count(c))
+                .collect::<Vec<_>>()
+                .join(", ")
         );
     }
     let _ = writeln!(
@@ -518,6 +531,12 @@ mod tests {
         assert_eq!(parse_seeds("5, 2,9").unwrap(), vec![5, 2, 9]);
         assert!(parse_seeds("4..1").is_err());
         assert!(parse_seeds("x").is_err());
+    }
+
+    #[test]
+    fn median_counts_print_whole_counts_as_integers() {
+        assert_eq!(fmt_count(50.0), "50");
+        assert_eq!(fmt_count(30.5), "30.5");
     }
 
     #[test]

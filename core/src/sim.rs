@@ -294,6 +294,18 @@ impl<P: Plant> Runner<P> {
         self.steps as f64 * self.settings.control_dt
     }
 
+    /// `t` as a whole number of controller periods over the controller rate, the nearest
+    /// double to the decimal a table prints (9.3, not 9.299999999999997).
+    pub fn on_period(&self, t: f64) -> f64 {
+        let hz = 1.0 / self.settings.control_dt;
+        let hz = if (hz - hz.round()).abs() < 1e-9 {
+            hz.round()
+        } else {
+            hz
+        };
+        (t * hz).round() / hz
+    }
+
     /// Macro steps taken.
     pub fn steps(&self) -> u64 {
         self.steps
@@ -423,9 +435,12 @@ impl<P: Plant> Runner<P> {
         };
         PhaseSummary {
             shape: name,
-            start_s: start,
-            end_s: self.time(),
-            convergence_time_s: self.tracker.converged_since().map(|t| (t - start).max(0.0)),
+            start_s: self.on_period(start),
+            end_s: self.on_period(self.time()),
+            convergence_time_s: self
+                .tracker
+                .converged_since()
+                .map(|t| self.on_period((t - start).max(0.0))),
             fraction_within_delta: m.fraction_within,
             delta_m: delta,
             spacing_cv: cv,
@@ -642,7 +657,10 @@ pub fn resolve_schedule(s: &Scenario) -> Result<ResolvedSchedule, ScenarioError>
     });
     let built: Vec<Result<Shape, _>> = first_use
         .par_iter()
-        .map(|e| Shape::load(e.shape.get_ref()))
+        .map(|e| match s.provided_shapes.get(e.shape.get_ref()) {
+            Some(shape) => Ok(shape.clone()),
+            None => Shape::load(&s.shape_location(e.shape.get_ref())),
+        })
         .collect();
     let mut library: Vec<LibraryEntry> = Vec::with_capacity(built.len());
     let mut shapes: Vec<Shape> = Vec::with_capacity(built.len());

@@ -121,7 +121,7 @@ pub(super) fn fit(
     let mut best: Option<(f64, Vec<Constraint>, ImplicitFunction, FitReport)> = None;
     for iteration in 0..=sampling.refine {
         let on = place_on_curve(dense, sampling.on_curve, &density);
-        let constraints = match offset_constraints(dense, &on, &sampling, &base) {
+        let constraints = match offset_constraints(dense, &on, sampling, &base, iteration > 0) {
             Ok(mut c) => {
                 c.extend_from_slice(&fixed);
                 c
@@ -219,6 +219,7 @@ fn offset_constraints(
     on: &[OnCurve],
     sampling: &Sampling,
     density: &[Vec<f64>],
+    strict: bool,
 ) -> Result<Vec<Constraint>, String> {
     let mut constraints: Vec<Constraint> =
         on.iter().map(|p| Constraint::new(p.x, p.y, 0.0)).collect();
@@ -247,7 +248,13 @@ fn offset_constraints(
             // Where the outline is too thin or too sharp for the full offset (a cusp, a tip,
             // a neck), a shorter one that fits; none fits only at the very point of a cusp,
             // and that pin is left out.
-            if let Some((x, y, sd)) = fitting_offset(dense, &at[k], sign, sampling.normal_offset) {
+            // A refinement step keeps only placements where every offset fits in full, so
+            // that a refined shape is the one its authored placement leads to.
+            let found = fitting_offset(dense, &at[k], sign, sampling.normal_offset);
+            if strict && found.is_none_or(|f| f.3) {
+                return Err(format!("{kind} offset {i} does not fit in full"));
+            }
+            if let Some((x, y, sd, _)) = found {
                 constraints.push(Constraint::new(x, y, sd));
             } else if count == 1 {
                 return Err(format!(
@@ -256,20 +263,19 @@ fn offset_constraints(
                 ));
             }
         }
-        let _ = kind;
     }
     Ok(constraints)
 }
 
 /// The first of the offsets `d, 0.7 d, 0.5 d, …, d/8` along the outline's normal at `p` (to the
 /// `sign` side) whose point lies at least a quarter of its offset from the outline on that
-/// side, with its signed distance.
+/// side, with its signed distance and whether it is shorter than `d`.
 fn fitting_offset(
     dense: &[Vec<[f64; 2]>],
     p: &OnCurve,
     sign: f64,
     d: f64,
-) -> Option<(f64, f64, f64)> {
+) -> Option<(f64, f64, f64, bool)> {
     let (nx, ny) = oriented_normal(dense, p, sign);
     [1.0, 0.7, 0.5, 0.35, 0.25, 0.18, 0.125]
         .iter()
@@ -279,7 +285,7 @@ fn fitting_offset(
             (x, y, signed_distance(dense, x, y), o)
         })
         .find(|&(_, _, sd, o)| sd * sign >= 0.25 * o)
-        .map(|(x, y, sd, _)| (x, y, sd))
+        .map(|(x, y, sd, o)| (x, y, sd, o < d))
 }
 
 /// An on-curve sample: position and the outline it lies on, with its dense index.
