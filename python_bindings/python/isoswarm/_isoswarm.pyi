@@ -306,7 +306,7 @@ class PhaseSummary(TypedDict):
 class Simulation:
     """A scenario's plant and controller coupled by the native run loop."""
 
-    def __init__(self, shapes: Sequence[StrPath | Shape] | None = None, *, robots: int = 30,
+    def __init__(self, shapes: Sequence[str] | None = None, *, robots: int = 30,
                  model: Literal["point-mass", "er1"] = "point-mass", seed: int = 0, duration: float = 60.0,
                  switch_every: float = 30.0, region: float = 8.0, arena: float = 12.0,
                  controller: dict[str, Any] | None = None, controller_hz: float = 10.0,
