@@ -139,7 +139,7 @@ enum Command {
     },
 }
 
-#[derive(clap::Args, Default)]
+#[derive(clap::Args)]
 struct RunArgs {
     /// Scenario name (shipped) or path to a scenario TOML file.
     scenario: Option<String>,
@@ -175,6 +175,16 @@ struct RunArgs {
     /// Width of the phase figures in pixels.
     #[arg(long, default_value_t = isoswarm_figures::DEFAULT_WIDTH)]
     width: u32,
+}
+
+impl Default for RunArgs {
+    /// `isoswarm run` with no arguments, as clap fills it in (its defaults live in one place).
+    fn default() -> Self {
+        use clap::{Args as _, FromArgMatches as _};
+        let cmd = RunArgs::augment_args(clap::Command::new("run"));
+        RunArgs::from_arg_matches(&cmd.get_matches_from(["run"]))
+            .expect("`run` parses with no arguments")
+    }
 }
 
 #[derive(clap::Args)]
@@ -490,6 +500,16 @@ fn render_gif(
     use isoswarm_trace::read::{TraceEvent, TraceReader};
     if fps == 0 || fps > 100 || !(240..=4096).contains(&width) {
         bail!("--fps must be between 1 and 100 and --width between 240 and 4096");
+    }
+    // It writes GIF only: a picture named .png holding a GIF would mislead every viewer.
+    if !out
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("gif"))
+    {
+        bail!(
+            "--out {}: render writes an animated GIF; name the file .gif",
+            out.display()
+        );
     }
     if isoswarm_trace::output::same_file(out, trace) {
         bail!(
