@@ -21,7 +21,7 @@ pub const MIN_WELL_DEPTH: f64 = 0.25;
 /// Spacing (m) of the samples along the outline and along the contour.
 const SAMPLE: f64 = 0.05;
 
-/// What the fit measured against its outline. See the [module docs](self).
+/// What the fit measured against its outline.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FitCheck {
     /// Smallest |∇f| along the zero contour's pieces that follow the outline (1 for a signed
