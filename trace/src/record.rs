@@ -921,8 +921,8 @@ impl Recorder {
             publish_time: ns,
         };
         *seq = seq.wrapping_add(1);
+        let latch = std::mem::take(&mut self.latch_next) || crate::live::latched_topic(context);
         if let Some(live) = &self.live {
-            let latch = std::mem::take(&mut self.latch_next) || crate::live::latched_topic(context);
             live.log(context, &self.buf, ns, latch);
         }
         let mut spare = self
