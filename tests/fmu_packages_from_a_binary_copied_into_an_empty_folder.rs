@@ -5,6 +5,9 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+mod cli_support;
+use cli_support::without_progress;
+
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("isoswarm-installed-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -87,13 +90,4 @@ fn a_copied_binary_without_the_library_says_where_it_looked() {
         "{err}"
     );
     assert_eq!(names(&d), ["isoswarm"]);
-}
-
-/// stderr without the set-up progress lines (a stage over a second on a loaded machine).
-fn without_progress(stderr: &[u8]) -> String {
-    String::from_utf8_lossy(stderr)
-        .lines()
-        .filter(|l| !l.starts_with("set-up: "))
-        .map(|l| format!("{l}\n"))
-        .collect()
 }

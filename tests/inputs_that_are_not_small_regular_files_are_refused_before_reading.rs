@@ -6,6 +6,9 @@ use std::path::PathBuf;
 use std::process::{Command, Stdio};
 use std::time::Duration;
 
+mod cli_support;
+use cli_support::without_progress;
+
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("isoswarm-inputs-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -115,13 +118,4 @@ fn a_device_or_fifo_given_as_the_poses_to_import_is_refused() {
         );
     }
     assert!(!out.exists());
-}
-
-/// stderr without the set-up progress lines (a stage over a second on a loaded machine).
-fn without_progress(stderr: &[u8]) -> String {
-    String::from_utf8_lossy(stderr)
-        .lines()
-        .filter(|l| !l.starts_with("set-up: "))
-        .map(|l| format!("{l}\n"))
-        .collect()
 }

@@ -6,6 +6,9 @@ use std::os::unix::fs::FileTypeExt as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+mod cli_support;
+use cli_support::without_progress;
+
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("isoswarm-outputs-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -108,13 +111,4 @@ fn render_refuses_an_extension_it_does_not_write() {
     assert_eq!(code, Some(1), "{err}");
     assert!(err.contains("name the file .gif"), "{err}");
     assert!(!png.exists());
-}
-
-/// stderr without the set-up progress lines (a stage over a second on a loaded machine).
-fn without_progress(stderr: &[u8]) -> String {
-    String::from_utf8_lossy(stderr)
-        .lines()
-        .filter(|l| !l.starts_with("set-up: "))
-        .map(|l| format!("{l}\n"))
-        .collect()
 }

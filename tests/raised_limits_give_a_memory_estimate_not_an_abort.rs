@@ -5,6 +5,9 @@
 use std::path::PathBuf;
 use std::process::Command;
 
+mod cli_support;
+use cli_support::without_progress;
+
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("isoswarm-memory-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -110,13 +113,4 @@ fn an_unreadable_memory_budget_is_named() {
     );
     assert_eq!(code, Some(1), "{err}");
     assert!(err.contains("ISOSWARM_MAX_MEMORY = \"lots\""), "{err}");
-}
-
-/// stderr without the set-up progress lines (a stage over a second on a loaded machine).
-fn without_progress(stderr: &[u8]) -> String {
-    String::from_utf8_lossy(stderr)
-        .lines()
-        .filter(|l| !l.starts_with("set-up: "))
-        .map(|l| format!("{l}\n"))
-        .collect()
 }

@@ -3,6 +3,9 @@
 
 use std::process::Command;
 
+mod cli_support;
+use cli_support::without_progress;
+
 fn seeds(list: &str) -> (Option<i32>, String) {
     let d = std::env::temp_dir().join(format!("isoswarm-seedlist-{}", std::process::id()));
     let out = Command::new(env!("CARGO_BIN_EXE_isoswarm"))
@@ -39,13 +42,4 @@ fn a_seed_listed_twice_is_refused() {
     let (code, err) = seeds("1,1");
     assert_eq!(code, Some(1), "{err}");
     assert!(err.contains("seed 1 is listed twice"), "{err}");
-}
-
-/// stderr without the set-up progress lines (a stage over a second on a loaded machine).
-fn without_progress(stderr: &[u8]) -> String {
-    String::from_utf8_lossy(stderr)
-        .lines()
-        .filter(|l| !l.starts_with("set-up: "))
-        .map(|l| format!("{l}\n"))
-        .collect()
 }
