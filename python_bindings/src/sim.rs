@@ -339,7 +339,11 @@ impl PySimulation {
                 // One step at a time is never paced: the caller sets the pace.
                 if let Some(l) = live.as_ref() {
                     l.broadcast_time((r.time() * 1e9).round() as u64);
-                    isoswarm_run::live::serve_requests(l, r);
+                    isoswarm_run::live::serve_requests(
+                        l,
+                        r,
+                        &isoswarm_run::steer::drawings_in_memory(r, "python"),
+                    );
                 }
                 Ok(m)
             }))

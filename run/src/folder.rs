@@ -11,6 +11,7 @@ use isoswarm_core::sim::{Plant, Runner};
 use isoswarm_trace::record::{self, RecordOptions, Recorder, RecordingMeta, RecordingSummary};
 use isoswarm_world::Er1Params;
 
+use crate::draw::Drawings;
 use crate::live::{Live, Pacer};
 use crate::steer::{self, Slots};
 use crate::summary::{RunSummary, WallTime};
@@ -132,6 +133,7 @@ where
     )?;
     let mut phase_ends = Vec::new();
     let mut pacer = Pacer::new();
+    let drawings = Drawings::new(Some(out), s.arena, runner.robot_diameter(), &s.name);
     if let Some(l) = &live {
         rec.stream_to(l.server);
         l.server.set_parameters(steer::tunable_parameters(&runner));
@@ -147,7 +149,7 @@ where
             wall_s: started.elapsed().as_secs_f64(),
         });
         if let Some(l) = &live {
-            pacer.between_steps(l.server, r, stop);
+            pacer.between_steps(l.server, r, stop, &drawings);
         }
         // A steered switch ends the phase now: its end is read after the viewers' requests.
         if let Some(p) = r.phase()

@@ -28,6 +28,7 @@
 //! [`Scenario::apply`]: isoswarm_core::scenario::Scenario::apply
 
 mod coupled;
+pub mod draw;
 mod folder;
 pub mod live;
 pub mod steer;

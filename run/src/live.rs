@@ -10,6 +10,7 @@ use isoswarm_core::scenario::Scenario;
 use isoswarm_core::sim::{Plant, Runner};
 use isoswarm_trace::live::{LiveError, LiveOptions, LiveServer, StatusLevel};
 
+use crate::draw::Drawings;
 use crate::steer::{self, Slots};
 
 /// The longest sleep between two looks at the stop flag and the viewers' requests.
@@ -40,8 +41,11 @@ pub fn serve(
     let server = LiveServer::start(&opts, Vec::new(), Vec::new())?;
     server.set_speed(speed);
     let bound = server.addr();
+    let page = server
+        .page_url()
+        .map_or(String::new(), |u| format!("; page to watch and draw: {u}"));
     let line = format!(
-        "live: ws://{bound} (in Foxglove: Open connection, Foxglove WebSocket, this URL); {}",
+        "live: ws://{bound} (in Foxglove: Open connection, Foxglove WebSocket, this URL){page}; {}",
         opts.reach(bound)
     );
     Ok((server, line))
@@ -77,22 +81,28 @@ impl Pacer {
         server: &LiveServer,
         r: &mut Runner<P>,
         stop: &AtomicBool,
+        drawings: &Drawings,
     ) where
         Runner<P>: Slots,
     {
         let entered = Instant::now();
-        self.wait(server, r, stop);
+        self.wait(server, r, stop, drawings);
         self.waited += entered.elapsed();
     }
 
-    fn wait<P: Plant>(&mut self, server: &LiveServer, r: &mut Runner<P>, stop: &AtomicBool)
-    where
+    fn wait<P: Plant>(
+        &mut self,
+        server: &LiveServer,
+        r: &mut Runner<P>,
+        stop: &AtomicBool,
+        drawings: &Drawings,
+    ) where
         Runner<P>: Slots,
     {
         let t = r.time();
         server.broadcast_time((t * 1e9).round() as u64);
         loop {
-            serve_requests(server, r);
+            serve_requests(server, r, drawings);
             if stop.load(Ordering::Relaxed) {
                 return;
             }
@@ -122,14 +132,14 @@ impl Pacer {
     }
 }
 
-/// Applies every waiting request to the run and answers it; the viewers then see the new
-/// parameter values and a status line.
-pub fn serve_requests<P: Plant>(server: &LiveServer, r: &mut Runner<P>)
+/// Applies every waiting request to the run and answers it (drawings fitted and kept as
+/// `drawings` say); the viewers then see the new parameter values and a status line.
+pub fn serve_requests<P: Plant>(server: &LiveServer, r: &mut Runner<P>, drawings: &Drawings)
 where
     Runner<P>: Slots,
 {
     while let Some(req) = server.next_request() {
-        match steer::apply(r, &req.steer) {
+        match steer::apply_with(r, &req.steer, drawings) {
             Ok(done) => {
                 // Before the answer, so that a parameter request is answered with the new values.
                 server.set_parameters(steer::tunable_parameters(r));

@@ -15,6 +15,9 @@ use isoswarm_core::{LibraryEntry, SwarmController};
 use isoswarm_trace::live::{Steer, TunableParameter};
 use isoswarm_world::{Er1Plant, RobotId, RobotPose};
 
+use crate::draw::Drawings;
+use isoswarm_core::contour::Bounds;
+
 /// The run setting listed with the controller's tunable parameters: δ of the metrics (m).
 pub const DELTA: &str = "metrics.delta";
 
@@ -28,6 +31,8 @@ pub trait Slots {
     fn remove_robot(&mut self, slot: usize) -> Result<(), String>;
     /// Whether `slot` holds a robot now (the plant's truth may say so only after a step).
     fn occupied(&self, slot: usize) -> bool;
+    /// A robot's size across (m): no drawn outline may be narrower.
+    fn robot_diameter(&self) -> f64;
 }
 
 fn check_pose(x: f64, y: f64, theta: f64) -> Result<(), String> {
@@ -79,6 +84,10 @@ impl Slots for Runner<PointMassWorld> {
             .copied()
             .unwrap_or(false)
     }
+
+    fn robot_diameter(&self) -> f64 {
+        2.0 * self.plant.params.radius
+    }
 }
 
 impl Slots for Runner<Er1Plant> {
@@ -109,6 +118,11 @@ impl Slots for Runner<Er1Plant> {
 
     fn occupied(&self, slot: usize) -> bool {
         slot < self.plant.world.slot_count() && self.plant.world.is_active(RobotId(slot as u32))
+    }
+
+    fn robot_diameter(&self) -> f64 {
+        let r = &self.plant.world.config().robot;
+        r.footprint_length.max(r.footprint_width)
     }
 }
 
@@ -254,13 +268,105 @@ pub fn shape_names(c: &SwarmController) -> Vec<String> {
     names
 }
 
+/// The drawings of a run with no folder: kept in its library and trace, within the run's
+/// metric bounds (or anywhere, when it has none).
+pub fn drawings_in_memory<P>(r: &Runner<P>, run: &str) -> Drawings
+where
+    Runner<P>: Slots,
+{
+    let arena = r.settings.metric_bounds.unwrap_or(Bounds {
+        min_x: -1e6,
+        min_y: -1e6,
+        max_x: 1e6,
+        max_y: 1e6,
+    });
+    Drawings::new(None, arena, r.robot_diameter(), run)
+}
+
+/// A warning when the swarm is too many for an outline `length` m long: robots spread to
+/// about three quarters of the repulsion range apart (two robot sizes without repulsion).
+fn crowding<P>(r: &Runner<P>, length: f64) -> Option<String>
+where
+    Runner<P>: Slots,
+{
+    let robots = (0..r.controller.robots())
+        .filter(|&i| r.occupied(i))
+        .count();
+    let p = r.controller.params();
+    let apart = if p.repulsion.enabled {
+        0.75 * p.repulsion.range
+    } else {
+        2.0 * r.robot_diameter()
+    };
+    let need = robots as f64 * apart;
+    (length < need).then(|| {
+        format!(
+            "the outline is {length:.1} m long; {robots} robots about {apart:.1} m apart need \
+             about {need:.0} m: some will not reach it (draw it larger, or remove robots)"
+        )
+    })
+}
+
 /// Applies `steer` to the run; what it changes takes effect at the next step. Returns what
-/// was done, or why nothing was.
+/// was done, or why nothing was. A drawing is kept in memory ([`drawings_in_memory`]).
 pub fn apply<P: Plant>(r: &mut Runner<P>, steer: &Steer) -> Result<String, String>
 where
     Runner<P>: Slots,
 {
+    let drawings = drawings_in_memory(r, "");
+    apply_with(r, steer, &drawings)
+}
+
+/// [`apply`], with drawings fitted within and kept as `drawings` say.
+pub fn apply_with<P: Plant>(
+    r: &mut Runner<P>,
+    steer: &Steer,
+    drawings: &Drawings,
+) -> Result<String, String>
+where
+    Runner<P>: Slots,
+{
     match steer {
+        Steer::Draw { outlines, stroke } => {
+            let taken: Vec<String> = r
+                .controller
+                .library()
+                .iter()
+                .map(|e| e.name.clone())
+                .collect();
+            let drawn = drawings.fit(r.time(), outlines, *stroke, &taken)?;
+            let name = drawn.shape.name.clone();
+            let index = r.controller.add_shape(LibraryEntry {
+                name: name.clone(),
+                function: drawn.shape.function.clone(),
+            });
+            // A drawing is in world coordinates: no formation transform applies to it.
+            let t = Similarity::default();
+            r.switch_now(name.clone(), index, t);
+            let pieces = drawn.shape.check.pieces;
+            let mut done = format!(
+                "switching to {name} ({} outline{}, {} constraints, {pieces} contour piece{})",
+                outlines.len(),
+                if outlines.len() == 1 { "" } else { "s" },
+                drawn.shape.constraints.len(),
+                if pieces == 1 { "" } else { "s" }
+            );
+            if let Some(f) = &drawn.file {
+                done.push_str(&format!("; kept as {}", f.display()));
+            }
+            for w in drawn
+                .shape
+                .check
+                .warnings
+                .iter()
+                .cloned()
+                .chain(crowding(r, drawn.shape.outline_length()))
+            {
+                done.push_str("; warning: ");
+                done.push_str(&w);
+            }
+            Ok(done)
+        }
         Steer::SetParameters(values) => set_parameters(r, values),
         Steer::Switch { shape } => {
             let (index, entry) = find_shape(&r.controller, shape)?;

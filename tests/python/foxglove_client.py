@@ -1,6 +1,6 @@
 """A small client of the Foxglove WebSocket protocol (subprotocol ``foxglove.sdk.v1``), written
 from the protocol's specification for the live-server tests: JSON control messages, binary
-message data, time, service responses and playback state."""
+message data, time, service responses and playback state, and publishing on client channels."""
 
 from __future__ import annotations
 
@@ -125,6 +125,15 @@ class FoxgloveClient:
     def reply(self, call: int, timeout: float = 10.0) -> tuple[bool, Any]:
         assert self.pump(lambda: call in self.responses, timeout), f"no answer to call {call}"
         return self.responses[call]
+
+    def advertise(self, channel: int, topic: str, schema_name: str, encoding: str = "json") -> None:
+        """Advertises a client channel to publish on (the server must offer clientPublish)."""
+        self.ws.send(json.dumps({"op": "advertise", "channels": [
+            {"id": channel, "topic": topic, "encoding": encoding, "schemaName": schema_name}]}))
+
+    def publish(self, channel: int, payload: dict[str, Any] | bytes) -> None:
+        data = payload if isinstance(payload, bytes) else json.dumps(payload).encode()
+        self.ws.send(struct.pack("<BI", 1, channel) + data)
 
     def playback_control(self, pause: bool, speed: float, request_id: str) -> None:
         rid = request_id.encode()

@@ -10,10 +10,8 @@ from __future__ import annotations
 
 import json
 import os
-import re
 import socket
 import subprocess
-import time
 from pathlib import Path
 
 import pytest
@@ -22,48 +20,15 @@ from foxglove_schemas_protobuf.Grid_pb2 import Grid
 from mcap.reader import make_reader
 
 from foxglove_client import FoxgloveClient
+from live_run import REPO, LiveRun, isoswarm_binary
 
-REPO = Path(__file__).resolve().parents[2]
 DURATION = 80.0
 SPEED = "4"
 
 
-def isoswarm_binary() -> list[str]:
-    prebuilt = os.environ.get("ISOSWARM_RELEASE_DIR")  # set by scripts/test-all.sh
-    if prebuilt:
-        return [str(Path(prebuilt) / "isoswarm")]
-    return ["cargo", "run", "--release", "-q", "-p", "isoswarm", "--"]
-
-
-class LiveRun:
-    def __init__(self, out: Path) -> None:
-        self.out = out
-        self.proc = subprocess.Popen(
-            isoswarm_binary() + ["run", "grasp", "--duration", str(DURATION), "--out", str(out),
-                                 "--live", "127.0.0.1:0", "--speed", SPEED],
-            cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        line = ""
-        deadline = time.monotonic() + 600
-        while time.monotonic() < deadline:
-            line = self.proc.stdout.readline()
-            if line.startswith("live: "):
-                break
-            if not line and self.proc.poll() is not None:
-                raise RuntimeError(f"isoswarm run --live ended: {self.proc.stderr.read()}")
-        m = re.search(r"ws://([0-9.]+):(\d+)", line)
-        assert m, line
-        self.url = f"ws://{m.group(1)}:{m.group(2)}"
-        self.port = int(m.group(2))
-        self.line = line
-
-    def finish(self, timeout: float = 600) -> tuple[int, str, str]:
-        out, err = self.proc.communicate(timeout=timeout)
-        return self.proc.returncode, out, err
-
-
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
-    r = LiveRun(tmp_path_factory.mktemp("live") / "out")
+    r = LiveRun(tmp_path_factory.mktemp("live") / "out", DURATION, SPEED)
     yield r
     if r.proc.poll() is None:
         r.proc.kill()

@@ -4,7 +4,8 @@
 //! panel; the controller's channels carry protobuf schemas generated from its variable table),
 //! [`read`] streams them back, [`replay`] feeds a trace's recorded inputs to a fresh
 //! controller and compares every output, and [`import`] runs the controller open-loop on poses
-//! that other tools logged. The run loop and the controller live in `isoswarm-core`, which
+//! that other tools logged; [`live`] serves a running trace to Foxglove and takes its
+//! viewers' requests, and [`page`] serves the page a browser watches and draws from. The run loop and the controller live in `isoswarm-core`, which
 //! knows no file format; this crate is the only one that links the MCAP writer.
 //!
 //! ```
@@ -33,6 +34,7 @@
 pub mod import;
 pub mod live;
 pub mod output;
+pub mod page;
 mod proto;
 pub mod read;
 pub mod record;

@@ -26,13 +26,14 @@ use std::time::{Duration, Instant};
 
 use foxglove::websocket::service::{Request as ServiceRequest, Responder, Service, ServiceSchema};
 use foxglove::websocket::{
-    Capability, ChannelView, Client, ClientId, Parameter, ParameterHandler, ParameterValue,
-    PlaybackCommand, PlaybackControlRequest, PlaybackState, PlaybackStatus, ServerListener,
-    SetParametersResponder, Status,
+    Capability, ChannelView, Client, ClientChannel, ClientId, Parameter, ParameterHandler,
+    ParameterValue, PlaybackCommand, PlaybackControlRequest, PlaybackState, PlaybackStatus,
+    ServerListener, SetParametersResponder, Status,
 };
 use foxglove::{
     Context, PartialMetadata, RawChannel, Schema, WebSocketServer, WebSocketServerHandle,
 };
+use isoswarm_core::shapes::{MAX_DRAWN_POINTS, Stroke};
 use serde::Deserialize;
 
 use crate::record::{ChannelSpec, topics};
@@ -49,6 +50,15 @@ const QUEUE: usize = 64;
 const BACKLOG: usize = 256;
 /// The largest service request accepted (bytes).
 pub const MAX_REQUEST_BYTES: usize = 64 * 1024;
+/// The largest drawing accepted by `/draw_shape` (bytes): room for
+/// [`MAX_DRAWN_POINTS`] points written to the millimetre.
+pub const MAX_DRAWING_BYTES: usize = 1 << 20;
+/// The topic a viewer publishes clicked points on (the Foxglove 3D panel's default).
+pub const CLICK_TOPIC: &str = "/clicked_point";
+/// The live-only topic showing the outlines being clicked (a `foxglove.SceneUpdate`).
+pub const DRAWING_TOPIC: &str = "/drawing";
+/// A click this close (m) to an outline's first point closes it.
+pub const CLOSE_RADIUS: f64 = 0.4;
 
 /// Why the live server could not start.
 #[derive(Debug, thiserror::Error)]
@@ -177,12 +187,22 @@ pub enum Steer {
         /// The slot.
         slot: usize,
     },
+    /// Fit the outlines drawn (m, each closed by itself) as one shape, switch to it and keep
+    /// it (see [`isoswarm_core::shapes::drawn_spec`] for what a drawing must be).
+    Draw {
+        /// The closed outlines, each a list of points.
+        outlines: Vec<Vec<[f64; 2]>>,
+        /// How the points join.
+        stroke: Stroke,
+    },
 }
 
 /// How a request is answered.
 enum Reply {
     Service(Responder),
     Parameters(SetParametersResponder),
+    /// Points clicked in a viewer's 3D panel: told through status lines to that viewer.
+    Clicks(Client),
 }
 
 /// One viewer request, waiting for the run loop.
@@ -220,6 +240,8 @@ impl Request {
                 let values = self.shared.parameters();
                 r.respond(values);
             }
+            // The run loop tells every viewer what was done, this one included.
+            Reply::Clicks(_) => {}
         }
     }
 
@@ -231,6 +253,11 @@ impl Request {
                 r.client().send_error(message.to_string());
                 let values = self.shared.parameters();
                 r.respond(values);
+            }
+            Reply::Clicks(client) => {
+                // The outline that failed is dropped; the drawing keeps those before it.
+                self.shared.clicks_refused(client.id());
+                client.send_status(Status::error(message));
             }
         }
     }
@@ -270,6 +297,19 @@ struct Latched {
     by_topic: BTreeMap<&'static str, (u64, Vec<u8>)>,
 }
 
+/// The outlines one viewer is clicking: the open one, and those closed since its drawing began.
+#[derive(Default)]
+struct Clicks {
+    open: Vec<[f64; 2]>,
+    closed: Vec<Vec<[f64; 2]>>,
+}
+
+impl Clicks {
+    fn points(&self) -> usize {
+        self.open.len() + self.closed.iter().map(Vec::len).sum::<usize>()
+    }
+}
+
 /// A token bucket per client.
 struct Bucket {
     tokens: f64,
@@ -287,6 +327,8 @@ struct Shared {
     channels: Mutex<BTreeMap<&'static str, Arc<RawChannel>>>,
     buckets: Mutex<HashMap<ClientId, Bucket>>,
     shapes: Mutex<Vec<String>>,
+    clicks: Mutex<HashMap<ClientId, Clicks>>,
+    drawing: Mutex<Option<Arc<RawChannel>>>,
 }
 
 impl Shared {
@@ -331,6 +373,114 @@ impl Shared {
     }
 }
 
+impl Shared {
+    /// A point clicked by `client`: it extends the open outline, or closes it when near its
+    /// first point, and the drawing so far is queued for fitting.
+    fn click(&self, client: Client, x: f64, y: f64) {
+        if !(x.is_finite() && y.is_finite()) {
+            client.send_status(Status::error(format!(
+                "clicked point ({x}, {y}) is not finite"
+            )));
+            return;
+        }
+        let outlines = {
+            let mut all = lock(&self.clicks);
+            let c = all.entry(client.id()).or_default();
+            if c.points() >= MAX_DRAWN_POINTS {
+                client.send_status(Status::error(format!(
+                    "a drawing of {MAX_DRAWN_POINTS} points is the most: call /new_drawing to \
+                     start again"
+                )));
+                return;
+            }
+            let closes = c.open.len() >= 3
+                && c.open
+                    .first()
+                    .is_some_and(|p| (p[0] - x).hypot(p[1] - y) <= CLOSE_RADIUS);
+            if closes {
+                let outline = std::mem::take(&mut c.open);
+                c.closed.push(outline);
+                Some(c.closed.clone())
+            } else {
+                c.open.push([x, y]);
+                None
+            }
+        };
+        self.publish_drawing();
+        match outlines {
+            Some(outlines) => self.queue(
+                Steer::Draw {
+                    outlines,
+                    stroke: Stroke::Corners,
+                },
+                Reply::Clicks(client),
+            ),
+            None => {
+                let n = lock(&self.clicks)
+                    .get(&client.id())
+                    .map_or(0, |c| c.open.len());
+                if n == 1 {
+                    client.send_status(Status::info(format!(
+                        "outline started at ({x:.2}, {y:.2}): click its corners, then near this \
+                         point (within {CLOSE_RADIUS} m) to close it"
+                    )));
+                }
+            }
+        }
+    }
+
+    /// The last outline `id` closed could not be fitted: it leaves the drawing.
+    fn clicks_refused(&self, id: ClientId) {
+        if let Some(c) = lock(&self.clicks).get_mut(&id) {
+            c.closed.pop();
+        }
+        self.publish_drawing();
+    }
+
+    /// Forgets what `id` has clicked: its next click starts a new drawing.
+    fn new_drawing(&self, id: ClientId) {
+        lock(&self.clicks).remove(&id);
+        self.publish_drawing();
+    }
+
+    /// Shows every viewer's outlines in progress on [`DRAWING_TOPIC`].
+    fn publish_drawing(&self) {
+        let Some(ch) = lock(&self.drawing).clone() else {
+            return;
+        };
+        let (open, closed): (Vec<_>, Vec<_>) = {
+            let all = lock(&self.clicks);
+            (
+                all.values().map(|c| c.open.clone()).collect(),
+                all.values()
+                    .flat_map(|c| c.closed.iter().cloned())
+                    .collect(),
+            )
+        };
+        let ns = *lock(&self.now_ns);
+        let mut buf = Vec::new();
+        crate::scene::encode_drawing(ns, &open, &closed, &mut buf);
+        ch.log_with_meta(&buf, PartialMetadata { log_time: Some(ns) });
+    }
+}
+
+/// The (x, y) of a clicked point as the Foxglove 3D panel publishes it in JSON: a
+/// `PointStamped` or `Point3InFrame` (`point`), or a `PoseStamped` (`pose.position`).
+fn clicked_xy(payload: &[u8]) -> Result<(f64, f64), String> {
+    let v: serde_json::Value = serde_json::from_slice(payload)
+        .map_err(|e| format!("a clicked point that is not JSON: {e}"))?;
+    let p = v
+        .get("point")
+        .or_else(|| v.get("pose").and_then(|p| p.get("position")))
+        .ok_or("a clicked point needs a 'point' (PointStamped) or 'pose.position' (PoseStamped)")?;
+    let num = |k: &str| {
+        p.get(k)
+            .and_then(serde_json::Value::as_f64)
+            .ok_or_else(|| format!("a clicked point's '{k}' must be a number"))
+    };
+    Ok((num("x")?, num("y")?))
+}
+
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(|e| e.into_inner())
 }
@@ -356,6 +506,42 @@ impl ServerListener for Listener {
                 PartialMetadata { log_time: Some(ns) },
                 client.sink_id(),
             );
+        }
+    }
+
+    fn on_client_advertise(&self, client: Client, channel: &ClientChannel) {
+        if channel.topic != CLICK_TOPIC {
+            client.send_status(Status::warning(format!(
+                "messages on {} are not read: publish clicked points on {CLICK_TOPIC} (the 3D \
+                 panel's publish tool, type point)",
+                channel.topic
+            )));
+        } else if channel.encoding != "json" {
+            client.send_status(Status::error(format!(
+                "points on {CLICK_TOPIC} must be JSON, not {}",
+                channel.encoding
+            )));
+        }
+    }
+
+    fn on_message_data(&self, client: Client, channel: &ClientChannel, payload: &[u8]) {
+        if channel.topic != CLICK_TOPIC || channel.encoding != "json" {
+            return;
+        }
+        if !self.0.admit(client.id()) {
+            client.send_status(Status::error("too many requests: at most 20 a second"));
+            return;
+        }
+        if payload.len() > MAX_REQUEST_BYTES {
+            client.send_status(Status::error(format!(
+                "a clicked point of {} bytes: at most {MAX_REQUEST_BYTES}",
+                payload.len()
+            )));
+            return;
+        }
+        match clicked_xy(payload) {
+            Ok((x, y)) => self.0.click(client, x, y),
+            Err(e) => client.send_status(Status::error(e)),
         }
     }
 
@@ -469,6 +655,7 @@ impl LiveChannels {
 /// The running server and its request queue.
 pub struct LiveServer {
     ctx: Arc<Context>,
+    page: Option<crate::page::PageServer>,
     handle: Option<WebSocketServerHandle>,
     /// Behind a lock so that the server can be shared by reference across threads (the run
     /// loop on a pool thread, Python with the GIL released).
@@ -515,6 +702,14 @@ struct RemoveRequest {
     slot: usize,
 }
 
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DrawRequest {
+    outlines: Vec<Vec<[f64; 2]>>,
+    #[serde(default)]
+    freehand: bool,
+}
+
 fn json_schema(name: &str, schema: serde_json::Value) -> Schema {
     Schema::new(
         name,
@@ -529,6 +724,17 @@ fn service(
     name: &str,
     request: serde_json::Value,
     parse: fn(&[u8]) -> Result<Steer, String>,
+) -> Service {
+    service_capped(shared, name, request, parse, MAX_REQUEST_BYTES)
+}
+
+/// [`service`] taking requests of up to `max_bytes`.
+fn service_capped(
+    shared: &Arc<Shared>,
+    name: &str,
+    request: serde_json::Value,
+    parse: fn(&[u8]) -> Result<Steer, String>,
+    max_bytes: usize,
 ) -> Service {
     let schema = ServiceSchema::new(name)
         .with_request(
@@ -546,12 +752,17 @@ fn service(
             ),
         );
     let shared = shared.clone();
-    Service::builder(name, schema).handler(ServiceHandler { shared, parse })
+    Service::builder(name, schema).handler(ServiceHandler {
+        shared,
+        parse,
+        max_bytes,
+    })
 }
 
 struct ServiceHandler {
     shared: Arc<Shared>,
     parse: fn(&[u8]) -> Result<Steer, String>,
+    max_bytes: usize,
 }
 
 impl foxglove::websocket::service::Handler for ServiceHandler {
@@ -561,10 +772,11 @@ impl foxglove::websocket::service::Handler for ServiceHandler {
             return;
         }
         let payload = request.payload();
-        if payload.len() > MAX_REQUEST_BYTES {
+        if payload.len() > self.max_bytes {
             responder.respond_err(format!(
-                "request of {} bytes: at most {MAX_REQUEST_BYTES}",
-                payload.len()
+                "request of {} bytes: at most {}",
+                payload.len(),
+                self.max_bytes
             ));
             return;
         }
@@ -612,6 +824,8 @@ impl LiveServer {
             channels: Mutex::new(BTreeMap::new()),
             buckets: Mutex::new(HashMap::new()),
             shapes: Mutex::new(shapes),
+            clicks: Mutex::new(HashMap::new()),
+            drawing: Mutex::new(None),
         });
         let ctx = Context::new();
         let list = {
@@ -627,6 +841,24 @@ impl LiveServer {
             Service::builder("/list_shapes", schema).handler_fn(move |_req| {
                 serde_json::to_vec(&serde_json::json!({"shapes": *lock(&shared.shapes)}))
                     .map_err(|e| e.to_string())
+            })
+        };
+        let new_drawing = {
+            let shared = shared.clone();
+            let schema = ServiceSchema::new("/new_drawing").with_response(
+                "json",
+                json_schema(
+                    "isoswarm/new_drawingResponse",
+                    serde_json::json!({"type": "object",
+                        "properties": {"ok": {"type": "boolean"}, "message": {"type": "string"}}}),
+                ),
+            );
+            Service::builder("/new_drawing", schema).handler_fn(move |req| {
+                shared.new_drawing(req.client_id());
+                Ok::<_, String>(answer(
+                    true,
+                    &format!("the next point clicked on {CLICK_TOPIC} starts a new drawing"),
+                ))
             })
         };
         let services = vec![
@@ -684,6 +916,27 @@ impl LiveServer {
                     Ok(Steer::RemoveRobot { slot: r.slot })
                 },
             ),
+            service_capped(
+                &shared,
+                "/draw_shape",
+                serde_json::json!({"type": "object", "required": ["outlines"], "properties": {
+                    "outlines": {"type": "array", "description": "closed outlines (m), each a list of [x, y]; several make one shape",
+                        "items": {"type": "array", "items": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2}}},
+                    "freehand": {"type": "boolean", "description": "a hand-drawn stroke: simplified and smoothed (default false: corners)"}}}),
+                |d| {
+                    let r: DrawRequest = parse_json(d)?;
+                    Ok(Steer::Draw {
+                        outlines: r.outlines,
+                        stroke: if r.freehand {
+                            Stroke::Freehand
+                        } else {
+                            Stroke::Corners
+                        },
+                    })
+                },
+                MAX_DRAWING_BYTES,
+            ),
+            new_drawing,
             list,
         ];
         let end_ns = options
@@ -694,7 +947,11 @@ impl LiveServer {
             .name(options.name.clone())
             .bind(options.addr.ip().to_string(), options.addr.port())
             .context(&ctx)
-            .capabilities([Capability::Time, Capability::PlaybackControl])
+            .capabilities([
+                Capability::Time,
+                Capability::PlaybackControl,
+                Capability::ClientPublish,
+            ])
             .playback_time_range(0, end_ns)
             .listener(Arc::new(Listener(shared.clone())))
             .parameter_handler(Arc::new(Params(shared.clone())))
@@ -706,8 +963,26 @@ impl LiveServer {
             message: e.to_string(),
         })?;
         let addr = SocketAddr::new(options.addr.ip(), handle.port());
+        let scene = crate::scene::scene_update_schema();
+        *lock(&shared.drawing) = ctx
+            .channel_builder(DRAWING_TOPIC)
+            .message_encoding("protobuf")
+            .schema(Schema::new(scene.name, scene.encoding, scene.data))
+            .build_raw()
+            .ok();
+        // The page on the next port (any free one when that is taken, or when the WebSocket
+        // port was picked by the system).
+        let next = if addr.port() == 0 || addr.port() == u16::MAX {
+            0
+        } else {
+            addr.port() + 1
+        };
+        let page = crate::page::PageServer::start(SocketAddr::new(addr.ip(), next), addr.port())
+            .or_else(|_| crate::page::PageServer::start(SocketAddr::new(addr.ip(), 0), addr.port()))
+            .ok();
         Ok(Self {
             ctx,
+            page,
             handle: Some(handle),
             requests: Mutex::new(requests),
             shared,
@@ -718,6 +993,12 @@ impl LiveServer {
     /// The address bound (with the port picked when 0 was asked for).
     pub fn addr(&self) -> SocketAddr {
         self.addr
+    }
+
+    /// The page a browser opens to watch and draw (`http://HOST:PORT/`), when it could be
+    /// served.
+    pub fn page_url(&self) -> Option<String> {
+        self.page.as_ref().map(|p| p.url())
     }
 
     /// Viewers connected now.

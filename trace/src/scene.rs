@@ -221,6 +221,54 @@ pub fn encode_contour(ns: u64, contour: &ZeroContour, buf: &mut Vec<u8>) {
     update.encode(buf).expect("a Vec grows to hold any message");
 }
 
+/// The colour of outlines being drawn in a viewer.
+const DRAWING_COLOR: [f64; 4] = [1.0, 0.6, 0.1, 1.0];
+
+/// Encodes the outlines viewers are drawing (entity `drawing`: each open outline as a line
+/// strip, each closed one as a loop) at `ns` into `buf` (cleared first).
+pub fn encode_drawing(
+    ns: u64,
+    open: &[Vec<[f64; 2]>],
+    closed: &[Vec<[f64; 2]>],
+    buf: &mut Vec<u8>,
+) {
+    let line = |points: &[[f64; 2]], kind: line_primitive::Type| LinePrimitive {
+        r#type: kind as i32,
+        pose: identity_pose(0.02),
+        thickness: 0.06,
+        scale_invariant: false,
+        points: points
+            .iter()
+            .map(|p| Point3 {
+                x: p[0],
+                y: p[1],
+                z: 0.0,
+            })
+            .collect(),
+        color: color(DRAWING_COLOR),
+        colors: Vec::new(),
+        indices: Vec::new(),
+    };
+    let mut e = entity("drawing");
+    e.timestamp = Some(timestamp(ns));
+    e.lines = open
+        .iter()
+        .filter(|o| !o.is_empty())
+        .map(|o| line(o, line_primitive::Type::LineStrip))
+        .chain(
+            closed
+                .iter()
+                .map(|o| line(o, line_primitive::Type::LineLoop)),
+        )
+        .collect();
+    let update = SceneUpdate {
+        deletions: Vec::new(),
+        entities: vec![e],
+    };
+    buf.clear();
+    update.encode(buf).expect("a Vec grows to hold any message");
+}
+
 /// The cells of a grid of cell size `res` (m) over `arena`: columns and rows.
 pub fn grid_cells(arena: &Bounds, res: f64) -> (usize, usize) {
     let nx = ((arena.width() / res).ceil() as usize).max(1);

@@ -60,7 +60,8 @@
 //! required. Errors name the file (or `shape '<name>'` for a shipped one) and, for syntax and
 //! schema errors, the line and column.
 //!
-//! Outlines must not cross themselves or each other; that is not checked.
+//! Outlines must not cross themselves or each other; that is not checked for shape files,
+//! but a drawing ([`drawn_spec`]) is refused when it does.
 //!
 //! # Shipped shapes
 //!
@@ -75,6 +76,7 @@
 //! The ER1 shapes keep the paper's 7 and 14 and trace their ellipses to about 15 cm.
 
 mod check;
+mod drawn;
 mod format;
 mod geometry;
 mod sampling;
@@ -86,6 +88,10 @@ use crate::error::ShapeError;
 use crate::implicit::{Constraint, FitReport, ImplicitFunction};
 
 pub use check::{DELTA as CHECK_DELTA, FitCheck, MIN_WELL_DEPTH, check as check_fit};
+pub use drawn::{
+    DrawingBounds, MAX_DRAWN_OUTLINES, MAX_DRAWN_POINTS, SIMPLIFY_TOLERANCE, Stroke, drawn_spec,
+    simplify_closed, spec_to_toml,
+};
 pub use format::{EllipseSpec, ExplicitConstraint, FarField, OutlineSpec, Sampling, ShapeSpec};
 
 /// The shapes shipped with the library: (name, TOML text).
