@@ -17,13 +17,20 @@ have_libclang() {
     ldconfig -p 2>/dev/null | grep -qE '[[:space:]]libclang(-[0-9.]+)?\.so' &&
         compgen -G '/usr/lib/llvm-*/lib/clang/*/include/stddef.h' >/dev/null
 }
-if ! have_libclang; then
-    section "apt-get install libclang-dev (for the two tests that run bindgen)"
+# The page tests drive a real browser: Debian's Chromium, through Playwright (pinned in
+# tests/python/requirements.txt), which is pointed at it and never downloads one.
+export ISOSWARM_CHROMIUM="${ISOSWARM_CHROMIUM:-/usr/bin/chromium}"
+missing=()
+have_libclang || missing+=(libclang-dev)
+[ -x "$ISOSWARM_CHROMIUM" ] || missing+=(chromium)
+if [ ${#missing[@]} -gt 0 ]; then
+    section "apt-get install ${missing[*]} (bindgen's libclang for two tests; the browser for the page tests)"
     sudo=()
     [ "$(id -u)" = 0 ] || sudo=(sudo)
     "${sudo[@]}" apt-get update -qq
-    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
     have_libclang || { echo "libclang-dev installed, but bindgen's libclang is still missing" >&2; exit 1; }
+    [ -x "$ISOSWARM_CHROMIUM" ] || { echo "chromium installed, but $ISOSWARM_CHROMIUM is missing" >&2; exit 1; }
 fi
 
 section "cargo fmt --check"

@@ -27,7 +27,9 @@ const state = {
   shape: "",
   sketch: [],             // the outlines of the shape being drawn here (world m)
   stroke: null,           // the stroke under the pen
-  pending: null,          // a stroke sent, not yet answered
+  queued: [],             // outlines closed, waiting to be sent with the next ones
+  pending: [],            // outlines sent, not yet answered
+  timer: 0,
   paused: false,
   speed: 1,
   frames: 0,              // scene messages drawn, for tests and the curious
@@ -180,6 +182,15 @@ function frame() {
     ctx.lineWidth = dpr;
     ctx.strokeRect(x0, y0, x1 - x0, y1 - y0);
   }
+  // What was drawn here, under the contour the run fitted to it.
+  ctx.lineJoin = "round";
+  ctx.lineCap = "round";
+  ctx.lineWidth = 4 * dpr;
+  ctx.strokeStyle = "rgba(255,150,30,0.55)";
+  for (const o of state.sketch) polyline(v, o, true);
+  ctx.setLineDash([6 * dpr, 6 * dpr]);
+  for (const o of [...state.queued, ...state.pending]) polyline(v, o, true);
+  ctx.setLineDash([]);
   for (const e of state.entities.values()) {
     for (const l of e.lines) {
       ctx.strokeStyle = rgba(l.color);
@@ -200,17 +211,11 @@ function frame() {
       ctx.fill();
     }
   }
-  ctx.lineJoin = "round";
-  ctx.lineCap = "round";
-  ctx.lineWidth = 3 * dpr;
-  ctx.strokeStyle = "rgba(255,150,30,0.95)";
-  for (const o of state.sketch) polyline(v, o, true);
-  if (state.pending) {
-    ctx.setLineDash([6 * dpr, 6 * dpr]);
-    polyline(v, state.pending, true);
-    ctx.setLineDash([]);
+  if (state.stroke) {
+    ctx.strokeStyle = "rgba(255,150,30,0.95)";
+    ctx.lineWidth = 3 * dpr;
+    polyline(v, state.stroke, false);
   }
-  if (state.stroke) polyline(v, state.stroke, false);
 }
 
 // ---- the pen ------------------------------------------------------------------------------
@@ -223,6 +228,8 @@ function eventPx(e) {
 canvas.addEventListener("pointerdown", (e) => {
   if (e.button !== 0) return;
   canvas.setPointerCapture(e.pointerId);
+  // Another outline is on its way: the ones waiting go with it.
+  clearTimeout(state.timer);
   const [px, py] = eventPx(e);
   state.stroke = [view().toWorld(px, py)];
   state.strokePx = [[px, py]];
@@ -244,7 +251,10 @@ function endStroke(e) {
   state.stroke = null;
   state.dirty = true;
   if (!stroke) return;
-  if (e.type === "pointercancel") return;
+  if (e.type === "pointercancel") {
+    if (state.queued.length) state.timer = setTimeout(send, GATHER_MS);
+    return;
+  }
   let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
   for (const [x, y] of px) {
     minX = Math.min(minX, x); maxX = Math.max(maxX, x);
@@ -255,43 +265,70 @@ function endStroke(e) {
   if (gap > Math.max(CLOSE_PX * devicePixelRatio, CLOSE_SHARE * size)) {
     const m = (gap / view().scale).toFixed(1);
     log(1, `not closed: release near where you began (the stroke ended ${m} m from its start)`);
+    if (state.queued.length) state.timer = setTimeout(send, GATHER_MS);
     return;
   }
-  submit(stroke);
+  closeStroke(stroke);
 }
 canvas.addEventListener("pointerup", endStroke);
 canvas.addEventListener("pointercancel", endStroke);
 
 const mm = (v) => Math.round(v * 1000) / 1000;
 
-async function submit(stroke) {
+// Outlines closed within this long of each other (ms, pen idle) are sent as one drawing, so
+// that two outlines drawn one after the other split the swarm between them at once.
+const GATHER_MS = 2000;
+
+function closeStroke(stroke) {
+  state.queued.push(stroke);
+  state.dirty = true;
+  clearTimeout(state.timer);
+  state.timer = setTimeout(send, GATHER_MS);
+  log(0, "outline closed: fitting it in 2 s (draw another outline to add it)");
+}
+
+// Sends the outlines waiting, with the ones drawn before them, as the next drawing.
+async function send() {
+  clearTimeout(state.timer);
   const client = state.client;
+  const queued = state.queued;
+  if (!queued.length) return;
+  if (state.pending.length) { state.timer = setTimeout(send, 200); return; }
+  state.queued = [];
   if (!client) { log(2, "not connected to the run"); return; }
-  if (state.pending) { log(1, "the last outline is still being fitted"); return; }
-  const outlines = [...state.sketch, stroke];
+  const outlines = [...state.sketch, ...queued];
   const points = outlines.reduce((n, o) => n + o.length, 0);
   if (points > MAX_POINTS) {
     log(2, `a drawing of ${points} points: at most ${MAX_POINTS} (draw more slowly)`);
+    state.dirty = true;
     return;
   }
-  state.pending = stroke;
+  state.pending = queued;
   state.dirty = true;
   try {
     const answer = await client.call("/draw_shape", {
       outlines: outlines.map((o) => o.map(([x, y]) => [mm(x), mm(y)])),
       freehand: true,
     });
-    state.sketch.push(stroke);
+    state.sketch.push(...queued);
     log(answer.message && answer.message.includes("warning") ? 1 : 0, answer.message || "drawn");
     showSketch();
     refreshShapes();
   } catch (err) {
     log(2, `not drawn: ${err.message}`);
   } finally {
-    state.pending = null;
+    state.pending = [];
     state.dirty = true;
   }
 }
+
+// Scripts may send an outline (world points) at once: window.isoswarm.submit(points).
+function submit(stroke) {
+  state.queued.push(stroke);
+  return send();
+}
+
+state.submit = submit;
 
 function showSketch() {
   const list = $("sketch");
@@ -303,6 +340,8 @@ function showSketch() {
 }
 
 $("new-shape").addEventListener("click", () => {
+  clearTimeout(state.timer);
+  state.queued = [];
   state.sketch = [];
   showSketch();
   state.dirty = true;
@@ -452,8 +491,11 @@ async function connect() {
       }
       client.getParameters();
     },
-    onClose: () => {
-      if (state.client === client) state.client = null;
+    onClose: (code, reason) => {
+      if (state.client === client) {
+        state.client = null;
+        log(1, `the connection to the run closed (${code}${reason ? ": " + reason : ""}): reconnecting`);
+      }
       status.textContent = "disconnected: retrying";
       status.className = "lost";
       setTimeout(connect, 2000);

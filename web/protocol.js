@@ -178,10 +178,10 @@ export class FoxgloveClient {
     this.ws = new WebSocket(url, [SUBPROTOCOL]);
     this.ws.binaryType = "arraybuffer";
     this.ws.onmessage = (e) => this.handle(e.data);
-    this.ws.onclose = () => {
+    this.ws.onclose = (e) => {
       for (const c of this.calls.values()) c.reject(new Error("the connection closed"));
       this.calls.clear();
-      if (this.cb.onClose) this.cb.onClose();
+      if (this.cb.onClose) this.cb.onClose(e.code, e.reason);
     };
   }
   send(obj) { if (this.ws.readyState === 1) this.ws.send(JSON.stringify(obj)); }

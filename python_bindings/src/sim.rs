@@ -392,13 +392,14 @@ impl PySimulation {
                     return Ok(out);
                 };
                 // The same loop and logging as `isoswarm run` (and its live pace and steering).
+                let drawings = isoswarm_run::steer::drawings_in_memory(r, "python");
                 let (_, out) = record::run_recorded(r, rec, until, &stop, |r, m| {
                     last = Some(m.metrics);
                     if !signals.keep_going() {
                         stop.store(true, std::sync::atomic::Ordering::Relaxed);
                     }
                     if let Some(l) = live.as_ref() {
-                        pacer.between_steps(l, r, &stop);
+                        pacer.between_steps(l, r, &stop, &drawings);
                     }
                 })
                 .py()?;

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import signal
 import subprocess
 import time
 from pathlib import Path
@@ -51,6 +52,11 @@ class LiveRun:
     def finish(self, timeout: float = 600) -> tuple[int, str, str]:
         out, err = self.proc.communicate(timeout=timeout)
         return self.proc.returncode, out, err
+
+    def interrupt(self, timeout: float = 600) -> tuple[int, str, str]:
+        """Stops the run as Ctrl-C does (its trace and summary cover it so far)."""
+        self.proc.send_signal(signal.SIGINT)
+        return self.finish(timeout)
 
     def kill(self) -> None:
         if self.proc.poll() is None:

@@ -4,8 +4,8 @@ tool does), whole outlines through /draw_shape, and bad drawings that change not
 run: the drawings are shape files in its folder, each broadcast function's zero contour follows
 what was drawn, the swarm forms it, and the trace replays bit for bit.
 
-One run serves every test of the module (55 ER1s on grasp, paced at 5x wall time); the tests
-run in file order."""
+One run serves every test of the module (55 ER1s on grasp, paced at 5x wall time, stopped with
+SIGINT when the tests are done); the tests run in file order."""
 
 from __future__ import annotations
 
@@ -27,11 +27,13 @@ RECTANGLE = [(-8.0, -5.0), (8.0, -5.0), (8.0, 5.0), (-8.0, 5.0)]
 TWO_CIRCLES = [[[c + 4.2 * math.cos(k / 40 * math.tau), 4.2 * math.sin(k / 40 * math.tau)]
                 for k in range(40)] for c in (-6.0, 6.0)]
 ARENA = (-12.0, -12.0, 12.0, 12.0)
+# The simulated time (s) a viewer saw when a drawing was answered.
+DRAWN_AT: dict[str, float] = {}
 
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
-    r = LiveRun(tmp_path_factory.mktemp("draw") / "out", duration=150.0, speed="5")
+    r = LiveRun(tmp_path_factory.mktemp("draw") / "out", duration=3000.0, speed="5")
     yield r
     r.kill()
 
@@ -100,6 +102,7 @@ def test_a_whole_outline_through_the_service_makes_one_shape_of_two_contours(cli
                                                           "freehand": True}), timeout=20)
     assert ok, answer
     assert "drawn_2" in answer["message"] and "2 contour pieces" in answer["message"]
+    DRAWN_AT["drawn_2"] = client.times[-1] / 1e9
 
 
 @pytest.mark.parametrize("outlines, why", [
@@ -127,9 +130,12 @@ def test_a_million_points_are_refused_in_one_line(client):
 
 
 def test_the_drawings_are_kept_formed_and_the_trace_replays_bit_for_bit(client, run):
+    # Time for the swarm to form the last drawing.
+    assert client.pump(lambda: client.times[-1] / 1e9 > DRAWN_AT["drawn_2"] + 45, timeout=120)
     client.close()
-    code, out, err = run.finish()
-    assert code == 0, err
+    # The run would go on far longer than the tests: stopped as Ctrl-C stops it (exit 130).
+    code, out, err = run.interrupt()
+    assert code == 130, err
     files = sorted(p.name for p in run.out.glob("drawn_*.toml"))
     assert files == ["drawn_1.toml", "drawn_2.toml"]
     # The shape command reads a drawing back.
@@ -157,7 +163,8 @@ def test_the_drawings_are_kept_formed_and_the_trace_replays_bit_for_bit(client, 
     t, within = metrics(trace)
     for name in ("drawn_1", "drawn_2"):
         t0 = drawn[name]["t"]
-        start = within[np.searchsorted(t, t0)]
+        # Just after the switch, measured against the new function.
+        start = within[(t > t0) & (t <= t0 + 2)].min()
         later = within[(t > t0 + 15) & (t < t0 + 40)]
         assert later.max() > start + 0.2 and later.max() > 0.75, (name, start, later.max())
     summary = json.loads((run.out / "summary.json").read_text())

@@ -46,8 +46,11 @@ pub const REQUESTS_PER_SECOND: f64 = 20.0;
 pub const REQUEST_BURST: f64 = 40.0;
 /// Requests waiting for the run loop at most; more are refused as busy.
 const QUEUE: usize = 64;
-/// Messages queued per viewer before its oldest are dropped (the SDK's backlog).
-const BACKLOG: usize = 256;
+/// Messages queued per viewer before its oldest are dropped (the SDK's backlog; its control
+/// queue of the same size disconnects a viewer that lets it fill).
+const BACKLOG: usize = 1024;
+/// Time messages sent to viewers per wall second at most.
+pub const TIME_RATE_HZ: f64 = 20.0;
 /// The largest service request accepted (bytes).
 pub const MAX_REQUEST_BYTES: usize = 64 * 1024;
 /// The largest drawing accepted by `/draw_shape` (bytes): room for
@@ -329,6 +332,7 @@ struct Shared {
     shapes: Mutex<Vec<String>>,
     clicks: Mutex<HashMap<ClientId, Clicks>>,
     drawing: Mutex<Option<Arc<RawChannel>>>,
+    time_sent: Mutex<Option<Instant>>,
 }
 
 impl Shared {
@@ -826,6 +830,7 @@ impl LiveServer {
             shapes: Mutex::new(shapes),
             clicks: Mutex::new(HashMap::new()),
             drawing: Mutex::new(None),
+            time_sent: Mutex::new(None),
         });
         let ctx = Context::new();
         let list = {
@@ -1069,9 +1074,18 @@ impl LiveServer {
         lock(&self.shared.playback).speed = speed;
     }
 
-    /// Tells the viewers the run's simulated time (ns).
+    /// Tells the viewers the run's simulated time (ns), at most [`TIME_RATE_HZ`] times a wall
+    /// second: time goes on the protocol's control queue, which a viewer may not let fill.
     pub fn broadcast_time(&self, ns: u64) {
         *lock(&self.shared.now_ns) = ns;
+        let now = Instant::now();
+        {
+            let mut last = lock(&self.shared.time_sent);
+            if last.is_some_and(|t| now.duration_since(t).as_secs_f64() < 1.0 / TIME_RATE_HZ) {
+                return;
+            }
+            *last = Some(now);
+        }
         if let Some(h) = &self.handle {
             h.broadcast_time(ns);
         }
