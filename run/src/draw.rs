@@ -1,19 +1,23 @@
 //! Shapes a person draws while a run goes on: each accepted drawing is fitted as a shape
 //! named `drawn_1`, `drawn_2`, … (the first free name), kept as a shape file in the run's
 //! folder (`drawn_1.toml`, which `isoswarm shape` and scenarios read back to the same
-//! function), and switched to like any shape, so the trace carries it and replays bit for bit.
+//! function), and switched to like any shape, so the trace carries it and replays bit for bit;
+//! its shape file is also attached to the trace (`shapes/drawn_1.toml`).
 
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 use isoswarm_core::contour::Bounds;
 use isoswarm_core::shapes::{DrawingBounds, Shape, Stroke, drawn_spec, spec_to_toml};
 
 /// What drawings must fit in, and where they are kept.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Drawings {
     folder: Option<PathBuf>,
     bounds: DrawingBounds,
     run: String,
+    /// Every drawing fitted so far: (name, shape file text).
+    kept: Mutex<Vec<(String, String)>>,
 }
 
 /// A drawing fitted as a shape.
@@ -36,7 +40,13 @@ impl Drawings {
                 robot_diameter,
             },
             run: run.to_string(),
+            kept: Mutex::new(Vec::new()),
         }
+    }
+
+    /// Every drawing fitted so far, in order: (shape name, shape file text).
+    pub fn kept(&self) -> Vec<(String, String)> {
+        self.kept.lock().unwrap_or_else(|e| e.into_inner()).clone()
     }
 
     /// The bounds a drawing must keep to.
@@ -70,23 +80,27 @@ impl Drawings {
             // The fit's own words, less the origin it repeats.
             e.to_string()
         })?;
+        let text = spec_to_toml(
+            &spec,
+            &format!(
+                "A shape {how} while run '{}' went on (t = {t:.1} s).\nFit it, switch to it or \
+                 use it in a scenario as any shape file.",
+                self.run
+            ),
+        );
         let file = match &self.folder {
             Some(dir) => {
                 let path = dir.join(format!("{name}.toml"));
-                let text = spec_to_toml(
-                    &spec,
-                    &format!(
-                        "A shape {how} while run '{}' went on (t = {t:.1} s).\nFit it, switch to \
-                         it or use it in a scenario as any shape file.",
-                        self.run
-                    ),
-                );
                 isoswarm_core::output::write_atomically(&path, text.as_bytes())
                     .map_err(|e| format!("cannot keep the drawing in {}: {e}", path.display()))?;
                 Some(path)
             }
             None => None,
         };
+        self.kept
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .push((name, text));
         Ok(Drawn { shape, file })
     }
 }

@@ -175,6 +175,9 @@ where
         }
     });
     let loop_s = started.elapsed().as_secs_f64();
+    for (name, text) in drawings.kept() {
+        rec.attach_shape(&name, &text);
+    }
     let trace = rec.finish()?;
     let (outcome, phases) = run?;
     let steps = *runner.timings();

@@ -16,6 +16,7 @@ import subprocess
 import numpy as np
 import pytest
 from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
+from mcap.reader import make_reader
 
 from foxglove_client import FoxgloveClient
 from live_run import (REPO, LiveRun, broadcasts, contour_of, distance_to_polygon,
@@ -147,6 +148,11 @@ def test_the_drawings_are_kept_formed_and_the_trace_replays_bit_for_bit(client, 
     trace = run.out / "trace.mcap"
     drawn = {b["name"]: b for b in broadcasts(trace) if b["name"].startswith("drawn_")}
     assert set(drawn) == {"drawn_1", "drawn_2"}
+    # The trace keeps each drawing's shape file too.
+    with open(trace, "rb") as f:
+        attached = {a.name: a.data.decode() for a in make_reader(f).iter_attachments()}
+    for name in files:
+        assert attached[f"shapes/{name}"] == (run.out / name).read_text()
     # The rectangle's contour keeps to its corners' outline within δ (it rounds the corners).
     rect = np.array(RECTANGLE)
     pieces = contour_of(drawn["drawn_1"], ARENA)

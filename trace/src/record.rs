@@ -580,6 +580,8 @@ pub struct Recorder {
     live: Option<crate::live::LiveChannels>,
     /// Library shapes the trace holds so far (the metadata's, then those broadcast in full).
     library_len: usize,
+    /// Shape files given to the run while it went on, attached when it is finished.
+    late_shapes: Vec<(String, String)>,
     /// Whether the next message stays true until replaced (the zero contour on `/scene`).
     latch_next: bool,
     /// Per channel: the next sequence number and the last log time (ns).
@@ -834,6 +836,7 @@ impl Recorder {
             specs,
             live: None,
             library_len: meta.shapes.len(),
+            late_shapes: Vec::new(),
             latch_next: false,
             sequence: BTreeMap::new(),
             lengths: table.variables().iter().map(|v| v.len()).collect(),
@@ -1019,6 +1022,12 @@ impl Recorder {
         self.log_function_with(t, c, None)
     }
 
+    /// Attaches the shape file `text` of shape `name`, given to the run while it went on (a
+    /// drawing), as `shapes/<name>.toml` when the trace is finished, beside the scenario's own.
+    pub fn attach_shape(&mut self, name: &str, text: &str) {
+        self.late_shapes.push((name.to_string(), text.to_string()));
+    }
+
     /// The arena the recorder draws the field and the contour over.
     pub fn arena(&self) -> Bounds {
         self.arena
@@ -1154,6 +1163,21 @@ impl Recorder {
     pub fn finish(mut self) -> Result<RecordingSummary, RecordError> {
         let shown = self.path.display().to_string();
         let mut writer = self.sink.writer_back(&self.path)?;
+        for (name, text) in std::mem::take(&mut self.late_shapes) {
+            writer
+                .attach(&mcap::Attachment {
+                    log_time: 0,
+                    create_time: 0,
+                    name: format!("shapes/{name}.toml"),
+                    media_type: "application/toml".into(),
+                    data: std::borrow::Cow::Borrowed(text.as_bytes()),
+                })
+                .map_err(|source| RecordError::Mcap {
+                    path: shown.clone(),
+                    context: "writing attachments".into(),
+                    source,
+                })?;
+        }
         let summary = writer.finish().map_err(|source| RecordError::Mcap {
             path: shown.clone(),
             context: "finishing the file".into(),
