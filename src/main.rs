@@ -158,8 +158,9 @@ struct RunArgs {
     /// stopped (Ctrl-C).
     #[arg(long)]
     duration: Option<f64>,
-    /// Serve the run live to Foxglove (a WebSocket server at ADDR, default 127.0.0.1:8765):
-    /// watch it as it runs and steer it (parameters, shape switches, the formation, robots).
+    /// Serve the run live to Foxglove (a WebSocket server at ADDR, default 127.0.0.1:8765)
+    /// and to a browser (a page on the next port): watch it as it runs, steer it (parameters,
+    /// shape switches, the formation, robots) and draw shapes for it to form.
     #[arg(long, value_name = "ADDR", num_args = 0..=1, default_missing_value = isoswarm_trace::live::DEFAULT_ADDR)]
     live: Option<String>,
     /// Let --live bind an address other than loopback (anyone who can reach it can steer the

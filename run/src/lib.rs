@@ -9,7 +9,9 @@
 //! - [`run_in_folder`]: the recorded run into a folder (`trace.mcap`), with the state each
 //!   phase ended in, and a stop flag instead of signal handling;
 //! - [`RunSummary`]: `summary.json` and the per-phase table, the same fields for every face;
-//! - [`robot_glyph`]: how robots are drawn in the trace, from the ER1 model's own footprint.
+//! - [`robot_glyph`]: how robots are drawn in the trace, from the ER1 model's own footprint;
+//! - [`live`] and [`steer`]: a run served to viewers and the changes they ask for, and
+//!   [`draw`]: the shapes they draw, fitted, kept in the run folder and switched to.
 //!
 //! ```no_run
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
