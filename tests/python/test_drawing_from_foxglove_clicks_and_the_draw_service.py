@@ -144,6 +144,18 @@ def test_the_drawings_are_kept_formed_and_the_trace_replays_bit_for_bit(client, 
                            cwd=REPO, capture_output=True, text=True)
     assert shape.returncode == 0, shape.stderr
     assert "2 piece(s)" in shape.stdout
+    # And a scenario takes it as any shape file.
+    scenario = run.out / "again.toml"
+    scenario.write_text(
+        'name = "again"\nseed = 1\nduration = 1.0\n[robots]\ncount = 20\nmodel = "point-mass"\n'
+        'initial = { kind = "uniform", region = { min_x = -9.0, min_y = -9.0, max_x = 9.0, '
+        'max_y = 9.0 }, min_separation = 0.8 }\n[arena]\nmin_x = -12.0\nmin_y = -12.0\n'
+        'max_x = 12.0\nmax_y = 12.0\n[[schedule]]\nat = 0.0\nshape = "drawn_2.toml"\n')
+    again = subprocess.run(isoswarm_binary() + ["run", str(scenario), "--out",
+                                                str(run.out / "again")],
+                           cwd=REPO, capture_output=True, text=True)
+    assert again.returncode == 0, again.stderr
+    assert "drawn_2" in again.stdout
 
     trace = run.out / "trace.mcap"
     drawn = {b["name"]: b for b in broadcasts(trace) if b["name"].startswith("drawn_")}
