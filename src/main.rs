@@ -331,10 +331,7 @@ fn load_scenario(args: &RunArgs) -> Result<Scenario> {
         .apply(&overrides)
         .map_err(|e| anyhow::anyhow!("--{}", e.message))?;
     if let Some(k) = grew {
-        say!(
-            "{} robots: start region and arena scaled by {k:.2} to keep the scenario's density",
-            s.robot_count()
-        );
+        say!("{}", isoswarm_run::density_note(s.robot_count(), k));
     }
     Ok(s)
 }
@@ -374,7 +371,6 @@ fn run(args: RunArgs) -> Result<i32> {
         .unwrap_or_else(|| isoswarm_run::default_out_dir(&s.name));
     let framing = Framing::parse(&args.frame)?;
     isoswarm_figures::check_width(args.width)?;
-    isoswarm_figures::remove_old_pictures(&out)?;
     let stop =
         interrupt::stop_on_signals().context("cannot register the Ctrl-C/SIGTERM handler")?;
     let server = match &args.live {
@@ -414,7 +410,7 @@ fn run(args: RunArgs) -> Result<i32> {
         server,
         until_stopped,
     });
-    let run = isoswarm_run::run_in_folder_live(
+    let done = isoswarm_figures::run_with_pictures(
         &s,
         &out,
         &stop.flag,
@@ -432,53 +428,20 @@ fn run(args: RunArgs) -> Result<i32> {
             }
         },
         live,
+        args.width,
+        framing,
     );
     if let Some(l) = server {
         l.stop(std::time::Duration::from_secs(2));
     }
     drop(watch);
     bar.finish_and_clear();
-    let mut run = run?;
-    say!(
-        "wrote {} ({:.1} MB, {} messages)",
-        run.trace_path.display(),
-        run.trace.bytes as f64 / 1e6,
-        run.trace.total_messages()
-    );
-    let drawing = Instant::now();
-    isoswarm_figures::save_phase_figures(&s, &run, &out, args.width, framing)?;
-    let summary = &mut run.summary;
-    summary.time.pictures_s = drawing.elapsed().as_secs_f64();
-    summary.wall_seconds += summary.time.pictures_s;
-    summary.real_time_factor = summary.sim_seconds / summary.wall_seconds.max(1e-9);
-    for line in summary.table().lines() {
+    let done = done?;
+    // The same lines `python -m isoswarm run` prints, from the same call.
+    for line in done.report() {
         say!("{line}");
     }
-    let (time, st) = (&summary.time, &summary.time.steps);
-    say!(
-        "time: set-up {:.2} s, physics {:.2} s, sensing {:.2} s, controller {:.2} s, metrics {:.2} s, \
-         switches {:.2} s, logging {:.2} s, pictures {:.2} s{}",
-        time.setup_s,
-        st.physics_s,
-        st.sense_s,
-        st.control_s,
-        st.metrics_s,
-        st.switch_s,
-        time.logging_s,
-        time.pictures_s,
-        if time.pacing_s > 0.0 {
-            format!(", live pace and viewers {:.2} s", time.pacing_s)
-        } else {
-            String::new()
-        }
-    );
-    let path = summary.write(&out)?;
-    say!("wrote {}", path.display());
-    if summary.interrupted {
-        say!(
-            "interrupted at t = {:.1} s: the trace and summary cover the run so far",
-            summary.sim_seconds
-        );
+    if done.run.summary.interrupted {
         return Ok(stop.exit_code());
     }
     Ok(0)

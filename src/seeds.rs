@@ -128,8 +128,24 @@ pub struct PhaseStats {
     /// Seeds in which every connected piece of the zero contour ended with a robot within δ
     /// of it (for two ellipses: the group split onto both).
     pub all_contours_held: usize,
-    /// Per contour piece, the median over seeds of the robots within δ of it.
+    /// Per contour piece, the median over seeds of the robots within δ of it (in JSON a
+    /// whole median is an integer, `55`, a median between two counts a half, `30.5`).
+    #[serde(serialize_with = "counts_as_integers")]
     pub median_robots_per_contour: Vec<f64>,
+}
+
+/// Median counts as JSON numbers: whole ones as integers.
+fn counts_as_integers<S: serde::Serializer>(v: &[f64], s: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeSeq;
+    let mut seq = s.serialize_seq(Some(v.len()))?;
+    for &c in v {
+        if c.fract() == 0.0 && (0.0..9.0e15).contains(&c) {
+            seq.serialize_element(&(c as u64))?;
+        } else {
+            seq.serialize_element(&c)?;
+        }
+    }
+    seq.end()
 }
 
 /// A median count: whole as an integer (`50`), else with its half (`30.5`).

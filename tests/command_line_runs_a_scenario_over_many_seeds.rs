@@ -37,6 +37,17 @@ fn command_line_runs_a_scenario_over_many_seeds() {
     let phases = json["phases"].as_array().unwrap();
     assert_eq!(phases.len(), 2, "G, then the first 4 s of R");
     assert_eq!(phases[0]["seeds"], 3);
+    // Three seeds: each median count is one run's own count, an integer in the JSON too.
+    let counts = phases[0]["median_robots_per_contour"].as_array().unwrap();
+    assert!(
+        !counts.is_empty() && counts.iter().all(|c| c.is_u64()),
+        "{counts:?}"
+    );
+    // The phase ends are whole controller periods, never float noise.
+    for r in json["runs"].as_array().unwrap() {
+        let end = r["phases"][1]["end_s"].as_f64().unwrap();
+        assert_eq!(end, 34.0, "{r}");
+    }
     // The table's counts are the runs' own: converged seeds are those whose summary has a
     // convergence time.
     let runs = json["runs"].as_array().unwrap();

@@ -617,7 +617,7 @@ impl<P: Plant> Runner<P> {
             per_robot(0, &mut self.tgn, &mut self.dist, &mut self.piece);
         }
         step_metrics(
-            self.steps as f64 * self.settings.control_dt,
+            self.on_period(self.time()),
             self.controller.params().k,
             self.settings.delta,
             &self.tf,
@@ -627,6 +627,34 @@ impl<P: Plant> Runner<P> {
             truth.active,
         )
     }
+}
+
+/// `t` (s) printed at the resolution of a controller period `dt`: as many decimals as `dt`
+/// has (three for a period such as 1/60 s that has no short decimal), trailing zeros dropped:
+/// `299.9` for 2999 periods of 0.1 s, never `299.90000000000003`.
+pub fn time_text(t: f64, dt: f64) -> String {
+    let decimals = if dt.is_finite() && dt > 0.0 {
+        (0..=6)
+            .find(|&d| {
+                let scaled = dt * 10f64.powi(d);
+                (scaled - scaled.round()).abs() < 1e-9 * scaled.max(1.0)
+            })
+            .unwrap_or(3)
+    } else {
+        6
+    } as usize;
+    let text = format!("{t:.decimals$}");
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    };
+    if text == "-0" { "0".to_string() } else { text }
+}
+
+/// `n` and the noun, singular for one: `1 function switch`, `2 function switches`.
+pub fn count_text(n: u64, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
 }
 
 /// Runs `f` on a worker thread of rayon's global pool (inline when already on one), and
@@ -741,6 +769,25 @@ pub fn point_mass_runner(
 
 #[cfg(test)]
 mod tests {
+    use super::{count_text, time_text};
+
+    #[test]
+    fn times_print_at_the_controllers_resolution() {
+        assert_eq!(time_text(2999.0 * 0.1, 0.1), "299.9");
+        assert_eq!(time_text(0.0, 0.1), "0");
+        assert_eq!(time_text(12.0, 0.1), "12");
+        assert_eq!(time_text(3.0 * 0.05, 0.05), "0.15");
+        assert_eq!(time_text(7.0 / 60.0, 1.0 / 60.0), "0.117");
+        assert_eq!(
+            count_text(1, "function switch", "function switches"),
+            "1 function switch"
+        );
+        assert_eq!(
+            count_text(0, "function switch", "function switches"),
+            "0 function switches"
+        );
+    }
+
     #[test]
     fn on_pool_runs_on_a_pool_thread_and_returns_the_result() {
         assert_eq!(rayon::current_thread_index(), None);

@@ -97,3 +97,107 @@ pub fn remove_old_pictures(out: &Path) -> Result<(), FigureError> {
     }
     Ok(())
 }
+
+/// A run into a folder with its pictures ([`run_with_pictures`]).
+#[derive(Debug)]
+pub struct FinishedRun {
+    /// The run (its summary's wall times include the pictures).
+    pub run: FolderRun,
+    /// The phase figures (PNGs; an SVG beside each).
+    pub figures: Vec<PathBuf>,
+    /// `summary.json`, written after the pictures.
+    pub summary_path: PathBuf,
+}
+
+/// Why [`run_with_pictures`] stopped.
+#[derive(Debug, thiserror::Error)]
+pub enum FolderError {
+    /// The run.
+    #[error(transparent)]
+    Run(#[from] isoswarm_run::RunError),
+    /// The pictures.
+    #[error(transparent)]
+    Figure(#[from] FigureError),
+}
+
+/// What `isoswarm run` does, for every face: removes the pictures a previous run left in
+/// `out`, runs `s` into it ([`isoswarm_run::run_in_folder_live`]: the trace), draws each phase
+/// as it ended ([`save_phase_figures`]), and writes `summary.json` with the drawing's wall time
+/// counted. Stopped by `stop`, it still draws the phases that started and writes the summary.
+#[allow(clippy::too_many_arguments)]
+pub fn run_with_pictures(
+    s: &Scenario,
+    out: &Path,
+    stop: &std::sync::atomic::AtomicBool,
+    progress: impl FnMut(&isoswarm_run::Progress),
+    live: Option<isoswarm_run::live::Live<'_>>,
+    width: u32,
+    framing: Framing,
+) -> Result<FinishedRun, FolderError> {
+    crate::check_width(width)?;
+    remove_old_pictures(out)?;
+    let mut run = isoswarm_run::run_in_folder_live(s, out, stop, progress, live)?;
+    let drawing = std::time::Instant::now();
+    let figures = save_phase_figures(s, &run, out, width, framing)?;
+    let summary = &mut run.summary;
+    summary.time.pictures_s = drawing.elapsed().as_secs_f64();
+    summary.wall_seconds += summary.time.pictures_s;
+    summary.real_time_factor = summary.sim_seconds / summary.wall_seconds.max(1e-9);
+    let summary_path = summary.write(out)?;
+    Ok(FinishedRun {
+        run,
+        figures,
+        summary_path,
+    })
+}
+
+impl FinishedRun {
+    /// The lines `isoswarm run` prints when the run is over, as every face prints them: the
+    /// trace, the table, where the wall time went, the summary, and how far an interrupted
+    /// run got.
+    pub fn report(&self) -> Vec<String> {
+        let run = &self.run;
+        let summary = &run.summary;
+        let mut lines = vec![format!(
+            "wrote {} ({:.1} MB, {} messages)",
+            run.trace_path.display(),
+            run.trace.bytes as f64 / 1e6,
+            run.trace.total_messages()
+        )];
+        lines.extend(summary.table().lines().map(str::to_string));
+        let (time, st) = (&summary.time, &summary.time.steps);
+        lines.push(format!(
+            "time: set-up {:.2} s, physics {:.2} s, sensing {:.2} s, controller {:.2} s, metrics {:.2} s, \
+             switches {:.2} s, logging {:.2} s, pictures {:.2} s{}",
+            time.setup_s,
+            st.physics_s,
+            st.sense_s,
+            st.control_s,
+            st.metrics_s,
+            st.switch_s,
+            time.logging_s,
+            time.pictures_s,
+            if time.pacing_s > 0.0 {
+                format!(", live pace and viewers {:.2} s", time.pacing_s)
+            } else {
+                String::new()
+            }
+        ));
+        lines.push(format!(
+            "wrote {} and {}",
+            self.summary_path.display(),
+            isoswarm_core::sim::count_text(
+                self.figures.len() as u64,
+                "phase figure",
+                "phase figures"
+            )
+        ));
+        if summary.interrupted {
+            lines.push(format!(
+                "interrupted at t = {:.1} s: the trace and summary cover the run so far",
+                summary.sim_seconds
+            ));
+        }
+        lines
+    }
+}

@@ -51,7 +51,10 @@ use std::path::PathBuf;
 
 pub use anim::GifWriter;
 pub use colour::{ColourRange, colour_limit, diverging};
-pub use folder::{phase_caption, remove_old_pictures, robot_glyph, save_phase_figures};
+pub use folder::{
+    FinishedRun, FolderError, phase_caption, remove_old_pictures, robot_glyph, run_with_pictures,
+    save_phase_figures,
+};
 pub use phase::{Backdrop, Framing, PhaseFigure, RobotGlyph, frame};
 pub use seeds::{MAX_SEED_LINES, SeedPanel, fraction_within_plot};
 

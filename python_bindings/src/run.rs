@@ -11,7 +11,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::errors::{PyResultExt, catch, internal};
+use crate::errors::{IntoPyErr, PyResultExt, catch, internal};
 use crate::sim::apply_overrides;
 
 /// How often a native loop running without the GIL looks for Ctrl-C.
@@ -67,8 +67,9 @@ fn to_dict<'py>(py: Python<'py>, s: &RunSummary) -> PyResult<Bound<'py, PyAny>> 
 /// `summary.json`, byte for byte those of the command line apart from wall times, and the
 /// same phase figures (`NN_<shape>.png` and `.svg`, from the same drawing code; `frame` and
 /// `width` as `--frame` and `--width`). Returns a dict: `summary` (what `summary.json`
-/// holds), `table` (the lines `isoswarm run` prints), `trace`, `summary_path` and `figures`
-/// (the PNGs' paths). A set-up stage that lasts over a second is named
+/// holds), `table` (the per-phase table), `report` (every line `isoswarm run` prints at the
+/// end: the trace, the table, the wall times, the summary), `trace`, `summary_path` and
+/// `figures` (the PNGs' paths). A set-up stage that lasts over a second is named
 /// on standard error, as the command line does. The GIL is released; Ctrl-C stops the run at the
 /// next step, finishes both files (`interrupted` is true in the summary) and raises
 /// `KeyboardInterrupt` with that dict as its `run` attribute.
@@ -80,6 +81,9 @@ fn to_dict<'py>(py: Python<'py>, s: &RunSummary) -> PyResult<Bound<'py, PyAny>> 
 /// `public=True`.
 #[pyfunction]
 #[pyo3(signature = (scenario = None, *, out = None, seed = None, robots = None, duration = None, frame = "swarm", width = isoswarm_figures::DEFAULT_WIDTH, live = None, speed = None, public = false))]
+#[pyo3(
+    text_signature = "(scenario=None, *, out=None, seed=None, robots=None, duration=None, frame='swarm', width=1200, live=None, speed=None, public=False)"
+)]
 #[allow(clippy::too_many_arguments)]
 pub fn run_scenario<'py>(
     py: Python<'py>,
@@ -108,7 +112,10 @@ pub fn run_scenario<'py>(
         .detach(|| catch(|| Scenario::load(&name)))
         .map_err(internal)?
         .py()?;
-    apply_overrides(&mut s, seed, robots, duration)?;
+    if let Some(k) = apply_overrides(&mut s, seed, robots, duration)? {
+        // As the command line says it, before the run.
+        println!("{}", isoswarm_run::density_note(s.robot_count(), k));
+    }
     let out = out.unwrap_or_else(|| isoswarm_run::default_out_dir(&s.name));
     let server = match &live_addr {
         Some(addr) => {
@@ -124,11 +131,9 @@ pub fn run_scenario<'py>(
     let until_stopped = server.is_some() && duration.is_none();
     let mut signals = SignalCheck::new();
     let stop = AtomicBool::new(false);
-    py.detach(|| isoswarm_figures::remove_old_pictures(&out))
-        .py()?;
-    let (run, path) = py
+    let done = py
         .detach(|| {
-            catch(|| -> Result<_, isoswarm_run::RunError> {
+            catch(|| {
                 // As on the command line: a set-up stage that lasts over a second is named.
                 let _watch =
                     isoswarm_core::stage::watch(std::time::Duration::from_secs(1), |stage| {
@@ -138,7 +143,8 @@ pub fn run_scenario<'py>(
                     server,
                     until_stopped,
                 });
-                let run = isoswarm_run::run_in_folder_live(
+                // The command line's own call: trace, pictures, then the summary.
+                isoswarm_figures::run_with_pictures(
                     &s,
                     &out,
                     &stop,
@@ -148,24 +154,28 @@ pub fn run_scenario<'py>(
                         }
                     },
                     live,
-                )?;
-                let path = run.summary.write(&out)?;
-                Ok((run, path))
+                    width,
+                    framing,
+                )
             })
         })
         .map_err(internal)?
-        .py()?;
-    // The same figures as the command line's, from the same call.
-    let figures = py
-        .detach(|| catch(|| isoswarm_figures::save_phase_figures(&s, &run, &out, width, framing)))
-        .map_err(internal)?
-        .py()?;
+        .map_err(|e| match e {
+            isoswarm_figures::FolderError::Run(e) => e.into_py_err(),
+            isoswarm_figures::FolderError::Figure(e) => e.into_py_err(),
+        })?;
     let d = PyDict::new(py);
+    let run = &done.run;
     d.set_item("summary", to_dict(py, &run.summary)?)?;
     d.set_item("table", run.summary.table())?;
+    d.set_item("report", done.report())?;
     d.set_item("trace", run.trace_path.display().to_string())?;
-    d.set_item("summary_path", path.display().to_string())?;
-    let figures: Vec<String> = figures.iter().map(|p| p.display().to_string()).collect();
+    d.set_item("summary_path", done.summary_path.display().to_string())?;
+    let figures: Vec<String> = done
+        .figures
+        .iter()
+        .map(|p| p.display().to_string())
+        .collect();
     d.set_item("figures", figures)?;
     if let Some(e) = signals.raised {
         // What the stopped run wrote travels with the exception.

@@ -39,6 +39,18 @@ def messages(path: Path) -> list[tuple[str, int, int, bytes]]:
                 for _, ch, m in make_reader(f).iter_messages(log_time_order=False)]
 
 
+def printed(stdout: str, out: Path) -> list[str]:
+    """The lines a run printed, with its folder as OUT and every wall time as W."""
+    import re
+
+    lines = []
+    for line in stdout.replace(str(out), "OUT").splitlines():
+        if line.startswith("time: ") or " simulated in " in line:
+            line = re.sub(r"\d+\.\d+", "W", line)
+        lines.append(line)
+    return lines
+
+
 def without_wall_times(summary: dict) -> dict:
     return {k: v for k, v in summary.items() if k not in WALL_KEYS}
 
@@ -50,8 +62,8 @@ def without_wall_times(summary: dict) -> dict:
 ])
 def test_both_faces_write_the_same_run(tmp_path, args):
     native, python = tmp_path / "native", tmp_path / "python"
-    subprocess.run(command_line("run", *args, "--out", str(native)), cwd=ROOT, check=True,
-                   capture_output=True)
+    cli = subprocess.run(command_line("run", *args, "--out", str(native)), cwd=ROOT, check=True,
+                         capture_output=True, text=True)
     done = subprocess.run(python_m("run", *args, "--out", str(python)), cwd=ROOT, check=True,
                           capture_output=True, text=True)
     a = json.loads((native / "summary.json").read_text())
@@ -72,7 +84,10 @@ def test_both_faces_write_the_same_run(tmp_path, args):
     for k, (x, y) in enumerate(zip(ma, mb)):
         assert x == y, f"message {k} on {x[0]} at {x[1]} ns differs"
     # The table printed is the summary's own.
-    assert isoswarm.summary_table(b).splitlines()[1:] == done.stdout.splitlines()[2:-1]
+    table = isoswarm.summary_table(b).splitlines()
+    assert table[1:] == [x for x in done.stdout.splitlines() if x in table[1:]] and len(table) > 2
+    # Both print the same lines, apart from the folder and the wall times.
+    assert printed(cli.stdout, native) == printed(done.stdout, python)
     # The same phase figures, byte for byte: one drawing code for both faces.
     figures = sorted(p.name for p in native.iterdir() if p.suffix in (".png", ".svg"))
     assert figures and figures == sorted(p.name for p in python.iterdir() if p.suffix in (".png", ".svg"))

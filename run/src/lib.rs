@@ -37,7 +37,7 @@ use std::path::{Path, PathBuf};
 
 pub use coupled::{Coupled, robot_glyph};
 pub use folder::{FolderRun, PhaseEnd, Progress, run_in_folder, run_in_folder_live};
-pub use summary::{RunSummary, WallTime, fmt_opt, percent, phase_label};
+pub use summary::{RunSummary, WallTime, density_note, fmt_opt, percent, phase_label};
 
 /// Why a run failed.
 #[derive(Debug, thiserror::Error)]

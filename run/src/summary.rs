@@ -133,6 +133,13 @@ impl RunSummary {
     }
 }
 
+/// The line every face prints when `--robots` grew the start region and the arena by `k`.
+pub fn density_note(robots: usize, k: f64) -> String {
+    format!(
+        "{robots} robots: start region and arena scaled by {k:.2} to keep the scenario's density"
+    )
+}
+
 /// The lines drawn on the picture of phase `p` of a run of `robots` robots.
 pub fn phase_label(robots: usize, p: &PhaseSummary) -> Vec<String> {
     vec![

@@ -1228,7 +1228,7 @@ pub fn run_recorded<P: Plant>(
     }
     let outcome = RunOutcome {
         steps,
-        t_end: runner.time(),
+        t_end: runner.on_period(runner.time()),
         interrupted: !completed,
     };
     Ok((outcome, summaries))

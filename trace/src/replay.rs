@@ -201,18 +201,27 @@ impl ReplayReport {
             "{}: scenario {}, {} robots, recorded by isoswarm {}, replayed by {}",
             self.trace, self.scenario, self.robots, self.recorded_by, self.replayed_by
         );
+        use isoswarm_core::sim::{count_text, time_text};
+        let t = |v: f64| time_text(v, self.dt);
         let range = self
             .time_range
-            .map_or("-".into(), |(a, b)| format!("t = {a} .. {b} s"));
+            .map_or("-".into(), |(a, b)| format!("t = {} .. {} s", t(a), t(b)));
         let _ = writeln!(
             s,
-            "{} steps ({range}, dt {} s), {} values compared ({mode}); {} function switches, \
-             {} parameter messages",
-            self.steps_compared,
+            "{} ({range}, dt {} s), {} compared ({mode}); {}, {}",
+            count_text(self.steps_compared, "step", "steps"),
             self.dt,
-            self.values_compared,
-            self.function_switches,
-            self.parameter_messages
+            count_text(self.values_compared, "value", "values"),
+            count_text(
+                self.function_switches,
+                "function switch",
+                "function switches"
+            ),
+            count_text(
+                self.parameter_messages,
+                "parameter message",
+                "parameter messages"
+            )
         );
         if let Some(tr) = self.truncated {
             let _ = writeln!(
@@ -221,7 +230,7 @@ impl ReplayReport {
                  complete chunk{}",
                 tr.offset,
                 tr.after_t
-                    .map_or(String::new(), |t| format!(" (t = {t} s)"))
+                    .map_or(String::new(), |v| format!(" (t = {} s)", t(v)))
             );
         }
         match &self.first_divergence {
@@ -234,9 +243,15 @@ impl ReplayReport {
             Some(m) => {
                 let _ = writeln!(
                     s,
-                    "FAIL: {} mismatches; first at step {} (t = {} s), robot {}, {}: recorded \
+                    "FAIL: {}; first at step {} (t = {} s), robot {}, {}: recorded \
                      {:?}, replayed {:?}",
-                    self.mismatches, m.step, m.t, m.robot, m.variable, m.recorded, m.replayed
+                    count_text(self.mismatches, "mismatch", "mismatches"),
+                    m.step,
+                    t(m.t),
+                    m.robot,
+                    m.variable,
+                    m.recorded,
+                    m.replayed
                 );
                 for v in self.variables.iter().filter(|v| v.mismatches > 0) {
                     let _ = writeln!(

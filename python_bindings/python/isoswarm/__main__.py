@@ -74,9 +74,9 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _report(r: dict) -> None:
-    print(f"wrote {r['trace']}")
-    print(r["table"], end="")
-    print(f"wrote {r['summary_path']}")
+    # The lines ``isoswarm run`` prints, made by the same native call.
+    for line in r["report"]:
+        print(line)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -99,8 +99,6 @@ def run(args: argparse.Namespace) -> int:
         if stopped is None:
             raise
         _report(stopped)
-        t = stopped["summary"]["sim_seconds"]
-        print(f"interrupted at t = {t:.1f} s: the trace and summary cover the run so far")
         return 128 + (signal.SIGINT if isinstance(e, KeyboardInterrupt) else signal.SIGTERM)
     finally:
         signal.signal(signal.SIGTERM, previous)
