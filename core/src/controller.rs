@@ -860,11 +860,33 @@ impl SwarmController {
         })
     }
 
+    /// The buffer of any array input or output, of its own element type: [`Self::real_buffer`]
+    /// for the real arrays, and `active`, `trapped` (flags) and `neighbour_count` (`u32`, the
+    /// component's integer values). Same lifetime rules as [`Self::real_buffer`]; scalars are
+    /// an error.
+    pub fn array_buffer(&self, vr: u32) -> Result<ArrayBuffer<'_>, ComponentError> {
+        let (idx, b) = self.binding(vr)?;
+        Ok(match b {
+            Binding::Active => ArrayBuffer::Flags(&self.inputs.active),
+            Binding::Trapped => ArrayBuffer::Flags(&self.outputs.trapped),
+            Binding::NeighbourCount => ArrayBuffer::Counts(&self.inputs.neighbour_count),
+            Binding::InReal(_)
+            | Binding::NeighbourDx
+            | Binding::NeighbourDy
+            | Binding::OutReal(_) => ArrayBuffer::Real(self.real_buffer(vr)?),
+            _ => return Err(self.no_buffer(idx)),
+        })
+    }
+
     fn no_buffer(&self, idx: usize) -> ComponentError {
         let v = &self.table.variables()[idx];
         ComponentError::InvalidValue {
             name: v.name.clone(),
-            message: "has no real array buffer (only real array inputs and outputs do)".into(),
+            message: if v.is_array() {
+                "has no real array buffer (read it with get or get_into)".into()
+            } else {
+                "is a scalar, not an array with a buffer".into()
+            },
         }
     }
 
@@ -880,6 +902,18 @@ impl SwarmController {
             causality: v.causality.as_str(),
         }
     }
+}
+
+/// A controller array's own buffer, of its element type ([`SwarmController::array_buffer`]).
+#[derive(Debug, Clone, Copy)]
+pub enum ArrayBuffer<'a> {
+    /// A real array (`x`, `neighbour_dx`, `ax`, …).
+    Real(&'a [f64]),
+    /// Flags per robot (`active`, `trapped`).
+    Flags(&'a [bool]),
+    /// Counts per robot (`neighbour_count`), at most `max_neighbours` each where they are
+    /// read.
+    Counts(&'a [u32]),
 }
 
 /// The first non-finite value of an active robot, as (array name, robot, value): the first

@@ -545,6 +545,14 @@ impl ImplicitFunction {
         }
     }
 
+    /// The value of `f` on `nx × ny` samples spanning `bounds` corner to corner (`nx`, `ny` at
+    /// least 2), row-major (y outer): row `j` at `min_y + j·(max_y − min_y)/(ny − 1)`.
+    pub fn sample_bounds(&self, bounds: crate::contour::Bounds, nx: usize, ny: usize) -> Vec<f64> {
+        let dx = (bounds.max_x - bounds.min_x) / nx.saturating_sub(1).max(1) as f64;
+        let dy = (bounds.max_y - bounds.min_y) / ny.saturating_sub(1).max(1) as f64;
+        self.sample_grid(bounds.min_x, bounds.min_y, dx, dy, nx, ny)
+    }
+
     /// Appends the value of `f` on a regular grid, row-major (y outer), `nx × ny` samples with
     /// corners at (`x0`, `y0`) and (`x0 + (nx−1)·dx`, `y0 + (ny−1)·dy`).
     pub fn sample_grid(

@@ -47,7 +47,7 @@ pub mod sim;
 pub mod stage;
 
 pub use component::{Component, Variable, VariableTable};
-pub use controller::{LibraryEntry, SwarmController};
+pub use controller::{ArrayBuffer, LibraryEntry, SwarmController};
 pub use error::{ComponentError, FitError, ShapeError};
 pub use frame::{ControlOutput, SensorFrame, WheelSpeeds};
 pub use implicit::{Constraint, FitReport, ImplicitFunction, Similarity};

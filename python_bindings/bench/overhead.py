@@ -79,7 +79,7 @@ def python_loop(n: int, steps: int) -> tuple[float, float]:
     finally:
         os.unlink(f.name)
     g = isoswarm.Shape.builtin("G").transformed(scale=half_width(n) / 6.0)
-    ctrl = isoswarm.SwarmController(n, [("G", g)], robot="unicycle", max_neighbours=world.max_neighbours,
+    ctrl = isoswarm.SwarmController(n, [("G", g)], model="er1", max_neighbours=world.max_neighbours,
                                     params={"limits": {"track": 0.38, "wheel_speed": 0.5, "speed": 0.5}})
     dt = 0.1
     inside = 0.0

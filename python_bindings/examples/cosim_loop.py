@@ -35,7 +35,7 @@ def run(out: Path, robots: int, duration: float) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     world = isoswarm.World.from_scenario("grasp", robots=robots, seed=3)
     shape = isoswarm.Shape.builtin("er1_ellipse")
-    ctrl = isoswarm.SwarmController(robots, [shape], robot="unicycle",
+    ctrl = isoswarm.SwarmController(robots, [shape], model="er1",
                                     max_neighbours=world.max_neighbours, seed=3,
                                     params={"limits": {"track": 0.38, "wheel_speed": 0.5, "speed": 0.5}})
     control_dt, physics_dt = 0.1, world.physics_dt

@@ -10,7 +10,7 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyFloat, PyInt, PyString};
 
-use crate::convert::{shape_str, typed_array};
+use crate::convert::{dtype_name, input_array, shape_str, typed_array};
 use crate::errors::{ComponentError, PyResultExt};
 
 /// One row of a component's variable table.
@@ -245,6 +245,32 @@ pub fn get_into(
     } else {
         "(1,)".into()
     };
+    if v.value_type == ValueType::Integer
+        && let Ok(a) = out.cast::<numpy::PyUntypedArray>()
+        && dtype_name(a) == "uint32"
+    {
+        // The dtype of a controller's `neighbour_count` view.
+        let a = a.cast::<PyArrayDyn<u32>>()?;
+        if !a.is_c_contiguous() {
+            return Err(PyValueError::new_err("out must be a C-contiguous array"));
+        }
+        let mut w = a
+            .try_readwrite()
+            .map_err(|e| PyValueError::new_err(format!("out cannot be written: {e}")))?;
+        let s = w.as_slice_mut()?;
+        let mut values = vec![0i64; s.len()];
+        c.get_integer(v.value_reference, start, &mut values).py()?;
+        for (i, (o, x)) in s.iter_mut().zip(values).enumerate() {
+            *o = u32::try_from(x).map_err(|_| {
+                PyValueError::new_err(format!(
+                    "{}[{}] = {x} does not fit out's dtype uint32",
+                    v.name,
+                    start + i
+                ))
+            })?;
+        }
+        return Ok(());
+    }
     let a = typed_array(out, "out", &expected, dtype_of(v.value_type))?;
     macro_rules! fill {
         ($t:ty, $get:ident) => {{
@@ -331,7 +357,7 @@ pub fn set(
     } else {
         "a scalar".to_string()
     };
-    let a = typed_array(value, &v.name, &expected, dtype_of(v.value_type))?;
+    let a = input_array(value, &v.name, &expected, dtype_of(v.value_type))?;
     let sh = a.shape().to_vec();
     let size: usize = sh.iter().product();
     let shape_ok = if start == 0 {

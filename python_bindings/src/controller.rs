@@ -3,7 +3,9 @@
 
 use isoswarm_core::component::Causality;
 use isoswarm_core::shapes::Shape;
-use isoswarm_core::{Component, ControllerParams, LibraryEntry, RobotKind, SwarmController};
+use isoswarm_core::{
+    ArrayBuffer, Component, ControllerParams, LibraryEntry, RobotKind, SwarmController,
+};
 use numpy::PyArray1;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -56,14 +58,42 @@ pub fn library_arg(py: Python<'_>, shapes: &[Bound<'_, PyAny>]) -> PyResult<Vec<
     Ok(out)
 }
 
-/// Parses `"point-mass"` / `"unicycle"` (also `"er1"`).
-pub fn robot_kind_arg(robot: &str) -> PyResult<RobotKind> {
-    match robot {
+/// The controller's law for `model=` (`"point-mass"` or `"er1"`, as `Simulation` and scenario
+/// files name the robot model). `"unicycle"`, the law's former name, still works with a
+/// `DeprecationWarning`.
+pub fn robot_kind_arg(py: Python<'_>, model: &str) -> PyResult<RobotKind> {
+    match model {
         "point-mass" | "point_mass" => Ok(RobotKind::PointMass),
-        "unicycle" | "er1" => Ok(RobotKind::Unicycle),
+        "er1" => Ok(RobotKind::Unicycle),
+        "unicycle" => {
+            crate::errors::deprecated(py, "model=\"unicycle\" is deprecated: use model=\"er1\"")?;
+            Ok(RobotKind::Unicycle)
+        }
         _ => Err(PyValueError::new_err(format!(
-            "robot must be 'point-mass' or 'unicycle' (or 'er1'), got {robot:?}"
+            "model must be \"point-mass\" or \"er1\", got {model:?}"
         ))),
+    }
+}
+
+/// `model=`, or the deprecated `robot=` with a `DeprecationWarning`; both is an error.
+pub fn model_or_robot<'a>(
+    py: Python<'_>,
+    model: Option<&'a str>,
+    robot: Option<&'a str>,
+) -> PyResult<&'a str> {
+    match (model, robot) {
+        (Some(_), Some(_)) => Err(PyTypeError::new_err(
+            "give model= only (robot= is its deprecated spelling)",
+        )),
+        (None, Some(r)) => {
+            crate::errors::deprecated(
+                py,
+                "robot= is deprecated: use model= (\"point-mass\" or \"er1\")",
+            )?;
+            // One warning for the old spelling: robot="unicycle" was its usual value.
+            Ok(if r == "unicycle" { "er1" } else { r })
+        }
+        (m, None) => Ok(m.unwrap_or("point-mass")),
     }
 }
 
@@ -81,7 +111,10 @@ pub struct PySwarmController {
 #[pymethods]
 impl PySwarmController {
     /// `SwarmController(robots, shapes=("er1_ellipse",), *, max_neighbours=8,
-    /// robot="point-mass", params=None, seed=0)`.
+    /// model="point-mass", params=None, seed=0)`.
+    ///
+    /// `model` is the robot model whose law the controller runs: `"point-mass"` or `"er1"`
+    /// (as `Simulation` and scenario files name it; `robot=` is its deprecated spelling).
     ///
     /// `shapes` is the library the broadcast `shape` index selects from: shape names or paths,
     /// `Shape`s, `ImplicitFunction`s, or `(name, ImplicitFunction)` pairs. `params` is a dict
@@ -89,21 +122,27 @@ impl PySwarmController {
     /// `repulsion = {range = …}`, `law = "paper"`, …); missing keys keep the robot's defaults
     /// (those of `law`), unknown keys are an error. Raises `ComponentError` for invalid parameters.
     #[new]
-    #[pyo3(signature = (robots, shapes = None, *, max_neighbours = 8, robot = "point-mass", params = None, seed = 0))]
+    #[pyo3(signature = (robots, shapes = None, *, max_neighbours = 8, model = None, params = None, seed = 0, robot = None))]
+    #[pyo3(
+        text_signature = "(robots, shapes=None, *, max_neighbours=8, model='point-mass', params=None, seed=0)"
+    )]
+    #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
         robots: usize,
         shapes: Option<Vec<Bound<'_, PyAny>>>,
         max_neighbours: usize,
-        robot: &str,
+        model: Option<&str>,
         params: Option<&Bound<'_, PyAny>>,
         seed: u64,
+        robot: Option<&str>,
     ) -> PyResult<Self> {
+        let robot = model_or_robot(py, model, robot)?;
         let library = match shapes {
             Some(s) => library_arg(py, &s)?,
             None => library_arg(py, &[PyString::new(py, "er1_ellipse").into_any()])?,
         };
-        let kind = robot_kind_arg(robot)?;
+        let kind = robot_kind_arg(py, robot)?;
         let table: toml::Table = match params {
             Some(d) if !d.is_none() => {
                 let v: serde_json::Value = from_py(d, "params")?;
@@ -123,6 +162,15 @@ impl PySwarmController {
     #[getter]
     fn robots(&self) -> usize {
         self.inner.robots()
+    }
+
+    /// The robot model whose law it runs: `"point-mass"` or `"er1"`.
+    #[getter]
+    fn model(&self) -> &'static str {
+        match self.inner.params().robot {
+            RobotKind::PointMass => "point-mass",
+            RobotKind::Unicycle => "er1",
+        }
     }
 
     /// Neighbours sensed per robot (K).
@@ -182,14 +230,16 @@ impl PySwarmController {
         component::get(py, &self.inner, key, start, count)
     }
 
-    /// A NumPy view of a real array variable: the controller's own buffer, no copy. A view of
-    /// an input (`x`, `vx`, `neighbour_dx`, …) is writable: writing into it sets the input
-    /// (skipping `set`'s checks; `do_step` still rejects a non-finite pose of an active robot).
-    /// A view of an output (`ax`, `wheel_left`, `f`, …) is read-only and shows the values of
-    /// the latest `do_step`. Views stay valid for the controller's life (`reset` and `restore`
-    /// copy in place) and keep it alive. Do not write into a view from another thread while
-    /// `do_step` runs: it releases the GIL. Raises `ComponentError` for a scalar or a
-    /// non-real variable.
+    /// A NumPy view of an array variable: the controller's own buffer, no copy. Real arrays
+    /// are float64, `active` and `trapped` bool, `neighbour_count` uint32 (`get` reads it as
+    /// int64; `get_into` fills either). A view of an input (`x`, `vx`, `neighbour_dx`,
+    /// `active`, …) is writable: writing into it sets the input (skipping `set`'s checks;
+    /// `do_step` still rejects a non-finite pose of an active robot, and reads at most
+    /// `max_neighbours` of a robot's neighbours). A view of an output (`ax`, `wheel_left`,
+    /// `f`, `trapped`, …) is read-only and shows the values of the latest `do_step`. Views
+    /// stay valid for the controller's life (`reset` and `restore` copy in place) and keep it
+    /// alive. Do not write into a view from another thread while `do_step` runs: it releases
+    /// the GIL. Raises `ComponentError` for a scalar.
     fn view<'py>(slf: Bound<'py, Self>, key: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let this = slf.borrow();
         let v = component::lookup(&this.inner, key)?;
@@ -199,18 +249,29 @@ impl PySwarmController {
                 v.name
             )));
         }
-        let buf = this.inner.real_buffer(v.value_reference).py()?;
-        let view = numpy::ndarray::ArrayViewD::from_shape(numpy::ndarray::IxDyn(&v.dims), buf)
-            .map_err(|e| crate::errors::internal(format!("view of '{}': {e}", v.name)))?;
-        // SAFETY: the array's base is this controller object, which owns the buffer; the
-        // buffer is never reallocated while the object lives (the Python class has no resize,
-        // and reset/restore copy in place).
-        let arr =
-            unsafe { numpy::PyArrayDyn::<f64>::borrow_from_array(&view, slf.clone().into_any()) };
+        let dims = numpy::ndarray::IxDyn(&v.dims);
+        let owner = slf.clone().into_any();
+        macro_rules! borrow {
+            ($t:ty, $buf:expr) => {{
+                let view = numpy::ndarray::ArrayViewD::<$t>::from_shape(dims, $buf)
+                    .map_err(|e| crate::errors::internal(format!("view of '{}': {e}", v.name)))?;
+                // SAFETY: the array's base is this controller object, which owns the buffer;
+                // the buffer is never reallocated while the object lives (the Python class
+                // has no resize, and reset/restore copy in place). A NumPy bool is one byte
+                // holding 0 or 1, as a Rust bool; a count the controller reads is clamped to
+                // max_neighbours, so any u32 written into it is safe.
+                unsafe { numpy::PyArrayDyn::<$t>::borrow_from_array(&view, owner) }.into_any()
+            }};
+        }
+        let arr = match this.inner.array_buffer(v.value_reference).py()? {
+            ArrayBuffer::Real(b) => borrow!(f64, b),
+            ArrayBuffer::Flags(b) => borrow!(bool, b),
+            ArrayBuffer::Counts(b) => borrow!(u32, b),
+        };
         if v.causality != Causality::Input {
             arr.getattr("flags")?.setattr("writeable", false)?;
         }
-        Ok(arr.into_any())
+        Ok(arr)
     }
 
     /// Reads an array variable into `out` (a C-contiguous array of its dtype), allocating

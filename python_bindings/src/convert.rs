@@ -78,13 +78,71 @@ pub fn typed_array<'py>(
     Ok(a)
 }
 
-/// A float64 array argument.
+/// An input array argument of dtype `kind` (`"float64"` or `"int64"`; `"bool"` as
+/// [`typed_array`]): an integer array of another dtype is converted when every value converts
+/// exactly (any integer up to 2⁵³ in magnitude to float64, any integer that fits to int64).
+/// Anything else is a `TypeError` naming `name`, the dtype and the expected shape.
+pub fn input_array<'py>(
+    obj: &Bound<'py, PyAny>,
+    name: &str,
+    expected: &str,
+    kind: &str,
+) -> PyResult<Bound<'py, PyUntypedArray>> {
+    use numpy::PyArrayDescrMethods;
+    let a = array_like(obj, name, expected, kind)?;
+    let d = dtype_name(&a);
+    if d == kind {
+        return Ok(a);
+    }
+    let refused = |why: &str| {
+        PyTypeError::new_err(format!(
+            "{name} must be a {kind} array of shape {expected}, got dtype {d}{why}"
+        ))
+    };
+    let dtype = a.dtype();
+    let (signed, bytes) = match dtype.kind() {
+        b'i' => (true, dtype.itemsize()),
+        b'u' => (false, dtype.itemsize()),
+        _ => return Err(refused("")),
+    };
+    // The largest magnitude every value of this dtype converts exactly, if a value could be
+    // beyond it.
+    let bound: Option<u64> = match (kind, signed, bytes) {
+        ("float64", _, 8) => Some(1 << 53),
+        ("float64", _, _) => None,
+        ("int64", true, _) | ("int64", false, 1..=7) => None,
+        ("int64", false, _) => Some(i64::MAX as u64),
+        _ => return Err(refused("")),
+    };
+    if let Some(bound) = bound
+        && a.len() > 0
+    {
+        let out_of_range = if signed {
+            let lo: i64 = a.call_method0("min")?.extract()?;
+            let hi: i64 = a.call_method0("max")?.extract()?;
+            lo.unsigned_abs() > bound || hi.unsigned_abs() > bound
+        } else {
+            let hi: u64 = a.call_method0("max")?.extract()?;
+            hi > bound
+        };
+        if out_of_range {
+            return Err(refused(&format!(
+                " with values {kind} cannot hold exactly (beyond ±{bound})"
+            )));
+        }
+    }
+    a.call_method1("astype", (kind,))?
+        .cast_into::<PyUntypedArray>()
+        .map_err(|_| refused(""))
+}
+
+/// A float64 array argument (an integer array converted when exact: [`input_array`]).
 pub fn f64_array<'py>(
     obj: &Bound<'py, PyAny>,
     name: &str,
     expected: &str,
 ) -> PyResult<Bound<'py, PyUntypedArray>> {
-    typed_array(obj, name, expected, "float64")
+    input_array(obj, name, expected, "float64")
 }
 
 /// Points as structure-of-arrays (x, y), borrowed without a copy when the array's columns are

@@ -183,3 +183,16 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InternalError", py.get_type::<InternalError>())?;
     Ok(())
 }
+
+/// Warns that `message` names a deprecated spelling (a `DeprecationWarning` pointing at the
+/// caller's line).
+pub fn deprecated(py: Python<'_>, message: &str) -> PyResult<()> {
+    let text = std::ffi::CString::new(message.replace('\0', " "))
+        .map_err(|e| internal(format!("warning text: {e}")))?;
+    PyErr::warn(
+        py,
+        &py.get_type::<pyo3::exceptions::PyDeprecationWarning>(),
+        &text,
+        1,
+    )
+}

@@ -76,28 +76,61 @@ pub fn summary_dict<'py>(py: Python<'py>, s: &RecordingSummary) -> PyResult<Boun
 #[pymethods]
 impl PyRecorder {
     /// `Recorder(path, controller, *, name="python", arena=(-12, -12, 12, 12), truth_hz=10.0,
-    /// scene_hz=10.0, robot="box")`: creates the MCAP file at `path` and writes the metadata,
+    /// scene_hz=10.0, model=None)`: creates the MCAP file at `path` and writes the metadata,
     /// the controller's shape library and the channels, with schemas from `controller`'s
     /// variable table. `arena` (min_x, min_y, max_x, max_y, in m) bounds the field grid and
-    /// the contour drawn at each switch; `robot` is how robots are drawn: `"box"` (an ER1
-    /// footprint) or `"sphere"` (a point mass); `control_dt` (s), the `dt` you pass to
+    /// the contour drawn at each switch; `model` is the robot model the robots are drawn as:
+    /// `"er1"` (its footprint) or `"point-mass"` (a sphere), by default the controller's
+    /// (`robot="box"` / `"sphere"` is the deprecated spelling); `control_dt` (s), the `dt` you pass to
     /// `do_step`, is stored so that `isoswarm replay` / `isoswarm.replay` need no `dt`.
     /// Raises `RecordError` if the file cannot be written.
     #[new]
-    #[pyo3(signature = (path, controller, *, name = "python", arena = (-12.0, -12.0, 12.0, 12.0), truth_hz = 10.0, scene_hz = 10.0, robot = "box", control_dt = None, live = None, public = false))]
+    #[pyo3(signature = (path, controller, *, name = "python", arena = (-12.0, -12.0, 12.0, 12.0), truth_hz = 10.0, scene_hz = 10.0, model = None, control_dt = None, live = None, public = false, robot = None))]
+    #[pyo3(
+        text_signature = "(path, controller, *, name='python', arena=(-12.0, -12.0, 12.0, 12.0), truth_hz=10.0, scene_hz=10.0, model=None, control_dt=None, live=None, public=False)"
+    )]
     #[allow(clippy::too_many_arguments)]
     fn new(
+        py: Python<'_>,
         path: PathBuf,
         controller: PyRef<'_, PySwarmController>,
         name: &str,
         arena: (f64, f64, f64, f64),
         truth_hz: f64,
         scene_hz: f64,
-        robot: &str,
+        model: Option<&str>,
         control_dt: Option<f64>,
         live: Option<&Bound<'_, PyAny>>,
         public: bool,
+        robot: Option<&str>,
     ) -> PyResult<Self> {
+        let robot = match (model, robot) {
+            (Some(_), Some(_)) => {
+                return Err(pyo3::exceptions::PyTypeError::new_err(
+                    "give model= only (robot= is its deprecated spelling)",
+                ));
+            }
+            (Some(m), None) => match m {
+                "er1" => "box",
+                "point-mass" | "point_mass" => "sphere",
+                other => {
+                    return Err(PyValueError::new_err(format!(
+                        "model must be \"point-mass\" or \"er1\", got {other:?}"
+                    )));
+                }
+            },
+            (None, Some(r)) => {
+                crate::errors::deprecated(
+                    py,
+                    "robot= is deprecated: use model= (\"er1\" draws a box, \"point-mass\" a sphere)",
+                )?;
+                r
+            }
+            (None, None) => match controller.inner.params().robot {
+                isoswarm_core::RobotKind::Unicycle => "box",
+                isoswarm_core::RobotKind::PointMass => "sphere",
+            },
+        };
         let live_addr = crate::run::live_address(live)?;
         if let Some(dt) = control_dt
             && !(dt.is_finite() && dt > 0.0)

@@ -4,7 +4,7 @@ use isoswarm_core::contour::{Bounds, ZeroContour};
 use isoswarm_core::shapes::{Sampling, Shape};
 use isoswarm_core::{Constraint, FitReport, ImplicitFunction, Similarity};
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyUntypedArrayMethods};
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
 use crate::convert::{matrix_arg, points, points_arg, value_gradient_arrays, vector_arg};
@@ -396,29 +396,104 @@ impl PyImplicitFunction {
         Ok(Self::wrap(self.inner.transformed(&t), None))
     }
 
-    /// Values on a regular grid: an `(ny, nx)` array (row j at `y0 + j·(y1−y0)/(ny−1)`), for
-    /// plotting with `matplotlib.pyplot.contour`.
-    #[pyo3(signature = (x0, x1, y0, y1, nx = 200, ny = 200))]
-    #[allow(clippy::too_many_arguments)]
+    /// `grid(bounds, nx=200, ny=200)`: values on a regular grid over the rectangle `bounds`
+    /// = `(min_x, min_y, max_x, max_y)` (m, as `zero_contour` and `Shape.bounds` take it): an
+    /// `(ny, nx)` array, row j at `min_y + j·(max_y − min_y)/(ny − 1)`, for plotting with
+    /// `matplotlib.pyplot.contour`. The former `grid(x0, x1, y0, y1, nx, ny)` still works,
+    /// with a `DeprecationWarning`.
+    #[pyo3(signature = (bounds, *args, nx = None, ny = None))]
+    #[pyo3(text_signature = "(self, bounds, nx=200, ny=200)")]
     fn grid<'py>(
         &self,
         py: Python<'py>,
-        x0: f64,
-        x1: f64,
-        y0: f64,
-        y1: f64,
-        nx: usize,
-        ny: usize,
+        bounds: &Bound<'py, PyAny>,
+        args: &Bound<'py, pyo3::types::PyTuple>,
+        nx: Option<usize>,
+        ny: Option<usize>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        if nx < 2 || ny < 2 || nx * ny > 16_000_000 {
+        let (b, rest): (Bounds, Vec<usize>) = if bounds.is_instance_of::<pyo3::types::PyFloat>()
+            || bounds.is_instance_of::<pyo3::types::PyInt>()
+        {
+            // The former order: x0, x1, y0, y1 [, nx, ny].
+            if args.len() < 3 || args.len() > 5 {
+                return Err(PyTypeError::new_err(
+                    "grid takes bounds = (min_x, min_y, max_x, max_y), then nx and ny",
+                ));
+            }
+            crate::errors::deprecated(
+                py,
+                "grid(x0, x1, y0, y1) is deprecated: pass grid((min_x, min_y, max_x, max_y)), \
+                 the order zero_contour and Shape.bounds use",
+            )?;
+            let x0: f64 = bounds.extract()?;
+            let (x1, y0, y1): (f64, f64, f64) = (
+                args.get_item(0)?.extract()?,
+                args.get_item(1)?.extract()?,
+                args.get_item(2)?.extract()?,
+            );
+            let rest = (3..args.len())
+                .map(|i| args.get_item(i)?.extract())
+                .collect::<PyResult<_>>()?;
+            (
+                Bounds {
+                    min_x: x0,
+                    min_y: y0,
+                    max_x: x1,
+                    max_y: y1,
+                },
+                rest,
+            )
+        } else {
+            let t: (f64, f64, f64, f64) = bounds.extract().map_err(|_| {
+                PyTypeError::new_err(format!(
+                    "bounds must be a tuple (min_x, min_y, max_x, max_y), got {}",
+                    bounds
+                        .get_type()
+                        .name()
+                        .map(|n| n.to_string())
+                        .unwrap_or_default()
+                ))
+            })?;
+            if args.len() > 2 {
+                return Err(PyTypeError::new_err(
+                    "grid takes bounds = (min_x, min_y, max_x, max_y), then nx and ny",
+                ));
+            }
+            let rest = (0..args.len())
+                .map(|i| args.get_item(i)?.extract())
+                .collect::<PyResult<_>>()?;
+            (
+                Bounds {
+                    min_x: t.0,
+                    min_y: t.1,
+                    max_x: t.2,
+                    max_y: t.3,
+                },
+                rest,
+            )
+        };
+        let pick = |given: Option<usize>, at: usize, name: &str| match (given, rest.get(at)) {
+            (Some(_), Some(_)) => Err(PyTypeError::new_err(format!(
+                "grid got {name} twice (positionally and by keyword)"
+            ))),
+            (Some(v), None) | (None, Some(&v)) => Ok(v),
+            (None, None) => Ok(200),
+        };
+        let (nx, ny) = (pick(nx, 0, "nx")?, pick(ny, 1, "ny")?);
+        if nx < 2 || ny < 2 || nx.saturating_mul(ny) > 16_000_000 {
             return Err(PyValueError::new_err(format!(
                 "nx and ny must be >= 2 with nx * ny <= 16e6, got {nx} x {ny}"
             )));
         }
-        let (dx, dy) = ((x1 - x0) / (nx - 1) as f64, (y1 - y0) / (ny - 1) as f64);
+        if !b.is_valid() {
+            return Err(PyValueError::new_err(format!(
+                "bounds ({}, {}, {}, {}) must be a non-empty finite rectangle (min_x, min_y, max_x, max_y)",
+                b.min_x, b.min_y, b.max_x, b.max_y
+            )));
+        }
         let func = &self.inner;
         let v = py
-            .detach(|| catch(|| func.sample_grid(x0, y0, dx, dy, nx, ny)))
+            .detach(|| catch(|| func.sample_bounds(b, nx, ny)))
             .map_err(internal)?;
         PyArray1::from_vec(py, v).reshape([ny, nx])
     }

@@ -26,20 +26,141 @@ use crate::run::SignalCheck;
 use crate::shape::{PyImplicitFunction, PyShape, similarity_arg};
 
 /// Applies the overrides as every face does ([`Scenario::apply`]).
+/// Returns the factor the start region and arena grew by, if they did.
 pub fn apply_overrides(
     s: &mut Scenario,
     seed: Option<u64>,
     robots: Option<usize>,
     duration: Option<f64>,
-) -> PyResult<()> {
+) -> PyResult<Option<f64>> {
     let o = Overrides {
         robots,
         duration,
         seed,
     };
     // A bad override is a bad argument, not a bad scenario file.
-    s.apply(&o).map_err(|e| PyValueError::new_err(e.message))?;
-    Ok(())
+    s.apply(&o).map_err(|e| PyValueError::new_err(e.message))
+}
+
+/// `model=`: the robot model's name as scenario files spell it.
+pub fn model_arg(model: &str) -> PyResult<&'static str> {
+    match model {
+        "point-mass" | "point_mass" => Ok("point-mass"),
+        "er1" => Ok("er1"),
+        _ => Err(PyValueError::new_err(format!(
+            "model must be \"point-mass\" or \"er1\", got {model:?}"
+        ))),
+    }
+}
+
+/// `shapes=` of `Simulation`: a list (or one) of shipped names, shape file paths (`str` or
+/// `os.PathLike`) and `Shape`s. Returns the schedule's names and the shapes given as values.
+fn schedule_shapes(shapes: &Bound<'_, PyAny>) -> PyResult<(Vec<String>, Vec<Shape>)> {
+    let one = shapes.is_instance_of::<PyString>()
+        || shapes.cast::<PyShape>().is_ok()
+        || shapes.hasattr("__fspath__")?;
+    let items: Vec<Bound<'_, PyAny>> = if one {
+        vec![shapes.clone()]
+    } else {
+        shapes
+            .try_iter()
+            .map_err(|_| {
+                PyTypeError::new_err(format!(
+                    "shapes must be a list of shape names, shape file paths or Shapes, got {}",
+                    shapes
+                        .get_type()
+                        .name()
+                        .map(|n| n.to_string())
+                        .unwrap_or_default()
+                ))
+            })?
+            .collect::<PyResult<_>>()?
+    };
+    if items.is_empty() {
+        return Err(PyValueError::new_err("shapes must name at least one shape"));
+    }
+    let mut names = Vec::with_capacity(items.len());
+    let mut provided: Vec<Shape> = Vec::new();
+    for (i, item) in items.iter().enumerate() {
+        if let Ok(sh) = item.cast::<PyShape>() {
+            let sh = &sh.get().inner;
+            match provided.iter().find(|p| p.name == sh.name) {
+                Some(p) if p.constraints != sh.constraints => {
+                    return Err(PyValueError::new_err(format!(
+                        "shapes[{i}]: another Shape in shapes is also named {:?}: give each \
+                         shape its own name",
+                        sh.name
+                    )));
+                }
+                Some(_) => {}
+                None => provided.push(sh.clone()),
+            }
+            names.push(sh.name.clone());
+        } else if let Ok(s) = item.cast::<PyString>() {
+            names.push(s.to_str()?.to_string());
+        } else if item.hasattr("__fspath__")? {
+            let p: PathBuf = item.extract()?;
+            names.push(p.to_string_lossy().into_owned());
+        } else {
+            return Err(PyTypeError::new_err(format!(
+                "shapes[{i}] must be a shipped shape name, a shape file path or a Shape, got {} \
+                 (an ImplicitFunction goes in with switch())",
+                item.get_type().name()?
+            )));
+        }
+    }
+    Ok((names, provided))
+}
+
+/// A scenario error of the scenario `Simulation(...)` builds from its keywords, told in the
+/// keywords' terms: the argument the line that is wrong came from, and what is wrong with it,
+/// never a line of the generated text.
+fn keyword_error(e: &isoswarm_core::scenario::ScenarioError, text: &str) -> PyErr {
+    let argument = e.line.and_then(|l| {
+        // The table the line is in, and its key.
+        let lines: Vec<&str> = text.lines().collect();
+        let line = lines.get(l.checked_sub(1)?)?.trim();
+        let table = lines[..l - 1]
+            .iter()
+            .rev()
+            .map(|t| t.trim())
+            .find(|t| t.starts_with('['))
+            .map(|t| t.trim_matches(|c| c == '[' || c == ']').to_string())
+            .unwrap_or_default();
+        let key = line.split('=').next().unwrap_or("").trim().to_string();
+        Some(match (table.as_str(), key.as_str()) {
+            ("robots", "count") => "robots".to_string(),
+            ("robots", "model") => "model".to_string(),
+            (t, _) if t.starts_with("robots.initial") => "region".to_string(),
+            ("arena", _) => "arena".to_string(),
+            ("rates", k) => k.to_string(),
+            ("metrics", "delta") => "delta".to_string(),
+            ("schedule", _) => {
+                let entry = lines[..l - 1]
+                    .iter()
+                    .filter(|t| t.trim() == "[[schedule]]")
+                    .count();
+                format!("shapes[{}]", entry.saturating_sub(1))
+            }
+            (t, k) if t.starts_with("controller") => {
+                // As the user wrote it: `controller={"repulsion": {"range": ...}}`.
+                let path: Vec<&str> = t.split('.').skip(1).chain([k]).collect();
+                let mut v = "...".to_string();
+                for p in path.iter().rev() {
+                    v = format!("{{{p:?}: {v}}}");
+                }
+                return Some(format!("controller={v}"));
+            }
+            ("", k) => k.to_string(),
+            (t, k) => format!("{t}.{k}"),
+        })
+    });
+    let text = match argument {
+        Some(a) if a.contains('=') => format!("Simulation({a}): {}", e.message),
+        Some(a) => format!("Simulation({a}=...): {}", e.message),
+        None => format!("Simulation: {}", e.message),
+    };
+    crate::errors::ScenarioError::new_err(text)
 }
 
 fn couple(s: &Scenario) -> PyResult<Coupled> {
@@ -67,7 +188,11 @@ pub struct PySimulation {
 impl PySimulation {
     fn build(s: Scenario) -> PyResult<Self> {
         let coupled = couple(&s)?;
-        Ok(Self {
+        Ok(Self::with_coupled(s, coupled))
+    }
+
+    fn with_coupled(s: Scenario, coupled: Coupled) -> Self {
+        Self {
             coupled,
             scenario: s,
             last: None,
@@ -75,7 +200,7 @@ impl PySimulation {
             recorder: Mutex::new(None),
             live: Mutex::new(None),
             pacer: isoswarm_run::live::Pacer::new(),
-        })
+        }
     }
 }
 
@@ -92,7 +217,7 @@ impl PySimulation {
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
-        shapes: Option<Vec<String>>,
+        shapes: Option<&Bound<'_, PyAny>>,
         robots: usize,
         model: &str,
         seed: u64,
@@ -105,9 +230,24 @@ impl PySimulation {
         physics_hz: f64,
         delta: f64,
     ) -> PyResult<Self> {
-        let shapes = shapes.unwrap_or_else(|| vec!["G".to_string()]);
-        if shapes.is_empty() {
-            return Err(PyValueError::new_err("shapes must name at least one shape"));
+        let (shapes, provided) = match shapes {
+            Some(s) if !s.is_none() => schedule_shapes(s)?,
+            _ => (vec!["G".to_string()], Vec::new()),
+        };
+        let model = model_arg(model)?;
+        for (name, v) in [
+            ("duration", duration),
+            ("region", region),
+            ("arena", arena),
+            ("controller_hz", controller_hz),
+            ("physics_hz", physics_hz),
+            ("delta", delta),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(PyValueError::new_err(format!(
+                    "{name} must be finite and > 0, got {v}"
+                )));
+            }
         }
         if !(switch_every.is_finite() && switch_every > 0.0) {
             return Err(PyValueError::new_err(format!(
@@ -141,11 +281,18 @@ impl PySimulation {
         });
         let text = toml::to_string(&spec)
             .map_err(|e| PyValueError::new_err(format!("cannot build a scenario: {e}")))?;
-        let s = py
-            .detach(|| catch(|| Scenario::from_toml_str(&text, "Simulation(...)")))
+        let mut s = py
+            .detach(|| catch(|| Scenario::from_toml_str(&text, "Simulation")))
             .map_err(internal)?
-            .py()?;
-        Self::build(s)
+            .map_err(|e| keyword_error(&e, &text))?;
+        s.provided_shapes = isoswarm_core::scenario::ProvidedShapes(provided);
+        // Fitting a shape named by path happens here: its error is the argument's too.
+        let coupled = py
+            .detach(|| catch(|| Coupled::new(&s)))
+            .map_err(internal)?
+            .map_err(|e| keyword_error(&e, &text))?
+            .0;
+        Ok(Self::with_coupled(s, coupled))
     }
 
     /// A simulation of a shipped scenario (`grasp_point_mass`, `grasp`) or a scenario TOML
@@ -225,10 +372,11 @@ impl PySimulation {
         with_runner!(&self.coupled, r => r.settings.control_dt)
     }
 
-    /// Simulated time (s).
+    /// Simulated time (s): whole controller periods, as the table prints them (299.9, not
+    /// 299.90000000000003).
     #[getter]
     fn time(&self) -> f64 {
-        with_runner!(&self.coupled, r => r.time())
+        with_runner!(&self.coupled, r => r.on_period(r.time()))
     }
 
     /// Macro steps taken.
@@ -414,6 +562,7 @@ impl PySimulation {
     /// figure `isoswarm run` draws (the same drawing code): PNG at `path`, SVG beside it.
     /// `frame` is `"swarm"` (the shape and the robots) or `"arena"`. The GIL is released.
     #[pyo3(signature = (path, *, width = isoswarm_figures::DEFAULT_WIDTH, frame = "swarm"))]
+    #[pyo3(text_signature = "(self, path, *, width=1200, frame='swarm')")]
     fn save_figure(
         &mut self,
         py: Python<'_>,

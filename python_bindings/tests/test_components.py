@@ -127,7 +127,7 @@ def test_step_select_snapshot_restore(ctrl):
 
 def test_controller_construction_and_params():
     c = isoswarm.SwarmController(4, [isoswarm.Shape.builtin("P"), ("circle", isoswarm.Shape.circle(0, 0, 1).function)],
-                                 robot="unicycle", params={"k": 1.0, "repulsion": {"range": 1.5}})
+                                 model="er1", params={"k": 1.0, "repulsion": {"range": 1.5}})
     assert c.library == ["P", "circle"] and c.params["k"] == 1.0 and c.params["repulsion"]["range"] == 1.5
     assert c.robots == 4 and c.max_neighbours == 8 and c.wheel_speeds.shape == (4, 2)
     c.set_params({"k": 4.0})
@@ -137,8 +137,8 @@ def test_controller_construction_and_params():
         isoswarm.SwarmController(4, params={"kk": 1.0})
     with pytest.raises(isoswarm.ComponentError, match="invalid parameter 'c'"):
         isoswarm.SwarmController(4, params={"c": -1.0})
-    with pytest.raises(ValueError, match="robot must be"):
-        isoswarm.SwarmController(4, robot="tank")
+    with pytest.raises(ValueError, match="model must be"):
+        isoswarm.SwarmController(4, model="tank")
     with pytest.raises(TypeError, match=r"shapes\[0\] must be"):
         isoswarm.SwarmController(4, [3])
     with pytest.raises(isoswarm.ComponentError, match="at least one function"):
@@ -198,7 +198,7 @@ def test_gusts_push_robots():
 
 def test_controller_and_world_couple_by_name():
     w = isoswarm.World.from_scenario("grasp", robots=8, seed=1)
-    c = isoswarm.SwarmController(8, ["er1_ellipse"], robot="unicycle", max_neighbours=w.max_neighbours)
+    c = isoswarm.SwarmController(8, ["er1_ellipse"], model="er1", max_neighbours=w.max_neighbours)
     shared = [v.name for v in c.inputs if v.name in {o.name for o in w.outputs}]
     assert set(shared) >= {"x", "y", "theta", "active", "neighbour_dx"}
     for k in range(20):
@@ -236,8 +236,6 @@ def test_views_share_the_controllers_buffers(ctrl):
     assert np.all(ax == 0.0) and np.all(x == 0.0)
     with pytest.raises(isoswarm.ComponentError, match="scalar"):
         ctrl.view("k")
-    with pytest.raises(isoswarm.ComponentError, match="no real array buffer"):
-        ctrl.view("active")
     with pytest.raises(isoswarm.ComponentError, match="unknown variable"):
         ctrl.view("nope")
 
@@ -313,3 +311,50 @@ def test_snapshots_with_any_byte_flipped_are_refused_and_change_nothing(ctrl):
             with pytest.raises(isoswarm.ComponentError):
                 component.restore(bytes(bad))
         assert component.snapshot() == state
+
+
+def test_every_array_has_a_view_and_takes_the_worlds_values_through_get_into():
+    """The flags and counts have views too (bool, uint32), so the loop the README shows,
+    ``world.get_into(name, ctrl.view(name))``, works for every input the world senses."""
+    w = isoswarm.World(np.array([[0.0, 0.0, 0.0], [0.8, 0.0, 0.0], [0.0, 0.8, 0.0], [0.8, 0.8, 0.0]]))
+    c = isoswarm.SwarmController(4, ["er1_ellipse"], model="er1", max_neighbours=w.max_neighbours)
+    shared = [v.name for v in c.inputs if v.name in {o.name for o in w.outputs}]
+    assert {"active", "neighbour_count", "x", "neighbour_dx"} <= set(shared)
+    c.view("active")[:] = False  # writing the view sets the input
+    assert not c.get("active").any()
+    w.do_step(0.0, 0.1)
+    for name in shared:
+        w.get_into(name, c.view(name))
+        np.testing.assert_array_equal(c.get(name), w.get(name), err_msg=name)
+    assert c.view("active").dtype == np.bool_ and c.get("active").all()
+    assert c.view("neighbour_count").dtype == np.uint32 and c.get("neighbour_count").sum() > 0
+    trapped = c.view("trapped")
+    assert trapped.dtype == np.bool_ and not trapped.flags.writeable
+
+
+def test_exact_integer_arrays_are_taken_where_floats_are_expected(ctrl):
+    ctrl.set("x", np.arange(6))
+    assert ctrl.get("x").dtype == np.float64 and list(ctrl.get("x")) == [0, 1, 2, 3, 4, 5]
+    ctrl.set("y", np.arange(6, dtype=np.int16))
+    assert list(ctrl.get("y")) == [0, 1, 2, 3, 4, 5]
+    ctrl.set("neighbour_count", np.zeros(6, dtype=np.uint8))
+    with pytest.raises(TypeError, match=r"x must be a float64 array of shape \(6,\), got dtype int64 with "
+                                         "values float64 cannot hold exactly"):
+        ctrl.set("x", np.array([2**53 + 1, 0, 0, 0, 0, 0]))
+    with pytest.raises(TypeError, match="got dtype uint64 with values int64 cannot hold"):
+        ctrl.set("neighbour_count", np.full(6, 2**63, dtype=np.uint64))
+    with pytest.raises(TypeError, match="x must be a float64 array"):
+        ctrl.set("x", np.zeros(6, dtype=bool))
+
+
+def test_the_robot_model_is_model_everywhere_and_robot_still_works_with_a_warning():
+    c = isoswarm.SwarmController(4, model="er1")
+    assert c.model == "er1" and c.params["robot"] == "unicycle"
+    assert isoswarm.SwarmController(4).model == "point-mass"
+    with pytest.warns(DeprecationWarning, match="robot= is deprecated: use model="):
+        old = isoswarm.SwarmController(4, robot="unicycle")
+    assert old.model == "er1"
+    with pytest.raises(TypeError, match="give model= only"):
+        isoswarm.SwarmController(4, model="er1", robot="unicycle")
+    with pytest.raises(ValueError, match='model must be "point-mass" or "er1", got "ER1"'):
+        isoswarm.SwarmController(4, model="ER1")

@@ -66,7 +66,8 @@ def test_evaluate_value_and_gradient(g_shape):
         (np.zeros((3, 3)), ValueError, r"points must have shape \(N, 2\), got \(3, 3\)"),
         (np.zeros(4), ValueError, r"points must have shape \(N, 2\), got \(4,\)"),
         (np.zeros((3, 2), dtype=np.float32), TypeError, "float64.*float32"),
-        (np.zeros((3, 2), dtype=np.int64), TypeError, "float64.*int64"),
+        (np.full((3, 2), 2**60), TypeError, "float64.*int64 with values float64 cannot hold exactly"),
+        (np.zeros((3, 2), dtype=bool), TypeError, "float64.*bool"),
         ("nope", TypeError, "points must be a numpy.ndarray"),
     ],
 )
@@ -140,12 +141,12 @@ def test_generated_shapes_grid_and_contour():
     sq = isoswarm.Shape.from_polygons("sq", [np.array([[-2.0, -2], [2, -2], [2, 2], [-2, 2]])],
                                       on_curve=40, inside=8, outside=8)
     assert sq.name == "sq" and sq.function.value(0, 0) < 0
-    grid = sq.function.grid(-3, 3, -3, 3, nx=31, ny=21)
+    grid = sq.function.grid((-3, -3, 3, 3), nx=31, ny=21)
     assert grid.shape == (21, 31) and grid[10, 15] < 0
     pieces = sq.function.zero_contour((-3, -3, 3, 3))
     assert len(pieces) == 1 and pieces[0].shape[1] == 2
     with pytest.raises(ValueError, match="nx and ny"):
-        sq.function.grid(-3, 3, -3, 3, nx=1)
+        sq.function.grid((-3, -3, 3, 3), nx=1)
     with pytest.raises(ValueError, match="non-empty finite rectangle"):
         sq.function.zero_contour((1, 1, 0, 0))
     with pytest.raises(isoswarm.ShapeError, match="outline 0"):
@@ -153,3 +154,20 @@ def test_generated_shapes_grid_and_contour():
     with pytest.raises(ValueError, match=r"outlines\[0\] must have shape"):
         isoswarm.Shape.from_polygons("bad", [np.zeros((3, 3))])
     assert "Shape(" in repr(sq) and "ImplicitFunction(" in repr(sq.function)
+
+
+def test_grid_takes_bounds_in_the_order_zero_contour_does_and_the_old_order_with_a_warning():
+    f = isoswarm.Shape.builtin("er1_ellipse").function
+    bounds = (-4.0, -1.0, 2.0, 3.0)  # min_x, min_y, max_x, max_y: not symmetric, so an order slip shows
+    g = f.grid(bounds, nx=7, ny=5)
+    xs, ys = np.linspace(-4.0, 2.0, 7), np.linspace(-1.0, 3.0, 5)
+    X, Y = np.meshgrid(xs, ys)
+    np.testing.assert_allclose(g, f.values(np.column_stack([X.ravel(), Y.ravel()])).reshape(5, 7), atol=1e-12)
+    np.testing.assert_array_equal(f.grid(bounds, 7, 5), g)
+    with pytest.warns(DeprecationWarning, match=r"grid\(x0, x1, y0, y1\) is deprecated"):
+        old = f.grid(-4.0, 2.0, -1.0, 3.0, nx=7, ny=5)
+    np.testing.assert_array_equal(old, g)
+    with pytest.raises(ValueError, match="non-empty finite rectangle"):
+        f.grid((2.0, -1.0, -4.0, 3.0))
+    with pytest.raises(TypeError, match="bounds must be a tuple"):
+        f.grid("square")

@@ -228,11 +228,11 @@ def test_recorder_logs_a_hand_stepped_controller(tmp_path):
     path = tmp_path / "hand.mcap"
     with pytest.raises(ValueError, match="arena"):
         isoswarm.Recorder(path, ctrl, arena=(1.0, 0.0, 0.0, 1.0))
-    with pytest.raises(ValueError, match="robot"):
-        isoswarm.Recorder(path, ctrl, robot="drone")
+    with pytest.raises(ValueError, match='model must be "point-mass" or "er1"'):
+        isoswarm.Recorder(path, ctrl, model="drone")
     with pytest.raises(ValueError, match="control_dt"):
         isoswarm.Recorder(path, ctrl, control_dt=0.0)
-    with isoswarm.Recorder(path, ctrl, name="hand", truth_hz=0.0, robot="sphere", control_dt=0.1) as rec:
+    with isoswarm.Recorder(path, ctrl, name="hand", truth_hz=0.0, model="point-mass", control_dt=0.1) as rec:
         for k in range(5):
             t = 0.1 * k
             ctrl.set("x", pos[:, 0])
@@ -307,3 +307,118 @@ def test_a_simulation_saves_the_phase_figure_of_its_state(tmp_path):
         sim.save_figure(path, frame="everything")
     with pytest.raises(ValueError, match="figure width"):
         sim.save_figure(path, width=10)
+
+
+SQUARE = [np.array([[-3, -3], [3, -3], [3, 3], [-3, 3]])]  # integers: converted exactly
+
+
+def test_a_simulation_takes_shape_objects_and_shape_files(tmp_path):
+    square = isoswarm.Shape.from_polygons("square", SQUARE)
+    (tmp_path / "tri.toml").write_text(
+        'name = "tri"\n[[outline]]\npoints = [[-3.0, -2.0], [3.0, -2.0], [0.0, 3.0]]\n'
+        "[sampling]\non_curve = 40\n")
+    sim = isoswarm.Simulation([square, tmp_path / "tri.toml", "R"], model="er1", robots=8, seed=2,
+                              duration=1.5, switch_every=0.5)
+    phases = sim.run()
+    assert [p["shape"] for p in phases] == ["square", str(tmp_path / "tri.toml"), "R"]
+    assert sim.library[0] == "square"
+    # The robots descended the given shape's own function.
+    sim0 = isoswarm.Simulation(square, robots=4, duration=0.2)
+    sim0.step()
+    pts = np.array([[3.0, 0.0], [0.0, 0.0], [5.0, 5.0]])
+    np.testing.assert_allclose(sim0.function.values(pts), square.function.values(pts))
+    assert isoswarm.Simulation(tmp_path / "tri.toml", robots=4).phases[0]["name"] == str(tmp_path / "tri.toml")
+    other = isoswarm.Shape.from_polygons("square", [np.array([[-2.0, -2.0], [2.0, -2.0], [2.0, 2.0], [-2.0, 2.0]])])
+    with pytest.raises(ValueError, match=r'shapes\[1\]: another Shape in shapes is also named "square"'):
+        isoswarm.Simulation([square, other])
+    with pytest.raises(TypeError, match=r"shapes\[0\] must be a shipped shape name, a shape file path or a Shape"):
+        isoswarm.Simulation([square.function])
+
+
+def test_a_recorded_simulation_of_a_shape_object_replays(tmp_path):
+    square = isoswarm.Shape.from_polygons("square", SQUARE)
+    sim = isoswarm.Simulation([square, "G"], robots=6, seed=4, duration=1.0, switch_every=0.5)
+    sim.record(tmp_path / "s.mcap")
+    sim.run()
+    sim.finish_recording()
+    report = isoswarm.replay(tmp_path / "s.mcap")
+    assert report, report.summary()
+
+
+def test_times_and_counts_print_as_people_write_them(tmp_path):
+    sim = isoswarm.Simulation(["G"], robots=6, seed=1, duration=2.9)
+    sim.record(tmp_path / "s.mcap")
+    phases = sim.run()
+    sim.finish_recording()
+    # 29 periods of 0.1 s: 2.9, where 29 * 0.1 is 2.9000000000000004.
+    assert sim.time == 2.9 and sim.metrics["t"] == 2.9 and phases[0]["end_s"] == 2.9
+    text = isoswarm.replay(tmp_path / "s.mcap").summary()
+    assert "29 steps (t = 0 .. 2.8 s, dt 0.1 s)" in text and "; 1 function switch, 1 parameter message" in text
+
+
+@pytest.mark.parametrize(
+    "kwargs, exc, message",
+    [
+        (dict(model="ER1"), ValueError, 'model must be "point-mass" or "er1", got "ER1"'),
+        (dict(robots=0), isoswarm.ScenarioError, "Simulation(robots=...): [robots] count must be at least 1, got 0"),
+        (dict(controller={"repulsion": {"rang": 1.0}}), isoswarm.ScenarioError,
+         'Simulation(controller={"repulsion": {"rang": ...}}): unknown field `rang`'),
+        (dict(controller={"k": "x"}), isoswarm.ScenarioError, 'Simulation(controller={"k": ...}): invalid type'),
+        (dict(shapes=["G", "nope"]), isoswarm.ScenarioError, "Simulation(shapes[1]=...): unknown shape 'nope'"),
+        (dict(physics_hz=float("nan")), ValueError, "physics_hz must be finite and > 0, got NaN"),
+        (dict(delta=0.0), ValueError, "delta must be finite and > 0, got 0"),
+    ],
+)
+def test_keyword_errors_name_the_argument_not_a_generated_line(kwargs, exc, message):
+    with pytest.raises(exc) as e:
+        isoswarm.Simulation(**kwargs)
+    assert str(e.value).startswith(message), str(e.value)
+    assert ":22:" not in str(e.value) and "Simulation(...)" not in str(e.value)
+
+
+def test_signatures_show_their_real_defaults():
+    import inspect
+
+    callables = []
+    for name in dir(isoswarm):
+        obj = getattr(isoswarm, name)
+        if callable(obj) and not name.startswith("_"):
+            callables.append(obj)
+            if isinstance(obj, type):
+                callables += [getattr(obj, m) for m in vars(obj) if not m.startswith("_")
+                              and callable(getattr(obj, m))]
+    assert len(callables) > 50
+    for f in callables:
+        try:
+            text = str(inspect.signature(f))
+        except (ValueError, TypeError):
+            continue
+        assert "Ellipsis" not in text and "..." not in text, (f, text)
+    assert "width=1200" in str(inspect.signature(isoswarm.run_scenario))
+    assert "arena=(-12.0, -12.0, 12.0, 12.0)" in str(inspect.signature(isoswarm.Recorder))
+    assert "model='point-mass'" in str(inspect.signature(isoswarm.SwarmController))
+
+
+def test_recorder_draws_the_controllers_model_and_takes_robot_with_a_warning(tmp_path):
+    from mcap.reader import make_reader
+    from mcap_protobuf.decoder import DecoderFactory
+
+    def drawn_as(path):  # the length of the triangle drawn for a robot: its model's footprint
+        with open(path, "rb") as f:
+            reader = make_reader(f, decoder_factories=[DecoderFactory()])
+            for _s, _c, _m, msg in reader.iter_decoded_messages(topics=["/scene"]):
+                robots = next(e for e in msg.entities if e.id == "robots")
+                return round(robots.triangles[0].points[0].x, 3)
+
+    def record(path, ctrl, **kw):
+        with isoswarm.Recorder(path, ctrl, truth_hz=0.0, scene_hz=0.0, **kw) as rec:
+            rec.log_truth(0.0, np.zeros((3, 3)))
+
+    er1 = isoswarm.SwarmController(3, model="er1")
+    record(tmp_path / "a.mcap", er1)
+    with pytest.warns(DeprecationWarning, match="robot= is deprecated"):
+        record(tmp_path / "b.mcap", er1, robot="sphere")
+    record(tmp_path / "c.mcap", isoswarm.SwarmController(3))
+    record(tmp_path / "d.mcap", isoswarm.SwarmController(3), model="er1")
+    a, b, c, d = (drawn_as(tmp_path / f"{n}.mcap") for n in "abcd")
+    assert a == d != b == c, (a, b, c, d)

@@ -104,8 +104,9 @@ class ImplicitFunction:
     def transformed(self, transform: Transform = None, *, tx: float = 0.0, ty: float = 0.0,
                     rotation: float = 0.0, scale: float = 1.0) -> ImplicitFunction:
         """``f_T(q) = s f(T^-1 q)`` without refitting."""
-    def grid(self, x0: float, x1: float, y0: float, y1: float, nx: int = 200, ny: int = 200) -> FloatArray:
-        """Values on a regular grid ``(ny, nx)``."""
+    def grid(self, bounds: tuple[float, float, float, float], nx: int = 200, ny: int = 200) -> FloatArray:
+        """Values on a regular grid ``(ny, nx)`` over ``bounds = (min_x, min_y, max_x, max_y)``
+        (the former ``grid(x0, x1, y0, y1, nx, ny)`` still works, with a ``DeprecationWarning``)."""
     def zero_contour(self, bounds: tuple[float, float, float, float], resolution: float = 0.04) -> list[FloatArray]:
         """The zero contour as ``(K, 2)`` polylines."""
     @property
