@@ -93,6 +93,10 @@ enum Command {
         /// Output file (.fmu).
         #[arg(long)]
         out: PathBuf,
+        /// A shape file to package after the shipped shapes (repeatable): the first is
+        /// `shape` index 8, the next 9, …
+        #[arg(long = "shape", value_name = "FILE")]
+        shapes: Vec<PathBuf>,
     },
     /// Replay a recorded trace against a fresh controller and compare its outputs.
     ///
@@ -305,12 +309,29 @@ fn real_main() -> Result<i32> {
             fmi,
             robots,
             out,
+            shapes,
         } => {
             let kind = isoswarm_fmu::ModelKind::parse(&model)?;
-            isoswarm_fmu::build_fmu(kind, fmi, robots, &out)?;
+            let options = isoswarm_fmu::package::PackageOptions {
+                shape_files: shapes,
+                ..Default::default()
+            };
+            let library = isoswarm_fmu::package::build_fmu_with(
+                kind,
+                isoswarm_fmu::FmiVersion::from_number(fmi)?,
+                robots,
+                &out,
+                &options,
+            )?;
             say!(
-                "wrote {} ({model}, FMI {fmi}, {robots} robots)",
-                out.display()
+                "wrote {} ({model}, FMI {fmi}, {robots} robots, shapes {})",
+                out.display(),
+                library
+                    .iter()
+                    .enumerate()
+                    .map(|(i, n)| format!("{i} {n}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
             );
             Ok(())
         }

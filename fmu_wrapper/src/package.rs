@@ -9,6 +9,7 @@ use zip::write::SimpleFileOptions;
 use crate::config::{CONFIG_FILE, FmiVersion, FmuConfig, ModelKind};
 use crate::error::FmuError;
 use crate::model::{LIBRARY_FILE, fit_library, instantiate};
+use isoswarm_core::shapes::Shape;
 
 /// File name of the cdylib cargo builds on this platform.
 pub const CDYLIB_NAME: &str = "libisoswarm_fmu.so";
@@ -71,6 +72,46 @@ pub struct PackageOptions {
     pub cdylib: Option<PathBuf>,
     /// Neighbours each robot senses; the default if `None`.
     pub max_neighbours: Option<usize>,
+    /// Shape files packaged after the shipped shapes, in order: `shape` index 8 is the first
+    /// (each is fitted here and carried as its text, under its `name`).
+    pub shape_files: Vec<PathBuf>,
+}
+
+/// The user's shapes of `files`, each with its file's text, checked to be packageable: a
+/// name no other shape of the library has, usable as a file name in the FMU.
+fn user_shapes(files: &[PathBuf]) -> Result<Vec<(Shape, String)>, FmuError> {
+    let mut out: Vec<(Shape, String)> = Vec::with_capacity(files.len());
+    for path in files {
+        let text = isoswarm_core::limits::read_text(path).map_err(io(path))?;
+        let shown = path.display().to_string();
+        let shape = Shape::from_toml_str(&text, &shown)?;
+        let name = shape.name.clone();
+        let safe = !name.is_empty()
+            && !name.starts_with('.')
+            && name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'));
+        if !safe {
+            return Err(FmuError::Package(format!(
+                "{shown}: shape name {name:?} cannot name a file in the FMU: use letters, \
+                 digits, '_', '-' and '.'"
+            )));
+        }
+        if Shape::builtin_names().contains(&name.as_str()) {
+            return Err(FmuError::Package(format!(
+                "{shown}: shape name {name:?} is a shipped shape's, which the FMU carries \
+                 already: give the file another name"
+            )));
+        }
+        if let Some(j) = out.iter().position(|(s, _)| s.name == name) {
+            return Err(FmuError::Package(format!(
+                "{shown}: shape name {name:?} is also {}'s: give each shape its own name",
+                files[j].display()
+            )));
+        }
+        out.push((shape, text));
+    }
+    Ok(out)
 }
 
 /// Packages `model` as an FMI `fmi_version` (2 or 3) co-simulation FMU for `robots` robots
@@ -88,6 +129,7 @@ pub fn build_fmu(
         out_path,
         &PackageOptions::default(),
     )
+    .map(|_| ())
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> FmuError + '_ {
@@ -97,14 +139,15 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> FmuError + '_ {
     }
 }
 
-/// [`build_fmu`] with options.
+/// [`build_fmu`] with options. Returns the packaged shape library's names, in `shape` index
+/// order.
 pub fn build_fmu_with(
     model: ModelKind,
     version: FmiVersion,
     robots: usize,
     out_path: &Path,
     options: &PackageOptions,
-) -> Result<(), FmuError> {
+) -> Result<Vec<String>, FmuError> {
     // Before seconds of fitting: an output that could never be written is refused first.
     isoswarm_core::output::check_output(out_path).map_err(io(out_path))?;
     let mut config = FmuConfig::new(model, robots);
@@ -112,7 +155,15 @@ pub fn build_fmu_with(
         config.max_neighbours = k;
     }
     config.validate().map_err(FmuError::Package)?;
-    let library = fit_library(&config, None)?;
+    let extra = user_shapes(&options.shape_files)?;
+    let mut library = fit_library(&config, None)?;
+    for (shape, _) in &extra {
+        config.shapes.push(shape.name.clone());
+        library.push(isoswarm_core::LibraryEntry {
+            name: shape.name.clone(),
+            function: shape.function.clone(),
+        });
+    }
     let component = instantiate(&config, library.clone())?;
     let xml = crate::description::model_description(&config, version, component.table());
     let lib = match &options.cdylib {
@@ -152,10 +203,16 @@ pub fn build_fmu_with(
     add(&format!("resources/{LIBRARY_FILE}"), json.as_bytes())?;
     // The shipped shapes' texts are in the binary: no source tree is read.
     for name in &config.shapes {
-        let (_, text) = isoswarm_core::shapes::BUILTIN
-            .iter()
-            .find(|(n, _)| *n == name.as_str())
-            .ok_or_else(|| FmuError::Package(format!("{name} is not a shipped shape")))?;
+        let text = match extra.iter().find(|(s, _)| s.name == *name) {
+            Some((_, text)) => text.as_str(),
+            None => {
+                isoswarm_core::shapes::BUILTIN
+                    .iter()
+                    .find(|(n, _)| *n == name.as_str())
+                    .ok_or_else(|| FmuError::Package(format!("{name} is not a shipped shape")))?
+                    .1
+            }
+        };
         add(&format!("resources/shapes/{name}.toml"), text.as_bytes())?;
     }
     if model == ModelKind::Swarm {
@@ -172,5 +229,5 @@ pub fn build_fmu_with(
         .and_then(|()| file.sync_all())
         .and_then(|()| partial.commit().map(|_| ()))
         .map_err(io(out_path))?;
-    Ok(())
+    Ok(config.shapes)
 }

@@ -256,8 +256,10 @@ impl ReplayReport {
                 for v in self.variables.iter().filter(|v| v.mismatches > 0) {
                     let _ = writeln!(
                         s,
-                        "  {:<12} {:>10} mismatches, max |error| {:e}",
-                        v.variable, v.mismatches, v.max_abs_error
+                        "  {:<12} {:>21}, max |error| {:e}",
+                        v.variable,
+                        count_text(v.mismatches, "mismatch", "mismatches"),
+                        v.max_abs_error
                     );
                 }
             }

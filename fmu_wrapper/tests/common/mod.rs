@@ -36,7 +36,7 @@ pub fn package(
         &out,
         &PackageOptions {
             cdylib: Some(test_cdylib()),
-            max_neighbours: None,
+            ..Default::default()
         },
     )
     .expect("packaging");

@@ -225,12 +225,17 @@ class _Component:
 class SwarmController(_Component):
     """The paper's decentralised controller as a stepping component."""
 
-    def view(self, key: Key) -> FloatArray:
-        """A zero-copy NumPy view of a real array variable (inputs writable, outputs read-only)."""
+    def view(self, key: Key) -> np.ndarray:
+        """A zero-copy NumPy view of an array variable: float64, bool (``active``, ``trapped``)
+        or uint32 (``neighbour_count``); inputs writable, outputs read-only."""
 
     def __init__(self, robots: int, shapes: Sequence[str | Shape | ImplicitFunction | tuple[str, ImplicitFunction]] | None = None,
-                 *, max_neighbours: int = 8, robot: Literal["point-mass", "unicycle", "er1"] = "point-mass",
-                 params: dict[str, Any] | None = None, seed: int = 0) -> None: ...
+                 *, max_neighbours: int = 8, model: Literal["point-mass", "er1"] = "point-mass",
+                 params: dict[str, Any] | None = None, seed: int = 0,
+                 robot: Literal["point-mass", "unicycle", "er1"] | None = None) -> None:
+        """``robot=`` is the deprecated spelling of ``model=`` (a ``DeprecationWarning``)."""
+    @property
+    def model(self) -> Literal["point-mass", "er1"]: ...
     def select(self, shape: int | str, transform: Transform = None) -> None: ...
     def set_function(self, function: ImplicitFunction) -> None: ...
     @property
@@ -253,8 +258,9 @@ class Recorder:
     def __init__(self, path: StrPath, controller: SwarmController, *, name: str = "python",
                  arena: tuple[float, float, float, float] = (-12.0, -12.0, 12.0, 12.0),
                  truth_hz: float = 10.0, scene_hz: float = 10.0,
-                 robot: Literal["box", "sphere"] = "box", control_dt: float | None = None,
-                 live: bool | str | None = None, public: bool = False) -> None:
+                 model: Literal["point-mass", "er1"] | None = None, control_dt: float | None = None,
+                 live: bool | str | None = None, public: bool = False,
+                 robot: Literal["box", "sphere"] | None = None) -> None:
         """Create the trace; with `live` (True for 127.0.0.1:8765, or "HOST:PORT") every
         message also streams to Foxglove viewers as it is logged."""
     @property
@@ -317,7 +323,7 @@ class PhaseSummary(TypedDict):
 class Simulation:
     """A scenario's plant and controller coupled by the native run loop."""
 
-    def __init__(self, shapes: Sequence[str] | None = None, *, robots: int = 30,
+    def __init__(self, shapes: Sequence[StrPath | Shape] | StrPath | Shape | None = None, *, robots: int = 30,
                  model: Literal["point-mass", "er1"] = "point-mass", seed: int = 0, duration: float = 60.0,
                  switch_every: float = 30.0, region: float = 8.0, arena: float = 12.0,
                  controller: dict[str, Any] | None = None, controller_hz: float = 10.0,
@@ -449,7 +455,8 @@ def run_scenario(
 ) -> dict[str, Any]:
     """Runs a scenario into a folder as ``isoswarm run`` does (``trace.mcap``, ``summary.json``
     and the same phase figures, ``NN_<shape>.png`` and ``.svg``); returns ``summary``,
-    ``table``, ``trace``, ``summary_path`` and ``figures``. Ctrl-C stops it, finishes both
+    ``table``, ``report`` (the lines ``isoswarm run`` prints), ``trace``, ``summary_path`` and
+    ``figures``. Ctrl-C stops it, finishes both
     files and raises ``KeyboardInterrupt`` with the dict as its ``run`` attribute.
 
     With ``live`` (``True`` for ``127.0.0.1:8765``, or ``"HOST:PORT"``) the run is served to
