@@ -125,6 +125,9 @@ pub struct PhaseStats {
     /// Median spacing CV along each contour piece (nearest neighbours on the same piece,
     /// relative to its own mean spacing).
     pub median_spacing_cv_along_contour: Option<f64>,
+    /// Median of the largest empty arc along a contour piece over its mean spacing (worst
+    /// piece of each seed; 1 when evenly spread).
+    pub median_largest_gap_ratio: Option<f64>,
     /// Seeds in which every connected piece of the zero contour ended with a robot within δ
     /// of it (for two ellipses: the group split onto both).
     pub all_contours_held: usize,
@@ -187,6 +190,7 @@ pub fn phase_stats(runs: &[SeedRun]) -> Vec<PhaseStats> {
                 .iter()
                 .filter_map(|s| s.spacing_cv_along_contour)
                 .collect();
+            let mut gap: Vec<f64> = all.iter().filter_map(|s| s.largest_gap_ratio).collect();
             PhaseStats {
                 shape: all[0].shape.clone(),
                 length_s: all[0].end_s - all[0].start_s,
@@ -204,6 +208,7 @@ pub fn phase_stats(runs: &[SeedRun]) -> Vec<PhaseStats> {
                 median_fraction: median(&mut frac).unwrap_or(0.0),
                 median_spacing_cv: median(&mut cv),
                 median_spacing_cv_along_contour: median(&mut along),
+                median_largest_gap_ratio: median(&mut gap),
                 all_contours_held: all
                     .iter()
                     .filter(|s| {
@@ -257,16 +262,16 @@ pub fn table(s: &Scenario, seeds: &[u64], runs: &[SeedRun], stats: &[PhaseStats]
     );
     let _ = writeln!(
         o,
-        "| phase | length s | converged | median conv. s | max conv. s | min within δ | median within δ | median spacing CV | median spacing CV along contours | every contour held | median robots per contour |"
+        "| phase | length s | converged | median conv. s | max conv. s | min within δ | median within δ | median spacing CV | median spacing CV along contours | median largest gap / spacing | every contour held | median robots per contour |"
     );
     let _ = writeln!(
         o,
-        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"
     );
     for p in stats {
         let _ = writeln!(
             o,
-            "| {} | {:.0} | {}/{} | {} | {} | {} | {} | {} | {} | {}/{} | [{}] |",
+            "| {} | {:.0} | {}/{} | {} | {} | {} | {} | {} | {} | {} | {}/{} | [{}] |",
             p.shape,
             p.length_s,
             p.converged,
@@ -279,6 +284,8 @@ pub fn table(s: &Scenario, seeds: &[u64], runs: &[SeedRun], stats: &[PhaseStats]
                 .map_or_else(|| "-".to_string(), |c| format!("{c:.2}")),
             p.median_spacing_cv_along_contour
                 .map_or_else(|| "-".to_string(), |c| format!("{c:.2}")),
+            p.median_largest_gap_ratio
+                .map_or_else(|| "-".to_string(), |c| format!("{c:.1}")),
             p.all_contours_held,
             p.seeds,
             p.median_robots_per_contour

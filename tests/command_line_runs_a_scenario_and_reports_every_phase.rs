@@ -58,6 +58,7 @@ fn command_line_runs_a_scenario_and_reports_every_phase() {
             "delta_m",
             "spacing_cv",
             "spacing_cv_along_contour",
+            "largest_gap_ratio",
             "coverage",
             "mean_distance_m",
             "robots_per_contour",

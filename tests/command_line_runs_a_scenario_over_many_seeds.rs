@@ -61,7 +61,12 @@ fn command_line_runs_a_scenario_over_many_seeds() {
         table.contains("median spacing CV along contours"),
         "{table}"
     );
-    for key in ["spacing_cv", "spacing_cv_along_contour"] {
+    assert!(table.contains("median largest gap / spacing"), "{table}");
+    for key in [
+        "spacing_cv",
+        "spacing_cv_along_contour",
+        "largest_gap_ratio",
+    ] {
         let mut v: Vec<f64> = runs
             .iter()
             .filter_map(|r| r["phases"][0][key].as_f64())

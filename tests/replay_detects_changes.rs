@@ -152,7 +152,10 @@ fn the_command_line_exits_2_on_a_mismatch_and_writes_the_report() {
         .expect("runs");
     assert_eq!(out.status.code(), Some(2));
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(stdout.contains("FAIL: 1 mismatch; first at step 20"), "{stdout}");
+    assert!(
+        stdout.contains("FAIL: 1 mismatch; first at step 20"),
+        "{stdout}"
+    );
     assert!(stdout.contains(" 1 mismatch, max |error|"), "{stdout}");
     assert!(stdout.contains("robot 3, ax"), "{stdout}");
     let v: serde_json::Value =

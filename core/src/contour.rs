@@ -126,6 +126,8 @@ pub struct ZeroContour {
     /// The connected pieces.
     pub pieces: Vec<Piece>,
     index: SegmentGrid,
+    /// Per piece, the arc length at the start of each segment.
+    arc_starts: Vec<Vec<f64>>,
 }
 
 impl ZeroContour {
@@ -167,7 +169,25 @@ impl ZeroContour {
     /// Wraps already-computed pieces (for example an analytic curve) and builds the index.
     pub fn from_pieces(pieces: Vec<Piece>) -> ZeroContour {
         let index = SegmentGrid::build(&pieces);
-        ZeroContour { pieces, index }
+        let arc_starts = pieces
+            .iter()
+            .map(|p| {
+                let mut at = 0.0;
+                (0..p.segment_count())
+                    .map(|k| {
+                        let start = at;
+                        let (a, b) = p.segment(k);
+                        at += (b[0] - a[0]).hypot(b[1] - a[1]);
+                        start
+                    })
+                    .collect()
+            })
+            .collect();
+        ZeroContour {
+            pieces,
+            index,
+            arc_starts,
+        }
     }
 
     /// Whether the contour has no piece.
@@ -184,6 +204,29 @@ impl ZeroContour {
     /// piece it lies on. An empty contour gives `(f64::INFINITY, usize::MAX)`.
     pub fn distance(&self, x: f64, y: f64) -> (f64, usize) {
         self.index.nearest(&self.pieces, x, y)
+    }
+
+    /// Where along the contour the nearest point to (`x`, `y`) lies: its piece and its arc
+    /// length (m) from the piece's first vertex, in `0..=length`. `None` for an empty contour.
+    pub fn arc_position(&self, x: f64, y: f64) -> Option<(usize, f64)> {
+        let (d, pi, k) = self.index.nearest_segment(&self.pieces, x, y);
+        if !d.is_finite() || pi == usize::MAX {
+            return None;
+        }
+        let piece = &self.pieces[pi];
+        if k == usize::MAX {
+            return Some((pi, 0.0));
+        }
+        let before = self.arc_starts[pi][k];
+        let (a, b) = piece.segment(k);
+        let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+        let l2 = ex * ex + ey * ey;
+        let t = if l2 > 0.0 {
+            (((x - a[0]) * ex + (y - a[1]) * ey) / l2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        Some((pi, before + t * l2.sqrt()))
     }
 
     /// Points spaced `spacing` (m) apart by arc length along every piece, each with its piece
@@ -523,6 +566,14 @@ impl SegmentGrid {
     }
 
     fn nearest(&self, pieces: &[Piece], x: f64, y: f64) -> (f64, usize) {
+        let (d, piece, _) = self.nearest_segment(pieces, x, y);
+        (d, piece)
+    }
+
+    /// [`Self::nearest`] with the nearest segment's index in its piece (`usize::MAX` when
+    /// the nearest is an isolated vertex).
+    fn nearest_segment(&self, pieces: &[Piece], x: f64, y: f64) -> (f64, usize, usize) {
+        let mut segment = usize::MAX;
         let mut best = (f64::INFINITY, usize::MAX);
         if self.nx == 0 {
             // No segments: only isolated vertices, if any.
@@ -534,7 +585,7 @@ impl SegmentGrid {
                     }
                 }
             }
-            return best;
+            return (best.0, best.1, segment);
         }
         let fi = ((x - self.x0) / self.cell).floor();
         let fj = ((y - self.y0) / self.cell).floor();
@@ -569,6 +620,7 @@ impl SegmentGrid {
                             if d2 < best2 {
                                 best2 = d2;
                                 best.1 = pi as usize;
+                                segment = k as usize;
                             }
                         }
                     }
@@ -588,7 +640,7 @@ impl SegmentGrid {
             }
         }
         best.0 = best2.sqrt();
-        best
+        (best.0, best.1, segment)
     }
 }
 

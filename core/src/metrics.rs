@@ -181,6 +181,53 @@ pub fn spacing_cv_along_contour(
     Some((sq / n as f64).sqrt())
 }
 
+/// The largest empty arc along a contour piece relative to the piece's mean spacing, worst
+/// piece: for each piece holding at least two of the selected robots, the robots' positions
+/// along it (their nearest points, [`ZeroContour::arc_position`]) cut it into empty arcs (on
+/// a closed piece one per robot, on an open one one more: its two ends), and the figure is
+/// the longest arc over their mean (the piece's length over their count). 1 for robots
+/// evenly spread; 5 when one arc is empty over five spacings' length, which the
+/// nearest-neighbour [`spacing_cv_along_contour`] cannot see where the robots that are there
+/// sit evenly. `None` when no piece holds two robots.
+///
+/// [`ZeroContour::arc_position`]: crate::contour::ZeroContour::arc_position
+pub fn largest_gap_ratio(
+    contour: &crate::contour::ZeroContour,
+    xs: &[f64],
+    ys: &[f64],
+    selected: &[bool],
+) -> Option<f64> {
+    let mut along: Vec<Vec<f64>> = vec![Vec::new(); contour.pieces.len()];
+    for i in 0..xs.len() {
+        if selected[i]
+            && let Some((p, s)) = contour.arc_position(xs[i], ys[i])
+        {
+            along[p].push(s);
+        }
+    }
+    let mut worst: Option<f64> = None;
+    for (piece, s) in contour.pieces.iter().zip(&mut along) {
+        let length = piece.length();
+        if s.len() < 2 || length <= 0.0 {
+            continue;
+        }
+        s.sort_by(f64::total_cmp);
+        let mut gaps: Vec<f64> = s.windows(2).map(|w| w[1] - w[0]).collect();
+        let (first, last) = (s[0], s[s.len() - 1]);
+        if piece.closed {
+            gaps.push(length - last + first);
+        } else {
+            gaps.push(first);
+            gaps.push(length - last);
+        }
+        let mean = length / gaps.len() as f64;
+        let largest = gaps.iter().copied().fold(0.0, f64::max);
+        let ratio = largest / mean;
+        worst = Some(worst.map_or(ratio, |w: f64| w.max(ratio)));
+    }
+    worst
+}
+
 /// `(i, distance)` for each selected robot `i` with a selected neighbour (of the same
 /// `piece`, when given) within `max_range`.
 fn nearest_distances(
@@ -296,6 +343,48 @@ mod tests {
         sel2[1] = false;
         let uneven = spacing_cv_along_contour(&mut g, &xs, &ys, &sel2, &piece, 5.0).unwrap();
         assert!(uneven > 0.1, "{uneven}");
+    }
+
+    #[test]
+    fn the_gap_figure_sees_an_empty_arc_that_nearest_neighbours_miss() {
+        use crate::contour::{Piece, ZeroContour};
+        // A circle of circumference 12 as a 1200-gon.
+        let r = 12.0 / std::f64::consts::TAU;
+        let at = |a: f64| {
+            [
+                r * (a * std::f64::consts::TAU / 12.0).cos(),
+                r * (a * std::f64::consts::TAU / 12.0).sin(),
+            ]
+        };
+        let circle = ZeroContour::from_pieces(vec![Piece {
+            points: (0..1200).map(|k| at(k as f64 * 0.01)).collect(),
+            closed: true,
+        }]);
+        let place = |arcs: &[f64]| -> Option<f64> {
+            let (xs, ys): (Vec<f64>, Vec<f64>) = arcs.iter().map(|&a| (at(a)[0], at(a)[1])).unzip();
+            largest_gap_ratio(&circle, &xs, &ys, &vec![true; arcs.len()])
+        };
+        // Twelve robots 1 apart: even.
+        let even: Vec<f64> = (0..12).map(|k| k as f64).collect();
+        assert!((place(&even).unwrap() - 1.0).abs() < 1e-3);
+        // Six robots 1 apart on half the circle: the other half, 7 long, is empty. The mean
+        // spacing is 2, so 3.5; every robot's nearest neighbour is still 1 away.
+        let half: Vec<f64> = (0..6).map(|k| k as f64).collect();
+        assert!(
+            (place(&half).unwrap() - 3.5).abs() < 1e-3,
+            "{:?}",
+            place(&half)
+        );
+        assert_eq!(place(&[3.0]), None, "one robot cuts no arc");
+        assert_eq!(
+            largest_gap_ratio(
+                &ZeroContour::from_pieces(Vec::new()),
+                &[0.0],
+                &[0.0],
+                &[true]
+            ),
+            None
+        );
     }
 
     #[test]

@@ -15,7 +15,7 @@ use crate::frame::{ControlOutput, SensorFrame};
 use crate::grid::UniformGrid;
 use crate::implicit::Similarity;
 use crate::metrics::{
-    ConvergenceTracker, StepMetrics, coverage, distance_estimate, spacing_cv,
+    ConvergenceTracker, StepMetrics, coverage, distance_estimate, largest_gap_ratio, spacing_cv,
     spacing_cv_along_contour, step_metrics,
 };
 use crate::pointmass::PointMassWorld;
@@ -152,6 +152,12 @@ pub struct PhaseSummary {
     /// [`spacing_cv_along_contour`]); `None` without an extracted contour.
     #[serde(default)]
     pub spacing_cv_along_contour: Option<f64>,
+    /// The largest empty arc along a contour piece over the piece's mean spacing, worst piece
+    /// (robots within δ; 1 when evenly spread; see [`largest_gap_ratio`]): where the spacing
+    /// CVs cannot see a stretch the robots left empty. `None` without an extracted contour or
+    /// with no piece holding two robots.
+    #[serde(default)]
+    pub largest_gap_ratio: Option<f64>,
     /// Fraction of the curve length within R of a robot.
     pub coverage: f64,
     /// Mean distance to the curve (m).
@@ -422,7 +428,7 @@ impl<P: Plant> Runner<P> {
             &self.within,
             4.0 * self.settings.range,
         );
-        let (cov, per, along) = match &self.contour {
+        let (cov, per, along, gap) = match &self.contour {
             Some(c) => {
                 let mut per = vec![0usize; c.pieces.len()];
                 for i in 0..n {
@@ -450,9 +456,10 @@ impl<P: Plant> Runner<P> {
                     &self.piece,
                     4.0 * self.settings.range,
                 );
-                (cov, per, along)
+                let gap = largest_gap_ratio(c, truth.x, truth.y, &on_piece);
+                (cov, per, along, gap)
             }
-            None => (0.0, Vec::new(), None),
+            None => (0.0, Vec::new(), None, None),
         };
         PhaseSummary {
             shape: name,
@@ -466,6 +473,7 @@ impl<P: Plant> Runner<P> {
             delta_m: delta,
             spacing_cv: cv,
             spacing_cv_along_contour: along,
+            largest_gap_ratio: gap,
             coverage: cov,
             mean_distance_m: m.mean_distance,
             max_distance_m: m.max_distance,

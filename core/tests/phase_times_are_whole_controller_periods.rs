@@ -18,7 +18,11 @@ fn phase_times_are_the_nearest_doubles_to_whole_periods() {
     // Each step's metrics too: 29 × 0.1 is 2.9000000000000004, the metrics say 2.9.
     assert_eq!(times.len(), 29);
     for (k, t) in times.iter().enumerate() {
-        assert_eq!(t.to_string(), format!("{}", (k as f64 + 1.0) / 10.0), "step {k}");
+        assert_eq!(
+            t.to_string(),
+            format!("{}", (k as f64 + 1.0) / 10.0),
+            "step {k}"
+        );
     }
     let last = summaries.last().unwrap();
     assert_eq!(last.end_s.to_string(), "2.9");

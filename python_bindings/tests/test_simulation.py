@@ -27,7 +27,7 @@ def test_from_scenario_run_and_metrics():
     phases = sim.run()
     assert sim.time == pytest.approx(4.0) and phases[-1]["shape"] == "G"
     assert set(phases[0]) >= {"convergence_time_s", "fraction_within_delta", "coverage", "spacing_cv",
-                             "spacing_cv_along_contour"}
+                             "spacing_cv_along_contour", "largest_gap_ratio"}
     assert sim.poses.shape == (20, 3) and sim.velocities.shape == (20, 2)
     assert sim.active.all() and sim.distances.shape == (20,) and sim.robots == sim.slots == 20
     assert sim.metrics["t"] == pytest.approx(4.0)
@@ -422,3 +422,19 @@ def test_recorder_draws_the_controllers_model_and_takes_robot_with_a_warning(tmp
     record(tmp_path / "d.mcap", isoswarm.SwarmController(3), model="er1")
     a, b, c, d = (drawn_as(tmp_path / f"{n}.mcap") for n in "abcd")
     assert a == d != b == c, (a, b, c, d)
+
+
+def test_the_largest_gap_sees_half_a_contour_left_empty_where_the_spacing_cv_cannot():
+    circle = isoswarm.Shape.circle(0.0, 0.0, 3.0)
+    sim = isoswarm.Simulation([circle], robots=1, duration=1.0, region=5.0, arena=8.0)
+    sim.remove_robot(0)
+    # Eight robots 22.5° apart on one half: seven short arcs and one of 202.5°, against a
+    # mean of 45° (the circle over eight).
+    for k in range(8):
+        a = np.radians(22.5 * k)
+        sim.add_robot(3.0 * np.cos(a), 3.0 * np.sin(a))
+    sim.step()
+    s = sim.summary()
+    assert s["robots_per_contour"] == [8]
+    assert s["largest_gap_ratio"] == pytest.approx(202.5 / 45.0, rel=0.02)
+    assert s["spacing_cv_along_contour"] < 0.05  # every robot's nearest neighbour is 22.5° away

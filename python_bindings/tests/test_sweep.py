@@ -160,7 +160,8 @@ def test_a_scheduler_and_two_workers_started_as_commands_on_loopback(tmp_path, s
         plots = sorted(p.name for p in (out / "plots").iterdir())
         assert "fraction_within_delta-vs-controller.k.png" in plots
         assert "robots_per_contour-vs-controller.k.png" in plots
-        assert len(plots) == 9
+        assert "largest_gap_ratio-vs-controller.k.png" in plots
+        assert len(plots) == 10  # each of the nine metrics and robots per contour
         assert all((out / "plots" / p).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in plots)
 
         # The same command again: every run is finished, none runs twice.

@@ -98,7 +98,7 @@ impl RunSummary {
             }
         );
         out += &format!(
-            "{:<18} {:>8} {:>8} {:>9} {:>10} {:>9} {:>9} {:>9} {:>9}  per contour\n",
+            "{:<18} {:>8} {:>8} {:>9} {:>10} {:>9} {:>9} {:>9} {:>9} {:>9}  per contour\n",
             "shape",
             "start s",
             "conv. s",
@@ -107,11 +107,12 @@ impl RunSummary {
             "mean d m",
             "spacing",
             "along",
+            "gap",
             "coverage"
         );
         for p in &self.phases {
             out += &format!(
-                "{:<18} {:>8.1} {:>8} {:>9} {:>10.2} {:>9.3} {:>9} {:>9} {:>8.1}%  {:?}\n",
+                "{:<18} {:>8.1} {:>8} {:>9} {:>10.2} {:>9.3} {:>9} {:>9} {:>9} {:>8.1}%  {:?}\n",
                 p.shape,
                 p.start_s,
                 fmt_opt(p.convergence_time_s, 1),
@@ -120,6 +121,7 @@ impl RunSummary {
                 p.mean_distance_m,
                 fmt_opt(p.spacing_cv, 2),
                 fmt_opt(p.spacing_cv_along_contour, 2),
+                fmt_opt(p.largest_gap_ratio, 1),
                 100.0 * p.coverage,
                 p.robots_per_contour
             );
@@ -156,9 +158,10 @@ pub fn phase_label(robots: usize, p: &PhaseSummary) -> Vec<String> {
                 .map_or("no".to_string(), |t| format!("{t:.1} s"))
         ),
         format!(
-            "spacing CV {} (along contours {})",
+            "spacing CV {} (along contours {}), largest gap {} spacings",
             fmt_opt(p.spacing_cv, 2),
-            fmt_opt(p.spacing_cv_along_contour, 2)
+            fmt_opt(p.spacing_cv_along_contour, 2),
+            fmt_opt(p.largest_gap_ratio, 1)
         ),
         format!("coverage {:.0}%", 100.0 * p.coverage),
     ]
@@ -216,6 +219,7 @@ mod tests {
                 delta_m: 0.2,
                 spacing_cv: Some(0.1),
                 spacing_cv_along_contour: Some(0.07),
+                largest_gap_ratio: Some(3.25),
                 coverage: 0.25,
                 mean_distance_m: 0.3,
                 max_distance_m: 0.9,
@@ -228,5 +232,6 @@ mod tests {
         assert!(table.contains("interrupted"), "{table}");
         assert!(table.contains("50.0%"), "{table}");
         assert!(table.contains("along") && table.contains("0.07"), "{table}");
+        assert!(table.contains("gap") && table.contains(" 3.2 "), "{table}");
     }
 }
