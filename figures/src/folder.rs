@@ -21,15 +21,20 @@ pub fn robot_glyph(s: &Scenario) -> RobotGlyph {
     }
 }
 
-/// The caption of a phase figure: the phase's label ([`isoswarm_run::phase_label`]) in two
-/// lines.
+/// The caption of a phase figure: the phase's label ([`isoswarm_run::phase_label`]) in three
+/// lines: the phase and its robots, convergence and coverage, then the spacing figures.
 pub fn phase_caption(robots: usize, phase: &PhaseSummary) -> Vec<String> {
     let label = isoswarm_run::phase_label(robots, phase);
-    let (head, tail) = label.split_at(label.len().min(2));
-    [head, tail]
+    let lines: [&[usize]; 3] = [&[0, 1], &[2, 4], &[3]];
+    lines
         .iter()
+        .map(|idx| {
+            idx.iter()
+                .filter_map(|&i| label.get(i).cloned())
+                .collect::<Vec<_>>()
+                .join("  ·  ")
+        })
         .filter(|l| !l.is_empty())
-        .map(|l| l.join("  ·  "))
         .collect()
 }
 
@@ -199,5 +204,40 @@ impl FinishedRun {
             ));
         }
         lines
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_caption_holds_every_figure_of_the_label_on_lines_that_fit_the_figure() {
+        let p = PhaseSummary {
+            shape: "LUIZ".into(),
+            start_s: 240.0,
+            end_s: 300.0,
+            convergence_time_s: Some(23.9),
+            fraction_within_delta: 1.0,
+            delta_m: 0.2,
+            spacing_cv: Some(0.25),
+            spacing_cv_along_contour: Some(0.23),
+            largest_gap_ratio: Some(17.4),
+            coverage: 0.894,
+            mean_distance_m: 0.001,
+            max_distance_m: 0.01,
+            robots_per_contour: vec![35, 20],
+            energy: 0.0,
+        };
+        let caption = phase_caption(1000, &p);
+        let label = isoswarm_run::phase_label(1000, &p);
+        assert_eq!(caption.len(), 3);
+        for item in &label {
+            assert_eq!(caption.iter().filter(|l| l.contains(item)).count(), 1, "{item}");
+        }
+        // 1200 px at the caption's font holds about 85 characters.
+        for line in &caption {
+            assert!(line.chars().count() <= 80, "{line}");
+        }
     }
 }
