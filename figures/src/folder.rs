@@ -233,7 +233,11 @@ mod tests {
         let label = isoswarm_run::phase_label(1000, &p);
         assert_eq!(caption.len(), 3);
         for item in &label {
-            assert_eq!(caption.iter().filter(|l| l.contains(item)).count(), 1, "{item}");
+            assert_eq!(
+                caption.iter().filter(|l| l.contains(item)).count(),
+                1,
+                "{item}"
+            );
         }
         // 1200 px at the caption's font holds about 85 characters.
         for line in &caption {

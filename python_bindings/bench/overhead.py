@@ -5,8 +5,8 @@ For N robots (100 and 1,000 by default) on the letter G it times:
 - native: ``Simulation.run`` -- the Rust run loop (sense, control at 10 Hz, 6 physics steps,
   plus the run's per-step metrics);
 - python: a Python loop over the two components -- the world writes its sensed outputs straight
-  into the controller's input buffers (``world.get_into(name, ctrl.view(name))``; the integer
-  and boolean ones through preallocated buffers and ``set``), ``do_step`` it, hand the wheel
+  into the controller's input buffers (``world.get_into(name, ctrl.view(name))`` for every
+  shared input: real, boolean and integer alike), ``do_step`` it, hand the wheel
   commands to the world from the controller's output views, ``do_step`` it for 0.1 s --
   timing separately what is spent inside the two ``do_step`` calls (the native work);
 
@@ -83,20 +83,15 @@ def python_loop(n: int, steps: int) -> tuple[float, float]:
                                     params={"limits": {"track": 0.38, "wheel_speed": 0.5, "speed": 0.5}})
     dt = 0.1
     inside = 0.0
-    # Real arrays: the world writes into the controller's own input buffers (zero-copy views).
-    # The others (bool, integer) through buffers allocated once: get_into fills, set reads.
-    real = {v.name for v in ctrl.inputs if v.type == "real" and v.is_array}
-    views = {name: ctrl.view(name) for name in SHARED if name in real}
-    buffers = {name: world.get(name) for name in SHARED if name not in real}
+    # The world writes into the controller's own input buffers (zero-copy views of every
+    # array: float64, the bool flags and the uint32 neighbour counts).
+    views = {name: ctrl.view(name) for name in SHARED}
     wheels = {name: ctrl.view(name) for name in ("wheel_left", "wheel_right")}
 
     def macro(t: float) -> None:
         nonlocal inside
         for name, view in views.items():
             world.get_into(name, view)
-        for name, buf in buffers.items():
-            world.get_into(name, buf)
-            ctrl.set(name, buf)
         t0 = time.perf_counter()
         ctrl.do_step(t, dt)
         inside += time.perf_counter() - t0

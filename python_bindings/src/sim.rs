@@ -170,6 +170,14 @@ fn couple(s: &Scenario) -> PyResult<Coupled> {
 /// A scenario's robots and controller coupled by the native run loop: sense, switch functions
 /// on schedule, control at the controller rate, physics substeps, metrics. Stepping releases
 /// the GIL, so simulations in different threads run in parallel.
+///
+/// `Simulation(shapes=("G",), *, robots=30, model="point-mass", seed=0, duration=60.0,
+/// switch_every=30.0, region=8.0, arena=12.0, controller=None, controller_hz=10.0,
+/// physics_hz=100.0, delta=0.2)` builds a scenario from keywords: `shapes` (a list, or one)
+/// holds shipped shape names, shape file paths and `Shape` objects (your own, from
+/// `Shape.from_polygons` or `Shape.from_file`), each in turn for `switch_every` seconds;
+/// `model` is `"point-mass"` or `"er1"`. `Simulation.from_scenario` and
+/// `Simulation.from_toml` run scenario files.
 #[pyclass(module = "isoswarm", name = "Simulation")]
 pub struct PySimulation {
     coupled: Coupled,
@@ -208,10 +216,12 @@ impl PySimulation {
 impl PySimulation {
     /// `Simulation(shapes=("G",), *, robots=30, model="point-mass", seed=0, duration=60.0,
     /// switch_every=30.0, region=8.0, arena=12.0, controller=None, controller_hz=10.0,
-    /// physics_hz=100.0, delta=0.2)`: a scenario from keyword arguments. The shapes are
-    /// scheduled in turn every `switch_every` seconds; robots start uniform in the square
-    /// `[-region, region]²` inside walls at `±arena`. `controller` is a dict in the scenario
-    /// files' `[controller]` layout.
+    /// physics_hz=100.0, delta=0.2)`: a scenario from keyword arguments. `shapes` (a list, or
+    /// one) holds shipped shape names, shape file paths and `Shape` objects (yours, from
+    /// `Shape.from_polygons` or `Shape.from_file`), scheduled in turn every `switch_every`
+    /// seconds; robots start uniform in the square `[-region, region]²` inside walls at
+    /// `±arena`. `model` is `"point-mass"` or `"er1"`. `controller` is a dict in the scenario
+    /// files' `[controller]` layout. An error names the keyword it comes from.
     #[new]
     #[pyo3(signature = (shapes = None, *, robots = 30, model = "point-mass", seed = 0, duration = 60.0, switch_every = 30.0, region = 8.0, arena = 12.0, controller = None, controller_hz = 10.0, physics_hz = 100.0, delta = 0.2))]
     #[allow(clippy::too_many_arguments)]
@@ -500,7 +510,7 @@ impl PySimulation {
     /// Runs until simulated time `until` (s), default the scenario's duration. Returns the
     /// summary of every phase that ended on the way and of the one running at `until` (dicts:
     /// `shape`, `convergence_time_s`, `fraction_within_delta`, `spacing_cv`,
-    /// `spacing_cv_along_contour`, `coverage`, …).
+    /// `spacing_cv_along_contour`, `largest_gap_ratio`, `coverage`, …).
     /// The GIL is released for the whole run.
     #[pyo3(signature = (until = None))]
     fn run<'py>(&mut self, py: Python<'py>, until: Option<f64>) -> PyResult<Bound<'py, PyAny>> {

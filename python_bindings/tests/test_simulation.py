@@ -170,6 +170,9 @@ def test_help_is_useful():
     assert "stepping component" in isoswarm.SwarmController.__doc__
     assert "GIL" in isoswarm.ImplicitFunction.evaluate.__doc__
     assert isoswarm.__doc__ and isoswarm.World.__doc__ and isoswarm.Simulation.run.__doc__
+    # help(Simulation) says that a user's own Shape goes in as it is.
+    assert "Shape` objects" in isoswarm.Simulation.__doc__ and 'model` is `"point-mass"` or `"er1"`' in (
+        isoswarm.Simulation.__doc__)
 
 
 def test_recording_writes_a_trace_the_mcap_reader_decodes(tmp_path):
