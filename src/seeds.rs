@@ -125,11 +125,30 @@ pub struct PhaseStats {
     /// Median spacing CV along each contour piece (nearest neighbours on the same piece,
     /// relative to its own mean spacing).
     pub median_spacing_cv_along_contour: Option<f64>,
+    /// Median of the largest empty arc along a contour piece over its mean spacing (worst
+    /// piece of each seed; 1 when evenly spread).
+    pub median_largest_gap_ratio: Option<f64>,
     /// Seeds in which every connected piece of the zero contour ended with a robot within δ
     /// of it (for two ellipses: the group split onto both).
     pub all_contours_held: usize,
-    /// Per contour piece, the median over seeds of the robots within δ of it.
+    /// Per contour piece, the median over seeds of the robots within δ of it (in JSON a
+    /// whole median is an integer, `55`, a median between two counts a half, `30.5`).
+    #[serde(serialize_with = "counts_as_integers")]
     pub median_robots_per_contour: Vec<f64>,
+}
+
+/// Median counts as JSON numbers: whole ones as integers.
+fn counts_as_integers<S: serde::Serializer>(v: &[f64], s: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeSeq;
+    let mut seq = s.serialize_seq(Some(v.len()))?;
+    for &c in v {
+        if c.fract() == 0.0 && (0.0..9.0e15).contains(&c) {
+            seq.serialize_element(&(c as u64))?;
+        } else {
+            seq.serialize_element(&c)?;
+        }
+    }
+    seq.end()
 }
 
 /// A median count: whole as an integer (`50`), else with its half (`30.5`).
@@ -171,6 +190,7 @@ pub fn phase_stats(runs: &[SeedRun]) -> Vec<PhaseStats> {
                 .iter()
                 .filter_map(|s| s.spacing_cv_along_contour)
                 .collect();
+            let mut gap: Vec<f64> = all.iter().filter_map(|s| s.largest_gap_ratio).collect();
             PhaseStats {
                 shape: all[0].shape.clone(),
                 length_s: all[0].end_s - all[0].start_s,
@@ -188,6 +208,7 @@ pub fn phase_stats(runs: &[SeedRun]) -> Vec<PhaseStats> {
                 median_fraction: median(&mut frac).unwrap_or(0.0),
                 median_spacing_cv: median(&mut cv),
                 median_spacing_cv_along_contour: median(&mut along),
+                median_largest_gap_ratio: median(&mut gap),
                 all_contours_held: all
                     .iter()
                     .filter(|s| {
@@ -241,16 +262,16 @@ pub fn table(s: &Scenario, seeds: &[u64], runs: &[SeedRun], stats: &[PhaseStats]
     );
     let _ = writeln!(
         o,
-        "| phase | length s | converged | median conv. s | max conv. s | min within δ | median within δ | median spacing CV | median spacing CV along contours | every contour held | median robots per contour |"
+        "| phase | length s | converged | median conv. s | max conv. s | min within δ | median within δ | median spacing CV | median spacing CV along contours | median largest gap / spacing | every contour held | median robots per contour |"
     );
     let _ = writeln!(
         o,
-        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"
     );
     for p in stats {
         let _ = writeln!(
             o,
-            "| {} | {:.0} | {}/{} | {} | {} | {} | {} | {} | {} | {}/{} | [{}] |",
+            "| {} | {:.0} | {}/{} | {} | {} | {} | {} | {} | {} | {} | {}/{} | [{}] |",
             p.shape,
             p.length_s,
             p.converged,
@@ -263,6 +284,8 @@ pub fn table(s: &Scenario, seeds: &[u64], runs: &[SeedRun], stats: &[PhaseStats]
                 .map_or_else(|| "-".to_string(), |c| format!("{c:.2}")),
             p.median_spacing_cv_along_contour
                 .map_or_else(|| "-".to_string(), |c| format!("{c:.2}")),
+            p.median_largest_gap_ratio
+                .map_or_else(|| "-".to_string(), |c| format!("{c:.1}")),
             p.all_contours_held,
             p.seeds,
             p.median_robots_per_contour
