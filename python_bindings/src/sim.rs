@@ -872,6 +872,14 @@ impl PySimulation {
         }
     }
 
+    /// The page a browser opens to watch the served run and draw shapes for it
+    /// (`http://HOST:PORT/`), or `None` when not serving.
+    #[getter]
+    fn page_address(&self) -> Option<String> {
+        let live = self.live.lock().unwrap_or_else(|e| e.into_inner());
+        live.as_ref().and_then(|l| l.page_url())
+    }
+
     /// The path being recorded to, or `None`.
     #[getter]
     fn recording(&self) -> Option<String> {

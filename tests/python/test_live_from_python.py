@@ -7,6 +7,7 @@ import json
 import subprocess
 import sys
 import threading
+import urllib.request
 from pathlib import Path
 
 import numpy as np
@@ -44,6 +45,25 @@ def test_a_simulation_serves_its_recording_and_takes_a_switch(tmp_path):
     t.join(timeout=60)
     ok, a = answers["switch"]
     assert ok, a
+    # The page is served too, and a drawing sent through the same server is formed.
+    page = sim.page_address
+    assert page and page.startswith("http://127.0.0.1:")
+    with urllib.request.urlopen(page, timeout=10) as r:
+        assert r.status == 200 and b"<canvas" in r.read()
+
+    def draw():
+        square = [[-4.0, -4.0], [4.0, -4.0], [4.0, 4.0], [-4.0, 4.0]]
+        answers["draw"] = c.reply(c.call("/draw_shape", {"outlines": [square]}), timeout=60)
+
+    t = threading.Thread(target=draw)
+    t.start()
+    for _ in range(300):
+        sim.step()
+        if "draw" in answers:
+            break
+    t.join(timeout=60)
+    ok, a = answers["draw"]
+    assert ok and "drawn_1" in a["message"], a
     sim.run(until=sim.time + 2.0)
     assert c.pump(lambda: len(c.received(sub)) >= 5, timeout=30)
     u = SceneUpdate()
@@ -51,14 +71,15 @@ def test_a_simulation_serves_its_recording_and_takes_a_switch(tmp_path):
     assert any(e.id == "robots" for e in u.entities)
     c.close()
     sim.stop_serving()
+    assert sim.page_address is None
     sim.finish_recording()
     report = isoswarm.replay(str(trace))
     assert report.passed, report
-    assert "R" in sim.library
+    assert "R" in sim.library and "drawn_1" in sim.library
 
 
 def test_a_recorder_streams_a_loop_stepped_from_python(tmp_path):
-    ctrl = isoswarm.SwarmController(6, ["er1_ellipse"], robot="unicycle")
+    ctrl = isoswarm.SwarmController(6, ["er1_ellipse"], model="er1")
     with isoswarm.Recorder(tmp_path / "mine.mcap", ctrl, live="127.0.0.1:0") as rec:
         c = FoxgloveClient(rec.live_address)
         sub = c.subscribe("/controller/outputs")

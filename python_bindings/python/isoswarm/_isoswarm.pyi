@@ -391,6 +391,10 @@ class Simulation:
     def stop_serving(self) -> None:
         """Stop serving (the recording goes on)."""
     @property
+    def page_address(self) -> str | None:
+        """The http:// page a browser opens to watch the served run and draw shapes for it,
+        or None when not serving."""
+    @property
     def recording(self) -> str | None:
         """The path being recorded to, or None."""
     def finish_recording(self) -> dict[str, Any]:
