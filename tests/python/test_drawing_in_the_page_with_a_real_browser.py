@@ -129,6 +129,8 @@ def test_the_page_draws_the_robots_and_they_move(page):
 def test_a_closed_stroke_is_fitted_broadcast_and_formed(page, run):
     draw(page, ellipse(0.0, 0.0, 9.5, 6.5))
     wait_for_log(page, "switching to drawn_1")
+    # The status line can come before the answer that adds the outline to the sketch.
+    page.wait_for_function("window.isoswarm.sketch.length === 1")
     DRAWN["drawn_1"] = [np.array(o) for o in page.evaluate("window.isoswarm.sketch")]
     assert (run.out / "drawn_1.toml").exists()
     page.wait_for_function("document.getElementById('m-shape').innerText === 'drawn_1'")
@@ -167,6 +169,7 @@ def test_two_outlines_drawn_in_turn_make_one_shape_and_the_swarm_splits(page, ru
     draw(page, left, screen=True)
     draw(page, right, screen=True)
     wait_for_log(page, "switching to drawn_2")
+    page.wait_for_function("window.isoswarm.sketch.length === 2")
     assert "2 outlines" in log_text(page) and "2 contour pieces" in log_text(page)
     DRAWN["drawn_2"] = [np.array(o) for o in page.evaluate("window.isoswarm.sketch")]
     assert len(DRAWN["drawn_2"]) == 2
