@@ -12,6 +12,7 @@ use pyo3::types::{PyBytes, PyString};
 use crate::component::{self, PyVariable};
 use crate::convert::{from_py, to_py};
 use crate::errors::{PyResultExt, catch, guard, internal};
+use crate::serial::Serial;
 use crate::shape::{PyImplicitFunction, PyShape, PySimilarity, similarity_arg};
 
 /// Library entries from a Python list of shape names/paths, `Shape`s, `ImplicitFunction`s or
@@ -75,7 +76,8 @@ pub fn robot_kind_arg(robot: &str) -> PyResult<RobotKind> {
 /// `outputs`, `parameters`) is fixed at construction.
 #[pyclass(module = "isoswarm", name = "SwarmController")]
 pub struct PySwarmController {
-    pub inner: SwarmController,
+    /// The controller, used by one call at a time.
+    pub inner: Serial<SwarmController>,
 }
 
 #[pymethods]
@@ -116,57 +118,59 @@ impl PySwarmController {
             .map_err(|e| PyValueError::new_err(format!("params: {e}")))?;
         p.seed = seed;
         let inner = guard(|| SwarmController::new(robots, max_neighbours, p, library).py())?;
-        Ok(Self { inner })
+        Ok(Self {
+            inner: Serial::new(inner),
+        })
     }
 
     /// Number of robot slots.
     #[getter]
     fn robots(&self) -> usize {
-        self.inner.robots()
+        self.inner.lock().robots()
     }
 
     /// Neighbours sensed per robot (K).
     #[getter]
     fn max_neighbours(&self) -> usize {
-        self.inner.inputs.max_neighbours
+        self.inner.lock().inputs.max_neighbours
     }
 
     /// Simulated time (s) reached by the steps so far.
     #[getter]
     fn time(&self) -> f64 {
-        self.inner.time()
+        self.inner.lock().time()
     }
 
     /// Every variable, in value-reference order.
     #[getter]
     fn variables(&self) -> Vec<PyVariable> {
-        component::variables(&self.inner)
+        component::variables(&*self.inner.lock())
     }
 
     /// The input variables (set before each step).
     #[getter]
     fn inputs(&self) -> Vec<PyVariable> {
-        component::with_causality(&self.inner, &[Causality::Input])
+        component::with_causality(&*self.inner.lock(), &[Causality::Input])
     }
 
     /// The output variables (read after each step).
     #[getter]
     fn outputs(&self) -> Vec<PyVariable> {
-        component::with_causality(&self.inner, &[Causality::Output])
+        component::with_causality(&*self.inner.lock(), &[Causality::Output])
     }
 
     /// The parameters (structural, fixed and tunable).
     #[getter]
     fn parameters(&self) -> Vec<PyVariable> {
         component::with_causality(
-            &self.inner,
+            &*self.inner.lock(),
             &[Causality::Parameter, Causality::StructuralParameter],
         )
     }
 
     /// The variable with this name or value reference. Raises `ComponentError` if none.
     fn variable(&self, key: &Bound<'_, PyAny>) -> PyResult<PyVariable> {
-        component::lookup(&self.inner, key).map(|inner| PyVariable { inner })
+        component::lookup(&*self.inner.lock(), key).map(|inner| PyVariable { inner })
     }
 
     /// Reads a variable by name or value reference: a Python scalar, or a new NumPy array
@@ -179,7 +183,7 @@ impl PySwarmController {
         start: usize,
         count: Option<usize>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        component::get(py, &self.inner, key, start, count)
+        component::get(py, &*self.inner.lock(), key, start, count)
     }
 
     /// A NumPy view of a real array variable: the controller's own buffer, no copy. A view of
@@ -192,14 +196,15 @@ impl PySwarmController {
     /// non-real variable.
     fn view<'py>(slf: Bound<'py, Self>, key: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let this = slf.borrow();
-        let v = component::lookup(&this.inner, key)?;
+        let c = this.inner.lock();
+        let v = component::lookup(&*c, key)?;
         if !v.is_array() {
             return Err(crate::errors::ComponentError::new_err(format!(
                 "'{}' is a scalar: read it with get()",
                 v.name
             )));
         }
-        let buf = this.inner.real_buffer(v.value_reference).py()?;
+        let buf = c.real_buffer(v.value_reference).py()?;
         let view = numpy::ndarray::ArrayViewD::from_shape(numpy::ndarray::IxDyn(&v.dims), buf)
             .map_err(|e| crate::errors::internal(format!("view of '{}': {e}", v.name)))?;
         // SAFETY: the array's base is this controller object, which owns the buffer; the
@@ -222,7 +227,7 @@ impl PySwarmController {
         out: &Bound<'_, PyAny>,
         start: usize,
     ) -> PyResult<()> {
-        component::get_into(&self.inner, key, out, start)
+        component::get_into(&*self.inner.lock(), key, out, start)
     }
 
     /// Writes a variable by name or value reference: a scalar (broadcast over an array from
@@ -230,19 +235,15 @@ impl PySwarmController {
     /// dtype, `ValueError` for a wrong shape, `ComponentError` for what the component refuses
     /// (an output, a non-finite input, an out-of-range value).
     #[pyo3(signature = (key, value, start = 0))]
-    fn set(
-        &mut self,
-        key: &Bound<'_, PyAny>,
-        value: &Bound<'_, PyAny>,
-        start: usize,
-    ) -> PyResult<()> {
-        component::set(&mut self.inner, key, value, start)
+    fn set(&self, key: &Bound<'_, PyAny>, value: &Bound<'_, PyAny>, start: usize) -> PyResult<()> {
+        component::set(&mut *self.inner.lock(), key, value, start)
     }
 
     /// Sets several variables at once: `set_many({"x": xs, "y": ys, …})`.
-    fn set_many(&mut self, values: &Bound<'_, pyo3::types::PyDict>) -> PyResult<()> {
+    fn set_many(&self, values: &Bound<'_, pyo3::types::PyDict>) -> PyResult<()> {
+        let mut c = self.inner.lock();
         for (k, v) in values.iter() {
-            component::set(&mut self.inner, &k, &v, 0)?;
+            component::set(&mut *c, &k, &v, 0)?;
         }
         Ok(())
     }
@@ -250,67 +251,71 @@ impl PySwarmController {
     /// Advances from `t` to `t + dt` (s): computes every active robot's command from the
     /// inputs. The GIL is released. Raises `ComponentError` for a bad `dt` or a non-finite
     /// input of an active robot.
-    fn do_step(&mut self, py: Python<'_>, t: f64, dt: f64) -> PyResult<()> {
-        let c = &mut self.inner;
+    fn do_step(&self, py: Python<'_>, t: f64, dt: f64) -> PyResult<()> {
+        let mut guard = self.inner.lock();
+        let c = &mut *guard;
         py.detach(|| catch(|| c.do_step(t, dt)))
             .map_err(internal)?
             .py()
     }
 
     /// Back to the state right after construction.
-    fn reset(&mut self) {
-        self.inner.reset();
+    fn reset(&self) {
+        self.inner.lock().reset();
     }
 
     /// The whole state as bytes (restorable with `restore`, also in another process).
     fn snapshot<'py>(&self, py: Python<'py>) -> Bound<'py, PyBytes> {
-        PyBytes::new(py, &self.inner.snapshot())
+        PyBytes::new(py, &self.inner.lock().snapshot())
     }
 
     /// Restores a state from `snapshot`. Raises `ComponentError` if it does not fit.
-    fn restore(&mut self, state: &[u8]) -> PyResult<()> {
-        guard(|| self.inner.restore(state).py())
+    fn restore(&self, state: &[u8]) -> PyResult<()> {
+        guard(|| self.inner.lock().restore(state).py())
     }
 
     /// Switches to library shape `shape` (index or name) under `transform` (a `Similarity`,
     /// a `(tx, ty, rotation, scale)` tuple or `None`): a broadcast of new parameters.
     #[pyo3(signature = (shape, transform = None))]
     fn select(
-        &mut self,
+        &self,
         shape: &Bound<'_, PyAny>,
         transform: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
         let index = match shape.cast::<PyString>() {
             Ok(name) => {
                 let name = name.to_str()?;
-                self.inner
+                let found = self
+                    .inner
+                    .lock()
                     .library()
                     .iter()
-                    .position(|e| e.name == name)
-                    .ok_or_else(|| {
-                        crate::errors::ComponentError::new_err(format!(
-                            "no shape '{name}' in the library ({})",
-                            self.library().join(", ")
-                        ))
-                    })? as i64
+                    .position(|e| e.name == name);
+                found.ok_or_else(|| {
+                    crate::errors::ComponentError::new_err(format!(
+                        "no shape '{name}' in the library ({})",
+                        self.library().join(", ")
+                    ))
+                })? as i64
             }
             Err(_) => shape.extract::<i64>().map_err(|_| {
                 PyTypeError::new_err("shape must be a library index (int) or name (str)")
             })?,
         };
         let t = similarity_arg(transform)?;
-        self.inner.select(index, t).py()
+        self.inner.lock().select(index, t).py()
     }
 
     /// Broadcasts an arbitrary function (shape frame; the current transform still applies).
-    fn set_function(&mut self, function: &Bound<'_, PyImplicitFunction>) {
-        self.inner.set_function(function.get().inner.clone());
+    fn set_function(&self, function: &Bound<'_, PyImplicitFunction>) {
+        self.inner.lock().set_function(function.get().inner.clone());
     }
 
     /// Names of the library shapes, in index order.
     #[getter]
     fn library(&self) -> Vec<String> {
         self.inner
+            .lock()
             .library()
             .iter()
             .map(|e| e.name.clone())
@@ -320,42 +325,44 @@ impl PySwarmController {
     /// Index of the selected library shape (−1 while a custom function is broadcast).
     #[getter]
     fn shape_index(&self) -> i64 {
-        self.inner.shape_index()
+        self.inner.lock().shape_index()
     }
 
     /// The formation transform.
     #[getter]
     fn transform(&self) -> PySimilarity {
         PySimilarity {
-            inner: self.inner.transform(),
+            inner: self.inner.lock().transform(),
         }
     }
 
     /// The function the robots currently descend (library shape or custom, transformed).
     #[getter]
     fn function(&self) -> PyImplicitFunction {
-        PyImplicitFunction::wrap(self.inner.function().clone(), None)
+        PyImplicitFunction::wrap(self.inner.lock().function().clone(), None)
     }
 
     /// The controller parameters as a dict (the `[controller]` layout of scenario files).
     #[getter]
     fn params<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        to_py(py, self.inner.params())
+        to_py(py, self.inner.lock().params())
     }
 
     /// Replaces the parameters (a broadcast of new gains): a dict like `params`, merged over
     /// the defaults. The robot kind and seed cannot change.
-    fn set_params(&mut self, params: &Bound<'_, PyAny>) -> PyResult<()> {
+    fn set_params(&self, params: &Bound<'_, PyAny>) -> PyResult<()> {
         let mut p: ControllerParams = from_py(params, "params")?;
-        p.robot = self.inner.params().robot;
-        p.seed = self.inner.params().seed;
-        self.inner.set_params(p).py()
+        let mut c = self.inner.lock();
+        p.robot = c.params().robot;
+        p.seed = c.params().seed;
+        c.set_params(p).py()
     }
 
     /// Commanded wheel rim speeds `(robots, 2)` (left, right) of the last step, m/s.
     #[getter]
     fn wheel_speeds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
-        let o = &self.inner.outputs;
+        let c = self.inner.lock();
+        let o = &c.outputs;
         let flat: Vec<f64> = o
             .wheel_left
             .iter()
@@ -366,11 +373,13 @@ impl PySwarmController {
     }
 
     fn __repr__(&self) -> String {
+        let (robots, t) = {
+            let c = self.inner.lock();
+            (c.robots(), c.time())
+        };
         format!(
-            "SwarmController(robots={}, library={:?}, t={})",
-            self.inner.robots(),
-            self.library(),
-            self.inner.time()
+            "SwarmController(robots={robots}, library={:?}, t={t})",
+            self.library()
         )
     }
 }

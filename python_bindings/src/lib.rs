@@ -23,6 +23,7 @@ mod errors;
 mod recorder;
 mod replay;
 mod run;
+mod serial;
 mod shape;
 mod sim;
 mod sweep;

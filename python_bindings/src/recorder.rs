@@ -138,7 +138,8 @@ impl PyRecorder {
             scene_hz: finite_rate("scene_hz", scene_hz)?,
             ..RecordOptions::default()
         };
-        let c = &controller.inner;
+        let locked = controller.inner.lock();
+        let c = &*locked;
         let meta = RecordingMeta {
             scenario_name: name.to_string(),
             scenario_text: String::new(),
@@ -186,7 +187,8 @@ impl PyRecorder {
     /// or robot count changed (and the first time), the parameters when they changed, and the
     /// controller's inputs and outputs. `t` must not decrease.
     fn log_controller(&mut self, t: f64, controller: PyRef<'_, PySwarmController>) -> PyResult<()> {
-        let c = &controller.inner;
+        let locked = controller.inner.lock();
+        let c = &*locked;
         let now = (c.shape_index(), c.transform(), c.robots());
         let switched = self.last_function != Some(now);
         self.with(|rec| {

@@ -148,7 +148,11 @@ pub fn run_scenario<'py>(
                         }
                     },
                     live,
-                )?;
+                );
+                let mut run = run?;
+                if run.summary.interrupted && signals.raised.is_some() {
+                    run.summary.stopped_by = Some("a Python signal handler raised".to_string());
+                }
                 let path = run.summary.write(&out)?;
                 Ok((run, path))
             })

@@ -23,6 +23,7 @@ use isoswarm_world::Er1Params;
 use crate::errors::{PyResultExt, catch, internal};
 use crate::recorder::{finite_rate, summary_dict};
 use crate::run::SignalCheck;
+use crate::serial::Serial;
 use crate::shape::{PyImplicitFunction, PyShape, similarity_arg};
 
 /// Applies the overrides as every face does ([`Scenario::apply`]).
@@ -51,6 +52,12 @@ fn couple(s: &Scenario) -> PyResult<Coupled> {
 /// the GIL, so simulations in different threads run in parallel.
 #[pyclass(module = "isoswarm", name = "Simulation")]
 pub struct PySimulation {
+    /// The simulation, used by one call at a time.
+    state: Serial<SimState>,
+}
+
+/// What a `Simulation` holds.
+struct SimState {
     coupled: Coupled,
     scenario: Scenario,
     last: Option<StepMetrics>,
@@ -68,14 +75,37 @@ impl PySimulation {
     fn build(s: Scenario) -> PyResult<Self> {
         let coupled = couple(&s)?;
         Ok(Self {
-            coupled,
-            scenario: s,
-            last: None,
-            summaries: Vec::new(),
-            recorder: Mutex::new(None),
-            live: Mutex::new(None),
-            pacer: isoswarm_run::live::Pacer::new(),
+            state: Serial::new(SimState {
+                coupled,
+                scenario: s,
+                last: None,
+                summaries: Vec::new(),
+                recorder: Mutex::new(None),
+                live: Mutex::new(None),
+                pacer: isoswarm_run::live::Pacer::new(),
+            }),
         })
+    }
+}
+
+impl SimState {
+    fn model(&self) -> &'static str {
+        match self.scenario.robots.model {
+            RobotModel::PointMass => "point-mass",
+            RobotModel::Er1 => "er1",
+        }
+    }
+    fn time(&self) -> f64 {
+        with_runner!(&self.coupled, r => r.time())
+    }
+    fn slots(&self) -> usize {
+        with_runner!(&self.coupled, r => isoswarm_core::sim::Plant::len(&r.plant))
+    }
+    fn robots(&self) -> usize {
+        with_runner!(&self.coupled, r => isoswarm_core::sim::Plant::truth(&r.plant).active.iter().filter(|a| **a).count())
+    }
+    fn library(&self) -> Vec<String> {
+        with_runner!(&self.coupled, r => r.controller.library().iter().map(|e| e.name.clone()).collect())
     }
 }
 
@@ -194,65 +224,67 @@ impl PySimulation {
 
     /// Scenario name.
     #[getter]
-    fn name(&self) -> &str {
-        &self.scenario.name
+    fn name(&self) -> String {
+        self.state.lock().scenario.name.clone()
     }
 
     /// `"point-mass"` or `"er1"`.
     #[getter]
     fn model(&self) -> &'static str {
-        match self.scenario.robots.model {
-            RobotModel::PointMass => "point-mass",
-            RobotModel::Er1 => "er1",
-        }
+        self.state.lock().model()
     }
 
     /// The scenario's seed.
     #[getter]
     fn seed(&self) -> u64 {
-        self.scenario.seed
+        let st = self.state.lock();
+        st.scenario.seed
     }
 
     /// The scenario's duration (s).
     #[getter]
     fn duration(&self) -> f64 {
-        self.scenario.duration_s()
+        let st = self.state.lock();
+        st.scenario.duration_s()
     }
 
     /// Controller period (s): one `step()`.
     #[getter]
     fn control_dt(&self) -> f64 {
-        with_runner!(&self.coupled, r => r.settings.control_dt)
+        let st = self.state.lock();
+        with_runner!(&st.coupled, r => r.settings.control_dt)
     }
 
     /// Simulated time (s).
     #[getter]
     fn time(&self) -> f64 {
-        with_runner!(&self.coupled, r => r.time())
+        self.state.lock().time()
     }
 
     /// Macro steps taken.
     #[getter]
     fn steps(&self) -> u64 {
-        with_runner!(&self.coupled, r => r.steps())
+        let st = self.state.lock();
+        with_runner!(&st.coupled, r => r.steps())
     }
 
     /// Robot slots (active or not).
     #[getter]
     fn slots(&self) -> usize {
-        with_runner!(&self.coupled, r => isoswarm_core::sim::Plant::len(&r.plant))
+        self.state.lock().slots()
     }
 
     /// Active robots.
     #[getter]
     fn robots(&self) -> usize {
-        with_runner!(&self.coupled, r => isoswarm_core::sim::Plant::truth(&r.plant).active.iter().filter(|a| **a).count())
+        self.state.lock().robots()
     }
 
     /// Ground-truth poses `(slots, 3)`: x (m), y (m), heading (rad); see `active`.
     #[getter]
     fn poses<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        with_runner!(&self.coupled, r => {
+        let st = self.state.lock();
+        with_runner!(&st.coupled, r => {
             let t = isoswarm_core::sim::Plant::truth(&r.plant);
             let flat: Vec<f64> = (0..t.x.len()).flat_map(|i| [t.x[i], t.y[i], t.theta[i]]).collect();
             PyArray1::from_vec(py, flat).reshape([t.x.len(), 3])
@@ -262,7 +294,8 @@ impl PySimulation {
     /// Ground-truth velocities `(slots, 2)` (m/s).
     #[getter]
     fn velocities<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        with_runner!(&self.coupled, r => {
+        let st = self.state.lock();
+        with_runner!(&st.coupled, r => {
             let t = isoswarm_core::sim::Plant::truth(&r.plant);
             let flat: Vec<f64> = (0..t.x.len()).flat_map(|i| [t.vx[i], t.vy[i]]).collect();
             PyArray1::from_vec(py, flat).reshape([t.x.len(), 2])
@@ -272,20 +305,23 @@ impl PySimulation {
     /// Which slots hold a robot `(slots,)`.
     #[getter]
     fn active<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
-        with_runner!(&self.coupled, r => PyArray1::from_slice(py, isoswarm_core::sim::Plant::truth(&r.plant).active))
+        let st = self.state.lock();
+        with_runner!(&st.coupled, r => PyArray1::from_slice(py, isoswarm_core::sim::Plant::truth(&r.plant).active))
     }
 
     /// Distance of each slot's robot to the current curve as of the last step `(slots,)` (m).
     #[getter]
     fn distances<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        with_runner!(&self.coupled, r => PyArray1::from_slice(py, r.distances()))
+        let st = self.state.lock();
+        with_runner!(&st.coupled, r => PyArray1::from_slice(py, r.distances()))
     }
 
     /// Metrics of the last step (`t`, `robots`, `energy`, `lyapunov`, `mean_distance`,
     /// `max_distance`, `fraction_within`), or `None` before the first step.
     #[getter]
     fn metrics<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        match &self.last {
+        let st = self.state.lock();
+        match &st.last {
             Some(m) => to_py(py, m),
             None => Ok(py.None().into_bound(py)),
         }
@@ -294,13 +330,15 @@ impl PySimulation {
     /// Index of the current phase of the schedule (`None` before the first step).
     #[getter]
     fn phase(&self) -> Option<usize> {
-        with_runner!(&self.coupled, r => r.phase())
+        let st = self.state.lock();
+        with_runner!(&st.coupled, r => r.phase())
     }
 
     /// The schedule: a list of dicts (`name`, `index`, `transform`, `start`, `end`).
     #[getter]
     fn phases<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
-        with_runner!(&self.coupled, r => r.phases.iter().map(|p| {
+        let st = self.state.lock();
+        with_runner!(&st.coupled, r => r.phases.iter().map(|p| {
             let d = PyDict::new(py);
             d.set_item("name", &p.name)?;
             d.set_item("index", p.index)?;
@@ -314,21 +352,24 @@ impl PySimulation {
     /// Names of the controller's library shapes, in index order.
     #[getter]
     fn library(&self) -> Vec<String> {
-        with_runner!(&self.coupled, r => r.controller.library().iter().map(|e| e.name.clone()).collect())
+        self.state.lock().library()
     }
 
     /// The function the robots currently descend.
     #[getter]
     fn function(&self) -> PyImplicitFunction {
-        with_runner!(&self.coupled, r => PyImplicitFunction::wrap(r.controller.function().clone(), None))
+        let st = self.state.lock();
+        with_runner!(&st.coupled, r => PyImplicitFunction::wrap(r.controller.function().clone(), None))
     }
 
     /// One controller period: switch on schedule, sense, control, physics substeps, metrics.
     /// Returns the step's metrics (see `metrics`). The GIL is released.
-    fn step<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let rec = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
-        let live = self.live.get_mut().unwrap_or_else(|e| e.into_inner());
-        let m = with_runner!(&mut self.coupled, r => {
+    fn step<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let mut st = self.state.lock();
+        let st = &mut *st;
+        let rec = st.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
+        let live = st.live.get_mut().unwrap_or_else(|e| e.into_inner());
+        let m = with_runner!(&mut st.coupled, r => {
             let r = &mut **r;
             py.detach(|| catch(|| -> PyResult<_> {
                 let m = r.step().py()?;
@@ -345,7 +386,7 @@ impl PySimulation {
             }))
             .map_err(internal)??
         });
-        self.last = Some(m.metrics);
+        st.last = Some(m.metrics);
         to_py(py, &m.metrics)
     }
 
@@ -355,8 +396,10 @@ impl PySimulation {
     /// `spacing_cv_along_contour`, `coverage`, …).
     /// The GIL is released for the whole run.
     #[pyo3(signature = (until = None))]
-    fn run<'py>(&mut self, py: Python<'py>, until: Option<f64>) -> PyResult<Bound<'py, PyAny>> {
-        let until = until.unwrap_or(self.scenario.duration_s());
+    fn run<'py>(&self, py: Python<'py>, until: Option<f64>) -> PyResult<Bound<'py, PyAny>> {
+        let mut st = self.state.lock();
+        let st = &mut *st;
+        let until = until.unwrap_or(st.scenario.duration_s());
         if !until.is_finite() {
             return Err(PyValueError::new_err(format!(
                 "until must be finite, got {until}"
@@ -365,17 +408,17 @@ impl PySimulation {
         // The bound every face shares on the controller steps of one run.
         isoswarm_core::limits::check_run_length(
             "until",
-            until - self.coupled.time(),
-            self.scenario.rates.controller_hz,
+            until - st.coupled.time(),
+            st.scenario.rates.controller_hz,
         )
         .map_err(PyValueError::new_err)?;
-        let mut last = self.last;
-        let rec = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
-        let live = self.live.get_mut().unwrap_or_else(|e| e.into_inner());
-        let pacer = &mut self.pacer;
+        let mut last = st.last;
+        let rec = st.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
+        let live = st.live.get_mut().unwrap_or_else(|e| e.into_inner());
+        let pacer = &mut st.pacer;
         let mut signals = SignalCheck::new();
         let stop = std::sync::atomic::AtomicBool::new(false);
-        let out = with_runner!(&mut self.coupled, r => {
+        let out = with_runner!(&mut st.coupled, r => {
             let r = &mut **r;
             py.detach(|| catch(|| -> PyResult<_> {
                 let Some(rec) = rec.as_mut() else {
@@ -402,8 +445,8 @@ impl PySimulation {
             }))
             .map_err(internal)??
         });
-        self.last = last;
-        self.summaries.extend(out.iter().cloned());
+        st.last = last;
+        st.summaries.extend(out.iter().cloned());
         // Stopped between two steps by Ctrl-C (or a signal handler that raised): the state is
         // consistent and the recording goes on at the next step or run.
         signals.raise()?;
@@ -414,17 +457,13 @@ impl PySimulation {
     /// figure `isoswarm run` draws (the same drawing code): PNG at `path`, SVG beside it.
     /// `frame` is `"swarm"` (the shape and the robots) or `"arena"`. The GIL is released.
     #[pyo3(signature = (path, *, width = isoswarm_figures::DEFAULT_WIDTH, frame = "swarm"))]
-    fn save_figure(
-        &mut self,
-        py: Python<'_>,
-        path: PathBuf,
-        width: u32,
-        frame: &str,
-    ) -> PyResult<()> {
+    fn save_figure(&self, py: Python<'_>, path: PathBuf, width: u32, frame: &str) -> PyResult<()> {
+        let mut st = self.state.lock();
+        let st = &mut *st;
         let framing = isoswarm_figures::Framing::parse(frame).py()?;
-        let glyph = isoswarm_figures::robot_glyph(&self.scenario);
-        let arena = self.scenario.arena;
-        with_runner!(&mut self.coupled, r => {
+        let glyph = isoswarm_figures::robot_glyph(&st.scenario);
+        let arena = st.scenario.arena;
+        with_runner!(&mut st.coupled, r => {
             let r = &mut **r;
             py.detach(|| catch(|| -> Result<(), isoswarm_figures::FigureError> {
                 use isoswarm_core::sim::Plant as _;
@@ -467,8 +506,10 @@ impl PySimulation {
     }
 
     /// The figures of the current phase as of now (a dict like those `run` returns).
-    fn summary<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let s = with_runner!(&mut self.coupled, r => {
+    fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let mut st = self.state.lock();
+        let st = &mut *st;
+        let s = with_runner!(&mut st.coupled, r => {
             let p = r.phase().ok_or_else(|| PyValueError::new_err("no phase has started: step first"))?;
             r.summarize(p)
         });
@@ -480,13 +521,15 @@ impl PySimulation {
     /// name, a shipped shape name or path, a `Shape`, or an `ImplicitFunction`.
     #[pyo3(signature = (shape, transform = None))]
     fn switch(
-        &mut self,
+        &self,
         py: Python<'_>,
         shape: &Bound<'_, PyAny>,
         transform: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
+        let mut st = self.state.lock();
+        let st = &mut *st;
         let t = similarity_arg(transform)?;
-        let library = self.library();
+        let library = st.library();
         let (name, index, new_entry) = if let Ok(i) = shape.extract::<i64>() {
             if shape.is_instance_of::<pyo3::types::PyBool>() || i < 0 || i as usize >= library.len()
             {
@@ -541,7 +584,7 @@ impl PySimulation {
                 shape.get_type().name()?
             )));
         };
-        with_runner!(&mut self.coupled, r => {
+        with_runner!(&mut st.coupled, r => {
             if let Some(entry) = new_entry {
                 r.controller.add_shape(entry);
             }
@@ -553,16 +596,18 @@ impl PySimulation {
     /// Adds a robot at rest at (`x`, `y`) with heading `theta`; returns its slot (a free slot
     /// if there is one). The controller grows with the plant.
     #[pyo3(signature = (x, y, theta = 0.0))]
-    fn add_robot(&mut self, x: f64, y: f64, theta: f64) -> PyResult<usize> {
+    fn add_robot(&self, x: f64, y: f64, theta: f64) -> PyResult<usize> {
+        let mut st = self.state.lock();
+        let st = &mut *st;
         if !(x.is_finite() && y.is_finite() && theta.is_finite()) {
             return Err(PyValueError::new_err(format!(
                 "the pose ({x}, {y}, {theta}) must be finite"
             )));
         }
-        let recording = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
+        let recording = st.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
         if recording.is_some() {
             // A trace holds one robot count: only a free slot can take a robot while recording.
-            let free = with_runner!(&self.coupled, r => isoswarm_core::sim::Plant::truth(&r.plant).active.iter().any(|a| !a));
+            let free = with_runner!(&st.coupled, r => isoswarm_core::sim::Plant::truth(&r.plant).active.iter().any(|a| !a));
             if !free {
                 return Err(crate::errors::RecordError::new_err(
                     "no free slot: a new robot would change the recorded robot count; \
@@ -570,19 +615,21 @@ impl PySimulation {
                 ));
             }
         }
-        with_runner!(&mut self.coupled, r => r.add_robot(x, y, theta, true))
+        with_runner!(&mut st.coupled, r => r.add_robot(x, y, theta, true))
             .map_err(crate::errors::ComponentError::new_err)
     }
 
     /// Removes the robot in `slot` (the slot becomes inactive; robots are anonymous).
-    fn remove_robot(&mut self, slot: usize) -> PyResult<()> {
-        let n = self.slots();
+    fn remove_robot(&self, slot: usize) -> PyResult<()> {
+        let mut st = self.state.lock();
+        let st = &mut *st;
+        let n = st.slots();
         if slot >= n {
             return Err(PyIndexError::new_err(format!(
                 "slot {slot} is not a robot slot (0..{n})"
             )));
         }
-        with_runner!(&mut self.coupled, r => r.remove_robot(slot))
+        with_runner!(&mut st.coupled, r => r.remove_robot(slot))
             .map_err(crate::errors::ComponentError::new_err)
     }
 
@@ -594,13 +641,15 @@ impl PySimulation {
     /// recording is already in progress or the file cannot be written.
     #[pyo3(signature = (path, *, truth_hz = None, scene_hz = None))]
     fn record(
-        &mut self,
+        &self,
         py: Python<'_>,
         path: PathBuf,
         truth_hz: Option<f64>,
         scene_hz: Option<f64>,
     ) -> PyResult<()> {
-        let slot = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
+        let mut st = self.state.lock();
+        let st = &mut *st;
+        let slot = st.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
         if let Some(rec) = slot.as_ref() {
             return Err(crate::errors::RecordError::new_err(format!(
                 "already recording to {}: call finish_recording() first",
@@ -608,7 +657,7 @@ impl PySimulation {
             )));
         }
         // As the command line refuses it: a trace written over one of the run's inputs.
-        if let Some(input) = self
+        if let Some(input) = st
             .scenario
             .input_files()
             .into_iter()
@@ -622,15 +671,15 @@ impl PySimulation {
         }
         isoswarm_trace::output::check_output(&path)
             .map_err(|e| PyValueError::new_err(e.to_string()))?;
-        let mut options = RecordOptions::from_scenario(&self.scenario);
+        let mut options = RecordOptions::from_scenario(&st.scenario);
         if let Some(v) = truth_hz {
             options.truth_hz = finite_rate("truth_hz", v)?;
         }
         if let Some(v) = scene_hz {
             options.scene_hz = finite_rate("scene_hz", v)?;
         }
-        let s = &self.scenario;
-        let rec = with_runner!(&self.coupled, r => {
+        let s = &st.scenario;
+        let rec = with_runner!(&st.coupled, r => {
             let r = &**r;
             py.detach(|| catch(|| -> PyResult<Recorder> {
                 let meta = RecordingMeta::from_scenario(s, &r.controller, isoswarm_run::robot_glyph(s, &Er1Params::default()));
@@ -641,7 +690,7 @@ impl PySimulation {
             .map_err(internal)??
         });
         let mut rec = rec;
-        if let Some(l) = self
+        if let Some(l) = st
             .live
             .get_mut()
             .unwrap_or_else(|e| e.into_inner())
@@ -662,13 +711,15 @@ impl PySimulation {
     /// ends it. A non-loopback `addr` needs `public=True`.
     #[pyo3(signature = (addr = None, *, public = false, speed = None))]
     fn serve(
-        &mut self,
+        &self,
         addr: Option<String>,
         public: bool,
         speed: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<String> {
+        let mut st = self.state.lock();
+        let st = &mut *st;
         let speed = crate::run::speed_arg(speed)?.unwrap_or(Some(1.0));
-        if self
+        if st
             .live
             .get_mut()
             .unwrap_or_else(|e| e.into_inner())
@@ -678,32 +729,29 @@ impl PySimulation {
                 "already serving: call stop_serving() first",
             ));
         }
-        let rec = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
+        let rec = st.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
         let Some(rec) = rec.as_mut() else {
             return Err(crate::errors::RecordError::new_err(
                 "serve streams the recording: call record(path) first",
             ));
         };
         let (server, _line) =
-            isoswarm_run::live::serve(&self.scenario, addr.as_deref(), public, speed, None).py()?;
+            isoswarm_run::live::serve(&st.scenario, addr.as_deref(), public, speed, None).py()?;
         rec.stream_to(&server);
-        with_runner!(&self.coupled, r => {
+        with_runner!(&st.coupled, r => {
             server.set_parameters(isoswarm_run::steer::tunable_parameters(r));
             server.set_shapes(isoswarm_run::steer::shape_names(&r.controller));
         });
         let url = format!("ws://{}", server.addr());
-        *self.live.get_mut().unwrap_or_else(|e| e.into_inner()) = Some(server);
+        *st.live.get_mut().unwrap_or_else(|e| e.into_inner()) = Some(server);
         Ok(url)
     }
 
     /// Stops serving (the recording goes on).
-    fn stop_serving(&mut self, py: Python<'_>) {
-        if let Some(l) = self
-            .live
-            .get_mut()
-            .unwrap_or_else(|e| e.into_inner())
-            .take()
-        {
+    fn stop_serving(&self, py: Python<'_>) {
+        let mut st = self.state.lock();
+        let st = &mut *st;
+        if let Some(l) = st.live.get_mut().unwrap_or_else(|e| e.into_inner()).take() {
             py.detach(|| l.stop(std::time::Duration::from_secs(2)));
         }
     }
@@ -711,7 +759,8 @@ impl PySimulation {
     /// The path being recorded to, or `None`.
     #[getter]
     fn recording(&self) -> Option<String> {
-        let slot = self.recorder.lock().unwrap_or_else(|e| e.into_inner());
+        let st = self.state.lock();
+        let slot = st.recorder.lock().unwrap_or_else(|e| e.into_inner());
         slot.as_ref().map(|r| r.path().display().to_string())
     }
 
@@ -719,8 +768,10 @@ impl PySimulation {
     /// a dict with `path`, `bytes`, `messages` (per topic), `chunks` and `time_range_ns`.
     /// Raises `RecordError` when nothing is being recorded. A simulation dropped while
     /// recording still finishes its file, but any error is then lost: call this.
-    fn finish_recording<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let slot = self.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
+    fn finish_recording<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let mut st = self.state.lock();
+        let st = &mut *st;
+        let slot = st.recorder.get_mut().unwrap_or_else(|e| e.into_inner());
         let Some(rec) = slot.take() else {
             return Err(crate::errors::RecordError::new_err(
                 "not recording: call record(path) first",
@@ -735,16 +786,18 @@ impl PySimulation {
 
     /// The controller's state as bytes (the controller component's `snapshot`).
     fn controller_snapshot<'py>(&self, py: Python<'py>) -> Bound<'py, pyo3::types::PyBytes> {
-        with_runner!(&self.coupled, r => pyo3::types::PyBytes::new(py, &r.controller.snapshot()))
+        let st = self.state.lock();
+        with_runner!(&st.coupled, r => pyo3::types::PyBytes::new(py, &r.controller.snapshot()))
     }
 
     fn __repr__(&self) -> String {
+        let st = self.state.lock();
         format!(
             "Simulation(name={:?}, model={:?}, robots={}, t={})",
-            self.scenario.name,
-            self.model(),
-            self.robots(),
-            self.time()
+            st.scenario.name,
+            st.model(),
+            st.robots(),
+            st.time()
         )
     }
 }

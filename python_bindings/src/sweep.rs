@@ -124,6 +124,7 @@ fn run_untraced(
             seed: s.seed,
             sim_seconds: r.time(),
             interrupted: !completed,
+            stopped_by: (!completed).then(|| "stop requested".to_string()),
             wall_seconds: wall_s,
             real_time_factor: r.time() / wall_s.max(1e-9),
             time: WallTime {

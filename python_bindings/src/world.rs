@@ -15,6 +15,7 @@ mod py {
     use crate::component::{self, PyVariable};
     use crate::convert::matrix_arg;
     use crate::errors::{PyResultExt, catch, internal};
+    use crate::serial::Serial;
     use crate::sim::apply_overrides;
 
     /// The ER1 world (rapier2d) as a stepping component with a fixed number of robot slots.
@@ -26,7 +27,8 @@ mod py {
     /// `do_step(t, dt)` runs `dt / physics_dt` physics steps.
     #[pyclass(module = "isoswarm", name = "World")]
     pub struct PyWorld {
-        pub inner: WorldComponent,
+        /// The world, used by one call at a time.
+        pub inner: Serial<WorldComponent>,
     }
 
     #[pymethods]
@@ -79,7 +81,9 @@ mod py {
             config.sensing.range = sensing_range;
             config.sensing.max_neighbours = max_neighbours;
             let inner = WorldComponent::new(config, &poses).py()?;
-            Ok(Self { inner })
+            Ok(Self {
+                inner: Serial::new(inner),
+            })
         }
 
         /// The world of a shipped scenario or scenario file (arena, obstacles, sensing,
@@ -97,55 +101,57 @@ mod py {
             let mut s = Scenario::load(&name).py()?;
             apply_overrides(&mut s, seed, robots, None)?;
             let inner = WorldComponent::from_scenario(&s).py()?;
-            Ok(Self { inner })
+            Ok(Self {
+                inner: Serial::new(inner),
+            })
         }
 
         /// Number of robot slots.
         #[getter]
         fn robots(&self) -> usize {
-            self.inner.robots()
+            self.inner.lock().robots()
         }
         /// Neighbours sensed per robot (K).
         #[getter]
         fn max_neighbours(&self) -> usize {
-            self.inner.frame.max_neighbours
+            self.inner.lock().frame.max_neighbours
         }
         /// Physics step (s).
         #[getter]
         fn physics_dt(&self) -> f64 {
-            self.inner.physics_dt()
+            self.inner.lock().physics_dt()
         }
         /// Simulated time (s).
         #[getter]
         fn time(&self) -> f64 {
-            self.inner.time()
+            self.inner.lock().time()
         }
         /// Every variable, in value-reference order.
         #[getter]
         fn variables(&self) -> Vec<PyVariable> {
-            component::variables(&self.inner)
+            component::variables(&*self.inner.lock())
         }
         /// The input variables.
         #[getter]
         fn inputs(&self) -> Vec<PyVariable> {
-            component::with_causality(&self.inner, &[Causality::Input])
+            component::with_causality(&*self.inner.lock(), &[Causality::Input])
         }
         /// The output variables.
         #[getter]
         fn outputs(&self) -> Vec<PyVariable> {
-            component::with_causality(&self.inner, &[Causality::Output])
+            component::with_causality(&*self.inner.lock(), &[Causality::Output])
         }
         /// The parameters.
         #[getter]
         fn parameters(&self) -> Vec<PyVariable> {
             component::with_causality(
-                &self.inner,
+                &*self.inner.lock(),
                 &[Causality::Parameter, Causality::StructuralParameter],
             )
         }
         /// The variable with this name or value reference.
         fn variable(&self, key: &Bound<'_, PyAny>) -> PyResult<PyVariable> {
-            component::lookup(&self.inner, key).map(|inner| PyVariable { inner })
+            component::lookup(&*self.inner.lock(), key).map(|inner| PyVariable { inner })
         }
         /// Reads a variable (see `SwarmController.get`).
         #[pyo3(signature = (key, start = 0, count = None))]
@@ -156,7 +162,7 @@ mod py {
             start: usize,
             count: Option<usize>,
         ) -> PyResult<Bound<'py, PyAny>> {
-            component::get(py, &self.inner, key, start, count)
+            component::get(py, &*self.inner.lock(), key, start, count)
         }
         /// Reads a variable into `out` without allocating.
         #[pyo3(signature = (key, out, start = 0))]
@@ -166,37 +172,39 @@ mod py {
             out: &Bound<'_, PyAny>,
             start: usize,
         ) -> PyResult<()> {
-            component::get_into(&self.inner, key, out, start)
+            component::get_into(&*self.inner.lock(), key, out, start)
         }
         /// Writes a variable (see `SwarmController.set`).
         #[pyo3(signature = (key, value, start = 0))]
         fn set(
-            &mut self,
+            &self,
             key: &Bound<'_, PyAny>,
             value: &Bound<'_, PyAny>,
             start: usize,
         ) -> PyResult<()> {
-            component::set(&mut self.inner, key, value, start)
+            component::set(&mut *self.inner.lock(), key, value, start)
         }
         /// Sets several variables at once.
-        fn set_many(&mut self, values: &Bound<'_, pyo3::types::PyDict>) -> PyResult<()> {
+        fn set_many(&self, values: &Bound<'_, pyo3::types::PyDict>) -> PyResult<()> {
+            let mut c = self.inner.lock();
             for (k, v) in values.iter() {
-                component::set(&mut self.inner, &k, &v, 0)?;
+                component::set(&mut *c, &k, &v, 0)?;
             }
             Ok(())
         }
         /// Advances from `t` to `t + dt` (s), a whole number of physics steps, then senses.
         /// The GIL is released. Raises `ComponentError` for a bad `dt` or a quarantined
         /// (non-finite) robot, which is then inactive while the rest keep going.
-        fn do_step(&mut self, py: Python<'_>, t: f64, dt: f64) -> PyResult<()> {
-            let c = &mut self.inner;
+        fn do_step(&self, py: Python<'_>, t: f64, dt: f64) -> PyResult<()> {
+            let mut guard = self.inner.lock();
+            let c = &mut *guard;
             py.detach(|| catch(|| c.do_step(t, dt)))
                 .map_err(internal)?
                 .py()
         }
         /// Back to the initial poses at rest, commands and forces zero.
-        fn reset(&mut self) {
-            self.inner.reset();
+        fn reset(&self) {
+            self.inner.lock().reset();
         }
         /// The whole world state as bytes: the rapier bodies, contacts and broad phase, every
         /// robot's odometry, both noise generators, the held inputs, the sensed outputs and the
@@ -204,22 +212,20 @@ mod py {
         /// same arguments, also in another process of the same build) continues bit for bit
         /// as this world would: an orchestrator rolls back with it.
         fn snapshot<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyBytes>> {
-            let bytes = catch(|| self.inner.snapshot()).map_err(internal)?;
+            let bytes = catch(|| self.inner.lock().snapshot()).map_err(internal)?;
             Ok(PyBytes::new(py, &bytes))
         }
         /// Restores a state from `snapshot`. Raises `ComponentError`, and leaves the world as
         /// it was, for bytes that are not a world snapshot or are one of a world with another
         /// robot count, neighbour count or configuration.
-        fn restore(&mut self, state: &[u8]) -> PyResult<()> {
-            let c = &mut self.inner;
+        fn restore(&self, state: &[u8]) -> PyResult<()> {
+            let mut guard = self.inner.lock();
+            let c = &mut *guard;
             catch(|| c.restore(state)).map_err(internal)?.py()
         }
         fn __repr__(&self) -> String {
-            format!(
-                "World(robots={}, t={})",
-                self.inner.robots(),
-                self.inner.time()
-            )
+            let c = self.inner.lock();
+            format!("World(robots={}, t={})", c.robots(), c.time())
         }
     }
 }
