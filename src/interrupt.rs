@@ -11,6 +11,15 @@ pub struct Stop {
 }
 
 impl Stop {
+    /// The signal that stopped a run, as its summary names it.
+    pub fn reason(&self) -> &'static str {
+        if self.terminated.load(Ordering::Relaxed) {
+            "SIGTERM"
+        } else {
+            "SIGINT (Ctrl-C)"
+        }
+    }
+
     /// The shell's status for a run stopped by the signal: 128 + its number.
     pub fn exit_code(&self) -> i32 {
         if self.terminated.load(Ordering::Relaxed) {
@@ -44,4 +53,21 @@ pub fn file_size_limit_is_an_error() -> std::io::Result<()> {
         Arc::new(AtomicBool::new(false)),
     )
     .map(|_| ())
+}
+
+/// For a command that writes its outputs through temporary files and does not stop between
+/// steps (`render`, `import`, `replay --report`, `fmu`, `seeds`): Ctrl-C or SIGTERM removes the
+/// temporary files in progress and exits with 130 or 143, so a stopped command leaves neither
+/// a half-written output nor a hidden `.partial` file.
+pub fn remove_partials_on_signals() -> std::io::Result<()> {
+    use signal_hook::consts::{SIGINT, SIGTERM};
+    let mut signals = signal_hook::iterator::Signals::new([SIGINT, SIGTERM])?;
+    std::thread::Builder::new()
+        .name("signals".into())
+        .spawn(move || {
+            if let Some(sig) = signals.forever().next() {
+                isoswarm_trace::output::remove_partials_and_exit(128 + sig);
+            }
+        })?;
+    Ok(())
 }

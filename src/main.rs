@@ -251,7 +251,13 @@ fn main() {
 /// Runs the command; returns the exit status (0, or 130/143 for a run stopped by a signal).
 fn real_main() -> Result<i32> {
     let cli = Cli::parse();
-    let done = match cli.command.unwrap_or(Command::Run(RunArgs::default())) {
+    let command = cli.command.unwrap_or(Command::Run(RunArgs::default()));
+    if !matches!(command, Command::Run(_)) {
+        // A run stops between two steps on its own flag; every other command stops at once.
+        interrupt::remove_partials_on_signals()
+            .context("cannot register the Ctrl-C/SIGTERM handler")?;
+    }
+    let done = match command {
         // The run loop on a pool thread: see `isoswarm_core::sim::on_pool`.
         Command::Run(args) => return isoswarm_core::sim::on_pool(|| run(args)),
         Command::Seeds(args) => run_seeds(args),
@@ -439,6 +445,9 @@ fn run(args: RunArgs) -> Result<i32> {
     drop(watch);
     bar.finish_and_clear();
     let mut run = run?;
+    if run.summary.interrupted {
+        run.summary.stopped_by = Some(stop.reason().to_string());
+    }
     say!(
         "wrote {} ({:.1} MB, {} messages)",
         run.trace_path.display(),

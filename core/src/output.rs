@@ -4,6 +4,65 @@
 
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
+use std::sync::{Mutex, MutexGuard};
+
+/// The temporary files of this process's [`Partial`]s that are not yet committed or removed,
+/// so that a stop by a signal can remove them ([`remove_partials_and_exit`]).
+static OPEN: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+fn open_partials() -> MutexGuard<'static, Vec<PathBuf>> {
+    OPEN.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Removes the temporary file of every [`Partial`] in progress, then exits the process with
+/// `code`. No new partial file can appear meanwhile: the list stays locked until the exit.
+/// For a signal handler's thread (Ctrl-C, SIGTERM), so that a stopped command leaves no
+/// hidden `.partial` file behind.
+pub fn remove_partials_and_exit(code: i32) -> ! {
+    let open = open_partials();
+    for p in open.iter() {
+        let _ = std::fs::remove_file(p);
+    }
+    std::process::exit(code)
+}
+
+/// Removes the temporary files that earlier processes left for `dest` (killed before they
+/// could remove them, by SIGKILL for example): those named by [`partial_path`] with the id of
+/// a process that no longer runs. Where process ids cannot be checked (no `/proc`), nothing.
+pub fn remove_stale_partials(dest: &Path) {
+    let proc_fs = Path::new("/proc/self");
+    if !proc_fs.exists() {
+        return;
+    }
+    let Some(name) = dest.file_name() else {
+        return;
+    };
+    let prefix = format!(".{}.", name.to_string_lossy());
+    let dir = match dest.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for e in entries.flatten() {
+        let file = e.file_name();
+        let file = file.to_string_lossy();
+        let Some(pid) = file
+            .strip_prefix(&prefix)
+            .and_then(|rest| rest.strip_suffix(".partial"))
+            .and_then(|pid| pid.parse::<u32>().ok())
+        else {
+            continue;
+        };
+        if pid != std::process::id()
+            && !Path::new("/proc").join(pid.to_string()).exists()
+            && e.file_type().is_ok_and(|t| t.is_file())
+        {
+            let _ = std::fs::remove_file(e.path());
+        }
+    }
+}
 
 /// The temporary name `path` is written under: hidden, in the same folder (so the rename stays
 /// on one file system), and unique to this process.
@@ -60,12 +119,23 @@ pub fn check_output(dest: &Path) -> std::io::Result<()> {
 }
 
 impl Partial {
-    /// A partial file for `dest` (nothing is created yet: write to [`Self::path`]).
+    /// A partial file for `dest` (nothing is created yet: write to [`Self::path`]). Partial
+    /// files that killed processes left for `dest` are removed first.
     pub fn new(dest: &Path) -> Self {
+        remove_stale_partials(dest);
+        let tmp = partial_path(dest);
+        open_partials().push(tmp.clone());
         Self {
-            tmp: partial_path(dest),
+            tmp,
             dest: dest.to_path_buf(),
             committed: false,
+        }
+    }
+
+    fn forget(&self) {
+        let mut open = open_partials();
+        if let Some(i) = open.iter().rposition(|p| *p == self.tmp) {
+            open.swap_remove(i);
         }
     }
 
@@ -89,6 +159,7 @@ impl Partial {
         check_output(&self.dest)?;
         std::fs::rename(&self.tmp, &self.dest)?;
         self.committed = true;
+        self.forget();
         Ok(self.dest.clone())
     }
 }
@@ -97,6 +168,7 @@ impl Drop for Partial {
     fn drop(&mut self) {
         if !self.committed {
             let _ = std::fs::remove_file(&self.tmp);
+            self.forget();
         }
     }
 }
@@ -136,6 +208,31 @@ mod tests {
         assert!(same_file(&dest, &dir.join(".").join("out.txt")));
         assert!(same_file(&dir.join("not-yet"), &dir.join("not-yet")));
         assert!(!same_file(&dest, &dir.join("other.txt")));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_partial_file_left_by_a_dead_process_is_removed_by_the_next_writer() {
+        let dir = std::env::temp_dir().join(format!("isoswarm-stale-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let dest = dir.join("out.gif");
+        // Above the kernel's largest process id (2^22): no process runs under it.
+        let stale = dir.join(".out.gif.4194305.partial");
+        let alive = dir.join(format!(".out.gif.{}.partial", std::process::id()));
+        let other = dir.join(".other.gif.4194305.partial");
+        for p in [&stale, &alive, &other] {
+            std::fs::write(p, "half").unwrap();
+        }
+        write_atomically(&dest, b"new").unwrap();
+        assert!(
+            !stale.exists(),
+            "the dead process's partial file is removed"
+        );
+        assert!(other.exists(), "another output's partial file stays");
+        assert!(
+            !alive.exists(),
+            "this process's own partial file was the temporary one"
+        );
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }
