@@ -1,6 +1,7 @@
 //! A run that hits a file-size cap (RLIMIT_FSIZE, as a full disk would stop it) ends with one
 //! error line and exit code 1, not a signal; the trace it leaves replays up to its last
-//! complete chunk. An FMU packaged under the cap fails the same way and leaves the FMU that
+//! complete chunk, and the summary, which the cap leaves room for, says how far the run got
+//! and why it stopped. An FMU packaged under the cap fails the same way and leaves the FMU that
 //! was there intact.
 
 use std::path::PathBuf;
@@ -54,6 +55,17 @@ fn a_run_stopped_by_a_file_size_cap_says_so_and_its_trace_replays() {
     let lines = error_lines(&err);
     assert_eq!(lines.len(), 1, "{err}");
     assert!(lines[0].contains("File too large"), "{err}");
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("summary.json")).expect("a summary"))
+            .expect("json");
+    assert_eq!(summary["interrupted"], true);
+    let why = summary["stopped_by"].as_str().expect("stopped_by");
+    assert!(
+        why.contains("trace.mcap") && why.contains("File too large"),
+        "{why}"
+    );
+    let reached = summary["sim_seconds"].as_f64().expect("sim_seconds");
+    assert!(reached > 0.0 && reached < 150.0, "{reached}");
     let replay = Command::new(env!("CARGO_BIN_EXE_isoswarm"))
         .args(["replay", out.join("trace.mcap").to_str().unwrap()])
         .output()

@@ -1,6 +1,6 @@
 //! SIGTERM (like Ctrl-C) stops `isoswarm run` at the end of the step under way; the trace it
 //! leaves is complete and indexed, and covers the run up to there; the summary says the run
-//! was interrupted and how far it got, and the exit status is the shell's for SIGTERM (143).
+//! was interrupted, by what, and how far it got, and the exit status is the shell's for SIGTERM (143).
 use std::process::{Command, Stdio};
 use std::time::Duration;
 
@@ -59,6 +59,7 @@ fn sigterm_stops_the_run_and_leaves_a_complete_trace() {
         serde_json::from_slice(&std::fs::read(dir.join("summary.json")).expect("summary"))
             .expect("json");
     assert_eq!(summary["interrupted"], true);
+    assert_eq!(summary["stopped_by"], "SIGTERM");
     let reached = summary["sim_seconds"].as_f64().expect("sim_seconds");
     let dt = 0.1;
     assert!(

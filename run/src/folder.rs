@@ -140,50 +140,52 @@ where
     isoswarm_core::stage::done();
     let started = Instant::now();
     let setup_s = (started - wall).as_secs_f64();
-    let run = record::run_recorded(&mut runner, &mut rec, until, stop, |r, _| {
-        progress(&Progress {
-            t: r.time(),
-            steps: r.steps(),
-            wall_s: started.elapsed().as_secs_f64(),
-        });
-        if let Some(l) = &live {
-            pacer.between_steps(l.server, r, stop);
-        }
-        // A steered switch ends the phase now: its end is read after the viewers' requests.
-        if let Some(p) = r.phase()
-            && (r.time() - r.phases[p].end.min(until)).abs() < 0.5 * dt
-        {
-            let t = r.plant.truth();
-            let ph = &r.phases[p];
-            phase_ends.push(PhaseEnd {
-                phase: p,
-                name: ph.name.clone(),
-                function: r.controller.library()[ph.index as usize]
-                    .function
-                    .transformed(&ph.transform),
-                poses: (0..t.x.len())
-                    .filter(|&i| t.active[i])
-                    .map(|i| [t.x[i], t.y[i], t.theta[i]])
-                    .collect(),
-                contour: r
-                    .contour()
-                    .filter(|_| r.settings.metric_bounds == Some(s.arena))
-                    .cloned(),
+    let run =
+        record::run_recorded_until_a_write_fails(&mut runner, &mut rec, until, stop, |r, _| {
+            progress(&Progress {
+                t: r.time(),
+                steps: r.steps(),
+                wall_s: started.elapsed().as_secs_f64(),
             });
-        }
-    });
+            if let Some(l) = &live {
+                pacer.between_steps(l.server, r, stop);
+            }
+            // A steered switch ends the phase now: its end is read after the viewers' requests.
+            if let Some(p) = r.phase()
+                && (r.time() - r.phases[p].end.min(until)).abs() < 0.5 * dt
+            {
+                let t = r.plant.truth();
+                let ph = &r.phases[p];
+                phase_ends.push(PhaseEnd {
+                    phase: p,
+                    name: ph.name.clone(),
+                    function: r.controller.library()[ph.index as usize]
+                        .function
+                        .transformed(&ph.transform),
+                    poses: (0..t.x.len())
+                        .filter(|&i| t.active[i])
+                        .map(|i| [t.x[i], t.y[i], t.theta[i]])
+                        .collect(),
+                    contour: r
+                        .contour()
+                        .filter(|_| r.settings.metric_bounds == Some(s.arena))
+                        .cloned(),
+                });
+            }
+        });
     let loop_s = started.elapsed().as_secs_f64();
-    let trace = rec.finish()?;
-    let (outcome, phases) = run?;
+    let trace = rec.finish();
+    let (outcome, phases, write_failed) = run?;
     let steps = *runner.timings();
     let wall_s = wall.elapsed().as_secs_f64();
-    let summary = RunSummary {
+    let mut summary = RunSummary {
         scenario: s.name.clone(),
         robots: s.robot_count(),
         model: s.robots.model,
         seed: s.seed,
         sim_seconds: outcome.t_end,
         interrupted: outcome.interrupted,
+        stopped_by: outcome.interrupted.then(|| "stop requested".to_string()),
         wall_seconds: wall_s,
         real_time_factor: outcome.t_end / wall_s.max(1e-9),
         time: WallTime {
@@ -195,10 +197,37 @@ where
         },
         phases,
     };
-    Ok(FolderRun {
-        summary,
-        phase_ends,
-        trace,
-        trace_path,
-    })
+    let failed = match (write_failed, trace) {
+        (None, Ok(trace)) => {
+            return Ok(FolderRun {
+                summary,
+                phase_ends,
+                trace,
+                trace_path,
+            });
+        }
+        (Some(e), _) | (None, Err(e)) => RunError::Record(e),
+    };
+    // A write that failed stopped the run. Where the disk leaves room (a file-size cap on the
+    // trace, space freed since), the summary says how far the run got and why it stopped;
+    // the error is the run's either way.
+    summary.interrupted = true;
+    summary.stopped_by = Some(with_causes(&failed));
+    let _ = summary.write(out);
+    Err(failed)
+}
+
+/// `e` and its causes on one line, each once (as the command line prints an error).
+fn with_causes(e: &(dyn std::error::Error + 'static)) -> String {
+    let mut msg = isoswarm_trace::read::one_line(&e);
+    let mut cause = e.source();
+    while let Some(c) = cause {
+        let line = isoswarm_trace::read::one_line(&c);
+        if !msg.contains(&line) {
+            msg.push_str(": ");
+            msg.push_str(&line);
+        }
+        cause = c.source();
+    }
+    msg
 }

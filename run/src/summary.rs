@@ -22,8 +22,13 @@ pub struct RunSummary {
     pub seed: u64,
     /// Simulated time reached (s): the scenario's duration unless interrupted.
     pub sim_seconds: f64,
-    /// Whether the run was stopped before its end (Ctrl-C, SIGTERM, a stop flag).
+    /// Whether the run was stopped before its end (Ctrl-C, SIGTERM, a stop flag, a write
+    /// that failed).
     pub interrupted: bool,
+    /// Why an interrupted run stopped: the signal, or the write that failed (a full disk, a
+    /// file-size cap). Absent for a run that reached its end.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stopped_by: Option<String>,
     /// Wall time of the whole run (s).
     pub wall_seconds: f64,
     /// Simulated over wall time.
@@ -91,10 +96,10 @@ impl RunSummary {
             self.sim_seconds,
             self.wall_seconds,
             self.real_time_factor,
-            if self.interrupted {
-                ", interrupted"
-            } else {
-                ""
+            match (&self.stopped_by, self.interrupted) {
+                (Some(why), true) => format!(", interrupted ({why})"),
+                (None, true) => ", interrupted".to_string(),
+                _ => String::new(),
             }
         );
         out += &format!(
@@ -197,6 +202,7 @@ mod tests {
             seed: 7,
             sim_seconds: 1.5,
             interrupted: true,
+            stopped_by: Some("SIGTERM".into()),
             wall_seconds: 0.25,
             real_time_factor: 6.0,
             time: WallTime::default(),
@@ -218,7 +224,7 @@ mod tests {
         };
         assert_eq!(RunSummary::from_json(&s.to_json()).unwrap(), s);
         let table = s.table();
-        assert!(table.contains("interrupted"), "{table}");
+        assert!(table.contains("interrupted (SIGTERM)"), "{table}");
         assert!(table.contains("50.0%"), "{table}");
         assert!(table.contains("along") && table.contains("0.07"), "{table}");
     }

@@ -1207,8 +1207,24 @@ pub fn run_recorded<P: Plant>(
     rec: &mut Recorder,
     until: f64,
     stop: &AtomicBool,
-    mut observe: impl FnMut(&mut Runner<P>, &isoswarm_core::sim::MacroStep),
+    observe: impl FnMut(&mut Runner<P>, &isoswarm_core::sim::MacroStep),
 ) -> Result<(RunOutcome, Vec<PhaseSummary>), RecordError> {
+    match run_recorded_until_a_write_fails(runner, rec, until, stop, observe)? {
+        (_, _, Some(e)) => Err(e),
+        (outcome, phases, None) => Ok((outcome, phases)),
+    }
+}
+
+/// [`run_recorded`], where a write that fails (a full disk, a file-size cap) stops the run as
+/// a stop flag would: returns what ran up to it (interrupted), and the write's error. An error
+/// of the run itself, or of the first records, is still an error.
+pub fn run_recorded_until_a_write_fails<P: Plant>(
+    runner: &mut Runner<P>,
+    rec: &mut Recorder,
+    until: f64,
+    stop: &AtomicBool,
+    mut observe: impl FnMut(&mut Runner<P>, &isoswarm_core::sim::MacroStep),
+) -> Result<(RunOutcome, Vec<PhaseSummary>, Option<RecordError>), RecordError> {
     log_start(rec, runner)?;
     let dt = runner.settings.control_dt;
     let mut steps = 0;
@@ -1223,15 +1239,12 @@ pub fn run_recorded<P: Plant>(
         observe(r, m);
         !stop.load(Ordering::Relaxed)
     })?;
-    if let Some(e) = failed {
-        return Err(e);
-    }
     let outcome = RunOutcome {
         steps,
         t_end: runner.time(),
         interrupted: !completed,
     };
-    Ok((outcome, summaries))
+    Ok((outcome, summaries, failed))
 }
 
 /// Records the state a recording starts from: the parameters, truth and scene at the
