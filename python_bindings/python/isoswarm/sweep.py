@@ -589,8 +589,20 @@ class Sweep:
                     futures = c.map(_run_task, payloads, pure=False,
                                     key=[f"isoswarm-run-{r.run_id}-{token}" for r in todo])
                     by_key = {f.key: r for f, r in zip(futures, todo)}
+                    payload_of = {r.run_id: p for r, p in zip(todo, payloads)}
+                    completed = as_completed(futures)
+
+                    def resubmit(r, attempt):
+                        # A run whose workers died under it as often as Dask allows, again
+                        # under a new key: workers lost to outside causes lose no run.
+                        f = c.submit(_run_task, payload_of[r.run_id], pure=False,
+                                     key=f"isoswarm-run-{r.run_id}-{token}-again{attempt}")
+                        by_key[f.key] = r
+                        futures.append(f)
+                        completed.add(f)
+
                     try:
-                        self._collect(as_completed(futures), by_key, folder, records, bar, on_result)
+                        self._collect(completed, by_key, folder, records, bar, on_result, resubmit)
                     finally:
                         # Stopped early (Ctrl-C, a callback that raised): what is written stays.
                         c.cancel([f for f in futures if not f.done()])
@@ -604,10 +616,19 @@ class Sweep:
             os.replace(tmp, folder / "results.parquet")
         return table
 
-    def _collect(self, completed, by_key, folder, records, bar, on_result) -> None:
+    def _collect(self, completed, by_key, folder, records, bar, on_result, resubmit) -> None:
+        attempts: dict[str, int] = {}
         for fut in completed:
             r = by_key[fut.key]
             rec = _result_or_lost(fut)
+            if rec is None:
+                attempts[r.run_id] = attempts.get(r.run_id, 0) + 1
+                if attempts[r.run_id] <= RESUBMISSIONS:
+                    fut.release()
+                    resubmit(r, attempts[r.run_id])
+                    continue
+                rec = {"summary": None, "error": f"KilledWorker: its workers died under it "
+                       f"{attempts[r.run_id]} times over, as often as Dask allows each time"}
             rec.update(run_id=r.run_id, values=[[k, v] for k, v in r.values], seed=r.seed)
             trace = rec.pop("trace_bytes", None)
             if folder is not None:
@@ -721,15 +742,22 @@ def _read_record(folder: Path, r: Run, keep_trace: bool) -> dict | None:
     return rec
 
 
-def _result_or_lost(fut) -> dict:
-    """A finished run's record; a run that killed its workers as often as Dask allows is a
-    failed run, like one whose scenario refused a value."""
+# How many times a run whose workers died under it as often as Dask allows
+# (`distributed.scheduler.allowed-failures`) is submitted again before it is a failed run: a
+# run that kills every worker it meets is a row with its error, while workers lost to outside
+# causes (killed, out of memory, a machine gone) lose no run.
+RESUBMISSIONS = 5
+
+
+def _result_or_lost(fut) -> dict | None:
+    """A finished run's record, or None for a run that killed its workers as often as Dask
+    allows."""
     from distributed import KilledWorker
 
     try:
         return fut.result()
-    except KilledWorker as e:
-        return {"summary": None, "error": f"KilledWorker: {e}"}
+    except KilledWorker:
+        return None
 
 
 def _run_task(payload: tuple) -> dict:
