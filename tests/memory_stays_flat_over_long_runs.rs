@@ -45,7 +45,7 @@ fn many_controller_steps_keep_resident_memory_flat() {
     with_runner!(&mut coupled, r => {
         for k in 1..=steps {
             r.step().unwrap();
-            if k % 5_000 == 0 || k == warm_up {
+            if k.is_multiple_of(5_000) || k == warm_up {
                 let rss = status_kb("self", "VmRSS:").expect("VmRSS");
                 if k == warm_up {
                     after_warm_up = rss;
@@ -133,7 +133,7 @@ fn reading_replaying_and_rendering_a_trace_take_memory_that_does_not_grow_with_i
         for rec in reader.controller_records() {
             rec.unwrap();
             n += 1;
-            if n % 500 == 0 {
+            if n.is_multiple_of(500) {
                 highest = highest.max(status_kb("self", "VmRSS:").unwrap());
             }
         }
