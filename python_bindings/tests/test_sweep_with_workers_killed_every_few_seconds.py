@@ -50,6 +50,9 @@ def test_a_sweep_with_a_worker_killed_every_few_seconds_writes_the_undisturbed_r
         def killer():
             while not done.wait(KILL_EVERY_S):
                 try:
+                    # Both workers up (the last one killed is back): kill one that is busy.
+                    if len(c.scheduler_info()["workers"]) < 2:
+                        continue
                     processing = c.processing()
                     busy = [w for w, tasks in processing.items() if tasks]
                     if not busy:
