@@ -253,7 +253,10 @@ pub fn check_access(
             requested: ty.as_str(),
         });
     }
-    if start.checked_add(len).is_none_or(|end| end > var.len()) {
+    // A scalar is read or written whole: an access of no element of it (start 1, count 0)
+    // would leave nothing to read it into.
+    let scalar_part = !var.is_array() && (start != 0 || len != 1);
+    if scalar_part || start.checked_add(len).is_none_or(|end| end > var.len()) {
         return Err(ComponentError::WrongLength {
             name: var.name.clone(),
             expected: var.len(),

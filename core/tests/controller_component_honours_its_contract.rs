@@ -230,3 +230,33 @@ fn finite_inputs_that_overflow_the_commands_are_an_error_naming_the_robot() {
     c.step(0.1).unwrap();
     assert!(c.outputs.ax[0].is_finite());
 }
+
+#[test]
+fn an_access_of_no_element_of_a_scalar_is_refused_not_a_panic() {
+    let mut c = controller();
+    for name in ["k", "transform.scale"] {
+        let v = vr(&c, name);
+        assert!(matches!(
+            c.get_real(v, 1, &mut []),
+            Err(ComponentError::WrongLength { .. })
+        ));
+        assert!(matches!(
+            c.get_real(v, 0, &mut []),
+            Err(ComponentError::WrongLength { .. })
+        ));
+        assert!(matches!(
+            c.set_real(v, 1, &[]),
+            Err(ComponentError::WrongLength { .. })
+        ));
+    }
+    for name in ["shape", "robots", "seed"] {
+        let v = vr(&c, name);
+        assert!(matches!(
+            c.get_integer(v, 1, &mut []),
+            Err(ComponentError::WrongLength { .. })
+        ));
+    }
+    // An empty part of an array is still an empty answer.
+    let x = vr(&c, "x");
+    assert!(c.get_real(x, 5, &mut []).is_ok());
+}

@@ -190,6 +190,17 @@ pub fn get<'py>(
     start: usize,
     count: Option<usize>,
 ) -> PyResult<Bound<'py, PyAny>> {
+    // A panic in the component is an `InternalError`, never pyo3's `PanicException`.
+    crate::errors::guard(|| get_unguarded(py, c, key, start, count))
+}
+
+fn get_unguarded<'py>(
+    py: Python<'py>,
+    c: &dyn Component,
+    key: &Bound<'py, PyAny>,
+    start: usize,
+    count: Option<usize>,
+) -> PyResult<Bound<'py, PyAny>> {
     let v = lookup(c, key)?;
     let vr = v.value_reference;
     let n = count_for(&v, start, count)?;
@@ -239,6 +250,15 @@ pub fn get_into(
     out: &Bound<'_, PyAny>,
     start: usize,
 ) -> PyResult<()> {
+    crate::errors::guard(|| get_into_unguarded(c, key, out, start))
+}
+
+fn get_into_unguarded(
+    c: &dyn Component,
+    key: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+    start: usize,
+) -> PyResult<()> {
     let v = lookup(c, key)?;
     let expected = if v.is_array() {
         shape_str(&v.dims)
@@ -270,6 +290,15 @@ pub fn get_into(
 /// Writes a variable from a Python scalar (for a scalar, or broadcast to every element from
 /// `start` of an array) or an array-like of the variable's dtype.
 pub fn set(
+    c: &mut dyn Component,
+    key: &Bound<'_, PyAny>,
+    value: &Bound<'_, PyAny>,
+    start: usize,
+) -> PyResult<()> {
+    crate::errors::guard(|| set_unguarded(c, key, value, start))
+}
+
+fn set_unguarded(
     c: &mut dyn Component,
     key: &Bound<'_, PyAny>,
     value: &Bound<'_, PyAny>,

@@ -174,3 +174,18 @@ def test_a_simulation_from_any_toml_text_is_refused_or_steps(text):
     s = documented(isoswarm.Simulation.from_toml, text, "fuzz.toml")
     if s is not None:
         documented(s.step)
+
+
+def test_a_read_of_no_element_of_a_scalar_is_a_component_error_on_every_component():
+    # Found by the fuzzer: `get("k", 1)` (start past a scalar, nothing left to read) panicked
+    # in the component, on the controller and the world alike.
+    c = isoswarm.SwarmController(3, ["er1_ellipse"])
+    w = isoswarm.World(np.zeros((2, 3)) + [[0, 0, 0], [1, 1, 0]])
+    for comp, name in [(c, "k"), (c, "shape"), (c, "transform.scale"), (w, "physics_dt"), (w, "robots")]:
+        for call in [lambda: comp.get(name, 1), lambda: comp.get(name, 0, 0)]:
+            try:
+                call()
+            except isoswarm.ComponentError:
+                pass
+            else:
+                raise AssertionError(f"{name}: an empty read of a scalar was accepted")
