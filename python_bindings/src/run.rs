@@ -164,6 +164,12 @@ pub fn run_scenario<'py>(
             isoswarm_figures::FolderError::Run(e) => e.into_py_err(),
             isoswarm_figures::FolderError::Figure(e) => e.into_py_err(),
         })?;
+    let mut done = done;
+    if done.run.summary.interrupted && signals.raised.is_some() {
+        // Known here only: the summary says what stopped the run.
+        done.run.summary.stopped_by = Some("a Python signal handler raised".to_string());
+        done.run.summary.write(&out).py()?;
+    }
     let d = PyDict::new(py);
     let run = &done.run;
     d.set_item("summary", to_dict(py, &run.summary)?)?;
