@@ -128,6 +128,11 @@ pub struct ZeroContour {
     index: SegmentGrid,
 }
 
+/// The most points [`ZeroContour::sample_along`] gives (plus one per piece), so that a
+/// contour thousands of km long costs bounded memory: 2²² points, 200 km of contour at the
+/// 5 cm of the coverage metric.
+pub const MAX_SAMPLES_ALONG: usize = 1 << 22;
+
 impl ZeroContour {
     /// Extracts the zero contour of `f` over `bounds` by marching squares on a grid of spacing
     /// about `resolution` (m), then moves every vertex onto the true zero with up to two Newton
@@ -188,11 +193,18 @@ impl ZeroContour {
 
     /// Points spaced `spacing` (m) apart by arc length along every piece, each with its piece
     /// index, starting at each piece's first vertex. A non-positive spacing gives no points.
+    /// At most about [`MAX_SAMPLES_ALONG`] points: along a longer contour (the zero contour
+    /// over an arena of thousands of km) the spacing grows to keep to it.
     pub fn sample_along(&self, spacing: f64) -> Vec<(f64, f64, usize)> {
         let mut out = Vec::new();
         if !(spacing.is_finite() && spacing > 0.0) {
             return out;
         }
+        let length = self.length();
+        if !length.is_finite() {
+            return out;
+        }
+        let spacing = spacing.max(length / MAX_SAMPLES_ALONG as f64);
         for (pi, piece) in self.pieces.iter().enumerate() {
             if piece.points.is_empty() {
                 continue;
@@ -691,6 +703,20 @@ mod tests {
         let s = c.sample_along(0.25);
         // 0, 0.25, …, 1.75 m along the 2 m line: the far end is not a multiple past the start.
         assert_eq!(s.len(), 8);
+    }
+
+    #[test]
+    fn samples_along_a_contour_of_any_length_stay_bounded() {
+        // A line across an arena of 3.5e16 m: at 5 cm, 1.4e18 points without the bound.
+        let f = ImplicitFunction::affine(-0.3, 1.0, 0.0);
+        let c = ZeroContour::extract(&f, Bounds::square(3.5e16), 1e15);
+        assert!(c.length() > 1e16);
+        let s = c.sample_along(0.05);
+        assert!(
+            !s.is_empty() && s.len() <= MAX_SAMPLES_ALONG + c.pieces.len() + 1,
+            "{}",
+            s.len()
+        );
     }
 
     #[test]

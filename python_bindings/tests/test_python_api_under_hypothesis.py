@@ -189,3 +189,11 @@ def test_a_read_of_no_element_of_a_scalar_is_a_component_error_on_every_componen
                 pass
             else:
                 raise AssertionError(f"{name}: an empty read of a scalar was accepted")
+
+
+def test_a_simulation_in_an_arena_of_thousands_of_km_steps_in_bounded_memory():
+    # Found by the fuzzer: the coverage metric sampled the zero contour across the whole arena
+    # every 5 cm, 6 GB and more for an arena of 3.5e16 m.
+    s = isoswarm.Simulation(None, robots=1, model="er1", duration=5.0, region=0.1, arena=3.5e16,
+                            physics_hz=60.0)
+    assert s.step()["robots"] == 1
