@@ -126,7 +126,7 @@ impl PyRecorder {
                 )?;
                 r
             }
-            (None, None) => match controller.inner.params().robot {
+            (None, None) => match controller.inner.lock().params().robot {
                 isoswarm_core::RobotKind::Unicycle => "box",
                 isoswarm_core::RobotKind::PointMass => "sphere",
             },
