@@ -1,8 +1,8 @@
 //! A run that hits a file-size cap (RLIMIT_FSIZE, as a full disk would stop it) ends with one
 //! error line and exit code 1, not a signal; the trace it leaves replays up to its last
 //! complete chunk, and the summary, which the cap leaves room for, says how far the run got
-//! and why it stopped. An FMU packaged under the cap fails the same way and leaves the FMU that
-//! was there intact.
+//! and why it stopped. An FMU packaged, a trace rendered and poses imported under the cap fail
+//! the same way, and leave the file that was there intact and no temporary file.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -92,4 +92,52 @@ fn an_fmu_packaged_under_a_file_size_cap_fails_and_the_old_one_stays() {
         1,
         "no partial file left"
     );
+}
+
+/// `output` held `before`, a command writing it under a cap failed in one line, and it still
+/// holds `before`, with nothing else left in its folder but `keep`.
+fn refused_and_kept(
+    code: Option<i32>,
+    err: &str,
+    output: &std::path::Path,
+    before: &[u8],
+    keep: usize,
+) {
+    assert_eq!(code, Some(1), "{err}");
+    let lines = error_lines(err);
+    assert_eq!(lines.len(), 1, "{err}");
+    assert!(lines[0].contains("File too large"), "{err}");
+    assert_eq!(std::fs::read(output).unwrap(), before);
+    let d = output.parent().unwrap();
+    assert_eq!(
+        std::fs::read_dir(d).unwrap().count(),
+        keep,
+        "no partial file left"
+    );
+}
+
+#[test]
+fn a_render_under_a_file_size_cap_fails_and_the_old_animation_stays() {
+    let d = tmp("render");
+    let gif = d.join("x.gif");
+    std::fs::write(&gif, b"a good GIF").unwrap();
+    let trace = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/traces/grasp_point_mass_short.mcap"
+    );
+    let (code, err) = capped(20, &["render", trace, "--out", gif.to_str().unwrap()]);
+    refused_and_kept(code, &err, &gif, b"a good GIF", 1);
+}
+
+#[test]
+fn an_import_under_a_file_size_cap_fails_and_the_old_trace_stays() {
+    let d = tmp("import");
+    let out = d.join("imported.mcap");
+    std::fs::write(&out, b"a good trace").unwrap();
+    let poses = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/traces/foreign_poses.mcap"
+    );
+    let (code, err) = capped(8, &["import", poses, "--out", out.to_str().unwrap()]);
+    refused_and_kept(code, &err, &out, b"a good trace", 1);
 }

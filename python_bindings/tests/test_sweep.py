@@ -236,6 +236,36 @@ def test_a_sweep_run_again_after_an_interruption_runs_only_the_rest(tmp_path, cl
     assert ran == []
 
 
+def test_a_sweep_stopped_by_a_file_size_cap_says_so_in_one_line_and_a_rerun_resumes(
+        tmp_path, small, reference):
+    """A per-file cap (as a full disk stops a write) below the results table's size: the
+    finished runs stay, the command fails in one line naming the file, no temporary file is
+    left, and the same command run again writes the table without running anything again."""
+    import resource
+
+    path = write(tmp_path, SMALL)
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "isoswarm", "sweep", str(path), "--out", str(out),
+           "--workers", "1"]
+
+    def cap():
+        resource.setrlimit(resource.RLIMIT_FSIZE, (8192, 8192))
+
+    done = subprocess.run(cmd, capture_output=True, text=True, preexec_fn=cap)
+    assert done.returncode == 1, done.stderr
+    errors = [l for l in done.stderr.splitlines() if l.startswith("isoswarm: error")]
+    assert len(errors) == 1 and "results.parquet" in errors[0] and "File too large" in errors[0], \
+        done.stderr
+    runs = {p.name: p.stat().st_mtime_ns for p in (out / "runs").iterdir()}
+    assert len(runs) == RUNS
+    assert not (out / "results.parquet").exists() and not list(out.rglob("*.tmp"))
+
+    again = subprocess.run(cmd, capture_output=True, text=True)
+    assert again.returncode == 0, again.stderr
+    assert {p.name: p.stat().st_mtime_ns for p in (out / "runs").iterdir()} == runs
+    assert_same_bits(read_results(out / "results.parquet"), reference)
+
+
 def test_a_bad_value_in_the_grid_is_a_row_with_its_error(tmp_path, client, small, reference):
     text = SMALL.replace('"controller.k" = [1.5, 2.5]', '"controller.k" = [1.5, -1.0, 2.5]')
     sweep = Sweep.from_file(write(tmp_path, text))

@@ -613,9 +613,7 @@ class Sweep:
                 bar.close()
         table = self.table(records)
         if folder is not None:
-            tmp = folder / f"results.parquet.{os.getpid()}.tmp"
-            table.to_parquet(tmp, index=False)
-            os.replace(tmp, folder / "results.parquet")
+            _replace_with(folder / "results.parquet", lambda tmp: table.to_parquet(tmp, index=False))
         return table
 
     def _collect(self, completed, by_key, folder, records, bar, on_result, resubmit) -> None:
@@ -723,13 +721,30 @@ def _value_column(values: list):
     return pd.array([v if isinstance(v, str) else _canonical(v) for v in values], dtype="str")
 
 
-def _write_atomically(path: Path, data: bytes) -> None:
+def _replace_with(path: Path, write: Callable[[Path], None]) -> None:
+    """Writes `path` through a temporary file beside it (``write(tmp)``) and a rename: a
+    failed write (a full disk) leaves what was there and no temporary file, and says which
+    file it could not write."""
     tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-    with open(tmp, "wb") as f:
-        f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except OSError as e:
+        tmp.unlink(missing_ok=True)
+        raise OSError(e.errno, f"cannot write {path}: {e.strerror or e}") from None
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def _write_atomically(path: Path, data: bytes) -> None:
+    def write(tmp: Path) -> None:
+        with open(tmp, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+
+    _replace_with(path, write)
 
 
 def _read_record(folder: Path, r: Run, keep_trace: bool) -> dict | None:
