@@ -108,3 +108,25 @@ def contour_of(broadcast: dict, bounds: tuple[float, float, float, float]) -> li
         np.column_stack([f["centres_x"], f["centres_y"]]), np.array(f["weights"]),
         tuple(f["affine"]))
     return fn.zero_contour(bounds, 0.02)
+
+
+def assert_formed_after_drawing(out: Path, broadcast: dict[str, dict], names: list[str],
+                                last: str, floor: float) -> None:
+    """After each drawing in `names` (its broadcast), more robots come within δ of it (by 0.2,
+    to over `floor`, 10 to 40 s after); the run's last phase, `last`, holds at least 15 robots
+    on each of its two contours; and the trace replays bit for bit."""
+    trace = out / "trace.mcap"
+    t, within = metrics(trace)
+    for name in names:
+        t0 = broadcast[name]["t"]
+        # Just after the switch, measured against the new function.
+        start = within[(t > t0) & (t <= t0 + 2)].min()
+        later = within[(t > t0 + 10) & (t < t0 + 40)]
+        assert later.max() > start + 0.2 and later.max() > floor, (name, start, later.max())
+    phase = json.loads((out / "summary.json").read_text())["phases"][-1]
+    assert phase["shape"] == last and len(phase["robots_per_contour"]) == 2
+    assert min(phase["robots_per_contour"]) >= 15, phase["robots_per_contour"]
+    replay = subprocess.run(isoswarm_binary() + ["replay", str(trace)], cwd=REPO,
+                            capture_output=True, text=True)
+    assert replay.returncode == 0 and "OK: every output matches" in replay.stdout, \
+        replay.stdout + replay.stderr

@@ -19,8 +19,8 @@ from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
 from mcap.reader import make_reader
 
 from foxglove_client import FoxgloveClient
-from live_run import (REPO, LiveRun, broadcasts, contour_of, distance_to_polygon,
-                      isoswarm_binary, metrics)
+from live_run import (REPO, LiveRun, assert_formed_after_drawing, broadcasts, contour_of,
+                      distance_to_polygon, isoswarm_binary)
 
 # A rectangle of 16 m by 10 m (52 m of outline, room for 55 robots), clicked corner by corner.
 RECTANGLE = [(-8.0, -5.0), (8.0, -5.0), (8.0, 5.0), (-8.0, 5.0)]
@@ -177,20 +177,5 @@ def test_the_drawings_are_kept_formed_and_the_trace_replays_bit_for_bit(client, 
         d = min(distance_to_polygon(piece, np.array(c)).max() for c in TWO_CIRCLES)
         assert d < 0.05, d
 
-    # After each drawing, more robots come within δ of it.
-    t, within = metrics(trace)
-    for name in ("drawn_1", "drawn_2"):
-        t0 = drawn[name]["t"]
-        # Just after the switch, measured against the new function.
-        start = within[(t > t0) & (t <= t0 + 2)].min()
-        later = within[(t > t0 + 15) & (t < t0 + 40)]
-        assert later.max() > start + 0.2 and later.max() > 0.75, (name, start, later.max())
-    summary = json.loads((run.out / "summary.json").read_text())
-    last = summary["phases"][-1]
-    assert last["shape"] == "drawn_2" and len(last["robots_per_contour"]) == 2
-    assert min(last["robots_per_contour"]) >= 15, last["robots_per_contour"]
-
-    replay = subprocess.run(isoswarm_binary() + ["replay", str(trace)], cwd=REPO,
-                            capture_output=True, text=True)
-    assert replay.returncode == 0, replay.stdout + replay.stderr
-    assert "OK: every output matches" in replay.stdout
+    # After each drawing, more robots come within δ of it; the trace replays bit for bit.
+    assert_formed_after_drawing(run.out, drawn, ["drawn_1", "drawn_2"], "drawn_2", 0.75)

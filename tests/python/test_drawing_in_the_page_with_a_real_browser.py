@@ -11,11 +11,9 @@ path to keep the screenshot the last test takes."""
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import shutil
-import subprocess
 import urllib.request
 from pathlib import Path
 
@@ -23,8 +21,7 @@ import numpy as np
 import pytest
 from playwright.sync_api import sync_playwright
 
-from live_run import (REPO, LiveRun, broadcasts, contour_of, distance_to_polygon,
-                      isoswarm_binary, metrics)
+from live_run import LiveRun, assert_formed_after_drawing, broadcasts, contour_of, distance_to_polygon
 
 ARENA = (-12.0, -12.0, 12.0, 12.0)
 # What was drawn, in world metres as the page recorded it, by shape name.
@@ -199,19 +196,5 @@ def test_after_the_run_the_drawings_are_kept_and_the_trace_replays(page, run):
         for piece in pieces:
             d = min(distance_to_polygon(piece, s).max() for s in strokes)
             assert d < 0.05, (name, d)
-    # The swarm forms what was drawn: more robots within δ after each drawing.
-    t, within = metrics(trace)
-    for name in ("drawn_1", "drawn_2"):
-        t0 = drawn[name]["t"]
-        # Just after the switch, measured against the new function.
-        start = within[(t > t0) & (t <= t0 + 2)].min()
-        later = within[(t > t0 + 10) & (t < t0 + 40)]
-        assert later.max() > start + 0.2 and later.max() > 0.8, (name, start, later.max())
-    summary = json.loads((run.out / "summary.json").read_text())
-    last = summary["phases"][-1]
-    assert last["shape"] == "drawn_2" and len(last["robots_per_contour"]) == 2
-    assert min(last["robots_per_contour"]) >= 15, last["robots_per_contour"]
-    replay = subprocess.run(isoswarm_binary() + ["replay", str(trace)], cwd=REPO,
-                            capture_output=True, text=True)
-    assert replay.returncode == 0 and "OK: every output matches" in replay.stdout, \
-        replay.stdout + replay.stderr
+    # The swarm forms what was drawn, and the trace replays bit for bit.
+    assert_formed_after_drawing(run.out, drawn, ["drawn_1", "drawn_2"], "drawn_2", 0.8)

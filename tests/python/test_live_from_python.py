@@ -20,6 +20,21 @@ from foxglove_client import FoxgloveClient
 REPO = Path(__file__).resolve().parents[2]
 
 
+def call_while_stepping(sim, client: FoxgloveClient, service: str, request: dict):
+    """Calls `service` from another thread while stepping `sim`: each step answers the
+    requests waiting. Returns the answer."""
+    answers = []
+    t = threading.Thread(
+        target=lambda: answers.append(client.reply(client.call(service, request), timeout=60)))
+    t.start()
+    for _ in range(300):
+        sim.step()
+        if answers:
+            break
+    t.join(timeout=60)
+    return answers[0]
+
+
 def test_a_simulation_serves_its_recording_and_takes_a_switch(tmp_path):
     sim = isoswarm.Simulation(["G"], robots=12, duration=30.0, seed=2)
     with pytest.raises(isoswarm.RecordError, match="record"):
@@ -30,39 +45,15 @@ def test_a_simulation_serves_its_recording_and_takes_a_switch(tmp_path):
     assert url.startswith("ws://127.0.0.1:")
     c = FoxgloveClient(url)
     sub = c.subscribe("/scene")
-    answers = {}
-
-    def steer():
-        answers["switch"] = c.reply(c.call("/switch_shape", {"shape": "R"}), timeout=60)
-
-    t = threading.Thread(target=steer)
-    t.start()
-    # Step by step: each step answers the requests waiting.
-    for _ in range(300):
-        sim.step()
-        if "switch" in answers:
-            break
-    t.join(timeout=60)
-    ok, a = answers["switch"]
+    ok, a = call_while_stepping(sim, c, "/switch_shape", {"shape": "R"})
     assert ok, a
     # The page is served too, and a drawing sent through the same server is formed.
     page = sim.page_address
     assert page and page.startswith("http://127.0.0.1:")
     with urllib.request.urlopen(page, timeout=10) as r:
         assert r.status == 200 and b"<canvas" in r.read()
-
-    def draw():
-        square = [[-4.0, -4.0], [4.0, -4.0], [4.0, 4.0], [-4.0, 4.0]]
-        answers["draw"] = c.reply(c.call("/draw_shape", {"outlines": [square]}), timeout=60)
-
-    t = threading.Thread(target=draw)
-    t.start()
-    for _ in range(300):
-        sim.step()
-        if "draw" in answers:
-            break
-    t.join(timeout=60)
-    ok, a = answers["draw"]
+    square = [[-4.0, -4.0], [4.0, -4.0], [4.0, 4.0], [-4.0, 4.0]]
+    ok, a = call_while_stepping(sim, c, "/draw_shape", {"outlines": [square]})
     assert ok and "drawn_1" in a["message"], a
     sim.run(until=sim.time + 2.0)
     assert c.pump(lambda: len(c.received(sub)) >= 5, timeout=30)

@@ -12,7 +12,6 @@ import json
 import os
 import socket
 import subprocess
-from pathlib import Path
 
 import pytest
 from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate

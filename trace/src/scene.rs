@@ -182,6 +182,33 @@ impl SceneBuilder {
     }
 }
 
+/// A line through `points` in the plane, at height `z` (m), `thickness` m wide.
+fn line(
+    points: &[[f64; 2]],
+    kind: line_primitive::Type,
+    z: f64,
+    thickness: f64,
+    rgba: [f64; 4],
+) -> LinePrimitive {
+    LinePrimitive {
+        r#type: kind as i32,
+        pose: identity_pose(z),
+        thickness,
+        scale_invariant: false,
+        points: points
+            .iter()
+            .map(|p| Point3 {
+                x: p[0],
+                y: p[1],
+                z: 0.0,
+            })
+            .collect(),
+        color: color(rgba),
+        colors: Vec::new(),
+        indices: Vec::new(),
+    }
+}
+
 /// Encodes the zero contour (entity `contour`, a line per piece, closed pieces as loops) at
 /// `ns` into `buf` (cleared first).
 pub fn encode_contour(ns: u64, contour: &ZeroContour, buf: &mut Vec<u8>) {
@@ -190,27 +217,13 @@ pub fn encode_contour(ns: u64, contour: &ZeroContour, buf: &mut Vec<u8>) {
     e.lines = contour
         .pieces
         .iter()
-        .map(|piece| LinePrimitive {
-            r#type: if piece.closed {
+        .map(|piece| {
+            let kind = if piece.closed {
                 line_primitive::Type::LineLoop
             } else {
                 line_primitive::Type::LineStrip
-            } as i32,
-            pose: identity_pose(0.01),
-            thickness: 0.04,
-            scale_invariant: false,
-            points: piece
-                .points
-                .iter()
-                .map(|p| Point3 {
-                    x: p[0],
-                    y: p[1],
-                    z: 0.0,
-                })
-                .collect(),
-            color: color(CONTOUR_COLOR),
-            colors: Vec::new(),
-            indices: Vec::new(),
+            };
+            line(&piece.points, kind, 0.01, 0.04, CONTOUR_COLOR)
         })
         .collect();
     let update = SceneUpdate {
@@ -232,23 +245,7 @@ pub fn encode_drawing(
     closed: &[Vec<[f64; 2]>],
     buf: &mut Vec<u8>,
 ) {
-    let line = |points: &[[f64; 2]], kind: line_primitive::Type| LinePrimitive {
-        r#type: kind as i32,
-        pose: identity_pose(0.02),
-        thickness: 0.06,
-        scale_invariant: false,
-        points: points
-            .iter()
-            .map(|p| Point3 {
-                x: p[0],
-                y: p[1],
-                z: 0.0,
-            })
-            .collect(),
-        color: color(DRAWING_COLOR),
-        colors: Vec::new(),
-        indices: Vec::new(),
-    };
+    let line = |points: &[[f64; 2]], kind| line(points, kind, 0.02, 0.06, DRAWING_COLOR);
     let mut e = entity("drawing");
     e.timestamp = Some(timestamp(ns));
     e.lines = open
