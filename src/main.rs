@@ -465,8 +465,16 @@ fn run(args: RunArgs) -> Result<i32> {
     drop(watch);
     bar.finish_and_clear();
     let mut done = done?;
-    if done.run.summary.interrupted && done.run.summary.stopped_by.is_none() {
-        // The signal is known here only: the summary says which one stopped the run.
+    // The signal is known here only: the summary says which one stopped the run (a failed
+    // write, which the run loop names itself, stays as it is).
+    let signalled = stop.flag.load(std::sync::atomic::Ordering::Relaxed);
+    let generic = done
+        .run
+        .summary
+        .stopped_by
+        .as_deref()
+        .is_none_or(|why| why == "stop requested");
+    if done.run.summary.interrupted && signalled && generic {
         done.run.summary.stopped_by = Some(stop.reason().to_string());
         done.run.summary.write(&out)?;
     }
