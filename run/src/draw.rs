@@ -76,10 +76,8 @@ impl Drawings {
             self.run
         );
         let spec = drawn_spec(&name, &source, outlines, stroke, &self.bounds)?;
-        let shape = Shape::from_spec(&spec, &format!("the drawing {name}")).map_err(|e| {
-            // The fit's own words, less the origin it repeats.
-            e.to_string()
-        })?;
+        let shape =
+            Shape::from_spec(&spec, &format!("the drawing {name}")).map_err(|e| e.to_string())?;
         let text = spec_to_toml(
             &spec,
             &format!(

@@ -387,7 +387,9 @@ impl Shared {
             )));
             return;
         }
-        let outlines = {
+        // What the click did: closed an outline (the drawing so far), or extended the open one
+        // (whether it was the first point).
+        let (outlines, started) = {
             let mut all = lock(&self.clicks);
             let c = all.entry(client.id()).or_default();
             if c.points() >= MAX_DRAWN_POINTS {
@@ -404,10 +406,10 @@ impl Shared {
             if closes {
                 let outline = std::mem::take(&mut c.open);
                 c.closed.push(outline);
-                Some(c.closed.clone())
+                (Some(c.closed.clone()), false)
             } else {
                 c.open.push([x, y]);
-                None
+                (None, c.open.len() == 1)
             }
         };
         self.publish_drawing();
@@ -419,17 +421,11 @@ impl Shared {
                 },
                 Reply::Clicks(client),
             ),
-            None => {
-                let n = lock(&self.clicks)
-                    .get(&client.id())
-                    .map_or(0, |c| c.open.len());
-                if n == 1 {
-                    client.send_status(Status::info(format!(
-                        "outline started at ({x:.2}, {y:.2}): click its corners, then near this \
-                         point (within {CLOSE_RADIUS} m) to close it"
-                    )));
-                }
-            }
+            None if started => client.send_status(Status::info(format!(
+                "outline started at ({x:.2}, {y:.2}): click its corners, then near this point \
+                 (within {CLOSE_RADIUS} m) to close it"
+            ))),
+            None => {}
         }
     }
 

@@ -57,7 +57,7 @@ impl PageServer {
         let listener = TcpListener::bind(addr)?;
         let addr = listener.local_addr()?;
         let stop = Arc::new(AtomicBool::new(false));
-        let config = format!("{{\"ws_port\": {ws_port}}}");
+        let config: Arc<str> = format!("{{\"ws_port\": {ws_port}}}").into();
         let thread = {
             let stop = stop.clone();
             std::thread::Builder::new()
@@ -100,7 +100,7 @@ impl Drop for PageServer {
     }
 }
 
-fn accept(listener: TcpListener, stop: &AtomicBool, config: &str) {
+fn accept(listener: TcpListener, stop: &AtomicBool, config: &Arc<str>) {
     let busy = Arc::new(AtomicUsize::new(0));
     for conn in listener.incoming() {
         if stop.load(Ordering::Relaxed) {
@@ -112,17 +112,16 @@ fn accept(listener: TcpListener, stop: &AtomicBool, config: &str) {
             let _ = stream.shutdown(Shutdown::Both);
             continue;
         }
-        let busy = busy.clone();
-        let config = config.to_string();
+        let (mine, config) = (busy.clone(), config.clone());
         let spawned = std::thread::Builder::new()
             .name("isoswarm-page-conn".into())
             .spawn(move || {
                 let _ = serve(stream, &config);
-                busy.fetch_sub(1, Ordering::SeqCst);
+                mine.fetch_sub(1, Ordering::SeqCst);
             });
         if spawned.is_err() {
-            // The counter was taken for a thread that never ran.
-            continue;
+            // The place was taken for a thread that never ran.
+            busy.fetch_sub(1, Ordering::SeqCst);
         }
     }
 }
