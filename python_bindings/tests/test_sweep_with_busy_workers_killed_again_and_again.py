@@ -1,11 +1,11 @@
-"""A sweep of short runs with a Dask worker killed every few seconds (SIGKILL, the nanny starts
-it again) writes the same results.parquet, byte for byte, as the undisturbed sweep: a run lost
-with its worker is run again, also when its workers die under it as often as Dask allows.
-ISOSWARM_LONG_FAULTS=1 sweeps 2,000 runs."""
+"""A sweep of short runs with a busy Dask worker killed again and again while it runs (SIGKILL,
+the nanny starts it again) writes the same results.parquet, byte for byte, as the undisturbed
+sweep: a run lost with its worker is run again, also when its workers die under it as often as
+Dask allows. The kills follow the sweep's progress (every few finished runs), not a clock, so
+they happen however fast the machine is. ISOSWARM_LONG_FAULTS=1 sweeps 2,000 runs."""
 
 import os
 import signal
-import threading
 
 import dask
 from distributed import Client, LocalCluster
@@ -14,7 +14,6 @@ from isoswarm.sweep import Sweep
 
 LONG = os.environ.get("ISOSWARM_LONG_FAULTS") == "1"
 SEEDS = 1000 if LONG else 60
-KILL_EVERY_S = 1.5
 
 SWEEP = f"""\
 description = "short runs"
@@ -34,7 +33,7 @@ def cluster():
     return LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
 
 
-def test_a_sweep_with_a_worker_killed_every_few_seconds_writes_the_undisturbed_results(tmp_path):
+def test_a_sweep_with_busy_workers_killed_again_and_again_writes_the_undisturbed_results(tmp_path):
     (tmp_path / "sweep.toml").write_text(SWEEP)
     sweep = Sweep.from_file(tmp_path / "sweep.toml")
     assert len(sweep) == 2 * SEEDS
@@ -42,35 +41,30 @@ def test_a_sweep_with_a_worker_killed_every_few_seconds_writes_the_undisturbed_r
         sweep.run(c, out=tmp_path / "undisturbed")
 
     kills = []
-    done = threading.Event()
+    # Kill points in finished runs: early, then spread over the sweep, all before its end so
+    # that runs are still being worked on when each kill lands.
+    kill_at = set(range(2, len(sweep) - 4, max(1, len(sweep) // 6)))
+    finished = 0
     # No second chance from Dask: a run on a killed worker is lost at once (KilledWorker), so
     # each kill tests the sweep's own recovery too, not only the scheduler's.
     with dask.config.set({"distributed.scheduler.allowed-failures": 0}), cluster() as cl, \
             Client(cl) as c:
-        def killer():
-            while not done.wait(KILL_EVERY_S):
-                try:
-                    # Both workers up (the last one killed is back): kill one that is busy.
-                    if len(c.scheduler_info()["workers"]) < 2:
-                        continue
-                    processing = c.processing()
-                    busy = [w for w, tasks in processing.items() if tasks]
-                    if not busy:
-                        continue
-                    victim = sorted(busy)[len(kills) % len(busy)]
-                    pid = c.run(os.getpid, workers=[victim], nanny=False)[victim]
-                    os.kill(pid, signal.SIGKILL)
-                    kills.append(victim)
-                except Exception:  # noqa: BLE001 - a worker already gone: try again later
-                    pass
+        def kill_a_busy_worker(run, record):
+            nonlocal finished
+            finished += 1
+            if finished not in kill_at:
+                return
+            # Both workers up (the last one killed is back), then one that holds a run.
+            c.wait_for_workers(2, timeout=120)
+            busy = sorted(w for w, tasks in c.processing().items() if tasks)
+            if not busy:
+                return
+            victim = busy[len(kills) % len(busy)]
+            pid = c.run(os.getpid, workers=[victim], nanny=False)[victim]
+            os.kill(pid, signal.SIGKILL)
+            kills.append(victim)
 
-        t = threading.Thread(target=killer, daemon=True)
-        t.start()
-        try:
-            sweep.run(c, out=tmp_path / "killed")
-        finally:
-            done.set()
-            t.join()
+        sweep.run(c, out=tmp_path / "killed", on_result=kill_a_busy_worker)
     print(f"{len(sweep)} runs, {len(kills)} workers killed")
     assert kills, "no worker was killed: the sweep ended first"
     same = (tmp_path / "undisturbed" / "results.parquet").read_bytes() == \
