@@ -109,33 +109,29 @@ def test_no_panic_reaches_python():
         assert issubclass(e, isoswarm.Error) and e.__module__ == "isoswarm"
 
 
-def test_two_simulations_in_two_threads_run_in_parallel():
-    def make():
-        return isoswarm.Simulation.from_scenario("grasp_point_mass", robots=40, duration=30.0)
-
-    t0 = time.perf_counter()
-    make().run(until=15.0)
-    single = time.perf_counter() - t0
-    intervals = []
+def test_a_running_simulation_lets_other_python_threads_run():
+    # With the GIL held through run(), the main thread could not wake from a sleep until the
+    # run had returned; here it wakes twenty times while the run (ten simulated minutes) is
+    # still under way.
+    ready = threading.Event()
+    finished = []
 
     def work():
-        s = make()
-        start = time.perf_counter()
-        s.run(until=15.0)
-        intervals.append((start, time.perf_counter()))
+        s = isoswarm.Simulation.from_scenario("grasp", robots=60, duration=600.0)
+        ready.set()
+        s.run()
+        finished.append(s.time)
 
-    threads = [threading.Thread(target=work) for _ in range(2)]
-    t0 = time.perf_counter()
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    both = time.perf_counter() - t0
-    (a0, a1), (b0, b1) = intervals
-    overlap = min(a1, b1) - max(a0, b0)
-    print(f"one run {single:.2f} s, two threads {both:.2f} s ({both / single:.2f}x), overlap {overlap:.2f} s")
-    # With the GIL held the second run could not start before the first ended.
-    assert overlap > 0.5 * min(a1 - a0, b1 - b0)
+    t = threading.Thread(target=work)
+    t.start()
+    ready.wait()
+    woke_during_the_run = 0
+    for _ in range(20):
+        time.sleep(0.002)
+        woke_during_the_run += not finished
+    t.join()
+    assert finished == [600.0]
+    assert woke_during_the_run == 20
 
 
 def test_python_m_isoswarm_run(tmp_path):
