@@ -234,6 +234,27 @@ impl ZeroContour {
         Some((pi, before + t * l2.sqrt()))
     }
 
+    /// The point of piece `piece` at arc length `s` (m) from its first vertex, `s` clamped to
+    /// the piece. `None` for a piece that does not exist or has no vertex.
+    pub fn point_at(&self, piece: usize, s: f64) -> Option<(f64, f64)> {
+        let p = self.pieces.get(piece)?;
+        let first = *p.points.first()?;
+        let starts = &self.arc_starts[piece];
+        if starts.is_empty() || s.is_nan() {
+            return Some((first[0], first[1]));
+        }
+        // The last segment that starts at or before `s`.
+        let k = starts.partition_point(|&a| a <= s).saturating_sub(1);
+        let (a, b) = p.segment(k);
+        let len = (b[0] - a[0]).hypot(b[1] - a[1]);
+        let t = if len > 0.0 {
+            ((s - starts[k]) / len).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        Some((a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])))
+    }
+
     /// Points spaced `spacing` (m) apart by arc length along every piece, each with its piece
     /// index, starting at each piece's first vertex. A non-positive spacing gives no points.
     /// At most about [`MAX_SAMPLES_ALONG`] points: along a longer contour (the zero contour

@@ -10,6 +10,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+use crate::balance::{self, Pieces};
 use crate::component::{
     Causality, Component, TableBuilder, ValueType, Variability, VariableTable, check_access,
 };
@@ -231,6 +232,64 @@ const BOOL_PARAMS: &[(&str, &str, FlagAccess)] = &[
     ),
 ];
 
+/// Balancing across contour pieces: last in the table, after the outputs, so that the value
+/// references of everything before them are those of the paper's law and its extensions alone.
+const BALANCE_REALS: &[(&str, &str, &str, ParamAccess)] = &[
+    (
+        "balance.margin",
+        "1",
+        "leave a piece when the spacing is below (1 - margin) of the even spacing",
+        |p| &mut p.balance.margin,
+    ),
+    (
+        "balance.settle",
+        "s",
+        "time on the curve before a robot first decides",
+        |p| &mut p.balance.settle,
+    ),
+    ("balance.period", "s", "time between two decisions", |p| {
+        &mut p.balance.period
+    }),
+    (
+        "balance.band",
+        "m",
+        "on the curve while |f| is below this",
+        |p| &mut p.balance.band,
+    ),
+    (
+        "balance.acceleration",
+        "m/s2",
+        "acceleration towards the point on the other piece",
+        |p| &mut p.balance.acceleration,
+    ),
+    (
+        "balance.arrival",
+        "m",
+        "descend the function again within this distance of that point",
+        |p| &mut p.balance.arrival,
+    ),
+];
+
+const BALANCE_FLAGS: &[(&str, &str, FlagAccess)] = &[(
+    "balance.enabled",
+    "move between contour pieces so that density follows their length",
+    |p| &mut p.balance.enabled,
+)];
+
+/// Real parameter `i`: the paper's and its extensions' first, then the balancing ones.
+fn real_param(i: usize) -> &'static (&'static str, &'static str, &'static str, ParamAccess) {
+    REAL_PARAMS
+        .get(i)
+        .unwrap_or_else(|| &BALANCE_REALS[i - REAL_PARAMS.len()])
+}
+
+/// Flag parameter `i`, in the same order.
+fn flag_param(i: usize) -> &'static (&'static str, &'static str, FlagAccess) {
+    BOOL_PARAMS
+        .get(i)
+        .unwrap_or_else(|| &BALANCE_FLAGS[i - BOOL_PARAMS.len()])
+}
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Binding {
     Real(usize),
@@ -314,6 +373,11 @@ pub struct SwarmController {
     jam_age: Vec<f64>,
     jam_slide: Vec<f64>,
     rng: ChaCha8Rng,
+    balance: BalanceState,
+    /// The current function's contour pieces, computed when balancing first needs them.
+    pieces: Option<std::sync::Arc<Pieces>>,
+    /// Per step: each robot's spacing when it decides whether to leave its piece, else NaN.
+    spacing: Vec<f64>,
     time: f64,
     table: VariableTable,
     bindings: Vec<Binding>,
@@ -391,11 +455,58 @@ struct ControllerState {
     jam_age: Vec<f64>,
     jam_slide: Vec<f64>,
     rng: ChaCha8Rng,
+    balance: BalanceState,
     time: f64,
 }
 
+/// Each robot's part in balancing the pieces (see [`crate::balance`]).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct BalanceState {
+    /// Time (s) on the curve left before the robot next decides.
+    clock: Vec<f64>,
+    /// The destination of a robot on its way to another piece; NaN when it is not.
+    to_x: Vec<f64>,
+    to_y: Vec<f64>,
+    /// Time (s) left for that trip before the robot gives up and descends where it is.
+    left: Vec<f64>,
+    /// The draws of the decisions, apart from the trap escape's so that either stream is
+    /// the same whether or not the other is in use.
+    rng: ChaCha8Rng,
+    /// A broadcast since the robots last started their clocks.
+    pending: bool,
+}
+
+impl BalanceState {
+    fn new(robots: usize, seed: u64) -> Self {
+        Self {
+            clock: vec![0.0; robots],
+            to_x: vec![f64::NAN; robots],
+            to_y: vec![f64::NAN; robots],
+            left: vec![0.0; robots],
+            rng: ChaCha8Rng::seed_from_u64(seed ^ BALANCE_STREAM),
+            pending: true,
+        }
+    }
+
+    fn resize(&mut self, robots: usize) {
+        self.clock.resize(robots, 0.0);
+        self.to_x.resize(robots, f64::NAN);
+        self.to_y.resize(robots, f64::NAN);
+        self.left.resize(robots, 0.0);
+    }
+
+    fn len_is(&self, n: usize) -> bool {
+        [&self.clock, &self.to_x, &self.to_y, &self.left]
+            .iter()
+            .all(|v| v.len() == n)
+    }
+}
+
+/// Mixed into the seed for the balancing draws' stream.
+const BALANCE_STREAM: u64 = 0x6261_6c61_6e63_6521;
+
 const STATE_TAG: [u8; 4] = *b"ISCT";
-const STATE_FORMAT: u32 = 3;
+const STATE_FORMAT: u32 = 4;
 
 impl SwarmController {
     /// A controller for `robots` slots (all active), sensing up to `max_neighbours` each,
@@ -459,6 +570,9 @@ impl SwarmController {
             jam_age: vec![0.0; robots],
             jam_slide: vec![0.0; robots],
             rng: ChaCha8Rng::seed_from_u64(params.seed),
+            balance: BalanceState::new(robots, params.seed),
+            pieces: None,
+            spacing: vec![f64::NAN; robots],
             time: 0.0,
             table,
             bindings,
@@ -487,6 +601,9 @@ impl SwarmController {
                 field: "robot",
                 message: "the robot kind and seed are fixed at instantiation".into(),
             });
+        }
+        if p.balance.enabled && !self.params.balance.enabled {
+            self.balance.pending = true;
         }
         self.params = p;
         Ok(())
@@ -589,11 +706,13 @@ impl SwarmController {
     /// towards the old curve says nothing about the new one).
     fn broadcast(&mut self) {
         self.jam_ref.fill(-1.0);
+        self.balance.pending = true;
         self.refresh_function();
     }
 
     fn refresh_function(&mut self) {
         self.memo.clear();
+        self.pieces = None;
         let base = self
             .custom
             .as_ref()
@@ -632,6 +751,20 @@ impl SwarmController {
             });
         }
         let p = self.params;
+        let pieces = self.balance_pieces();
+        let bal = p.balance;
+        let balancing = pieces.is_some();
+        if balancing && self.balance.pending {
+            // Clocks started at random within a period, so that a piece's robots decide one
+            // after another and each sees what the departures before it left.
+            let b = &mut self.balance;
+            for i in 0..n {
+                b.clock[i] = bal.settle + bal.period * b.rng.random::<f64>();
+                (b.to_x[i], b.to_y[i]) = (f64::NAN, f64::NAN);
+            }
+            b.pending = false;
+        }
+        self.spacing.resize(n, f64::NAN);
         let out = &mut self.outputs;
         let fr = &self.inputs;
         let k = fr.max_neighbours;
@@ -664,6 +797,11 @@ impl SwarmController {
             let deferred = DisjointSlice::new(&mut self.deferred);
             let gxs = DisjointSlice::new(&mut self.gx);
             let gys = DisjointSlice::new(&mut self.gy);
+            let bclock = DisjointSlice::new(&mut self.balance.clock);
+            let btx = DisjointSlice::new(&mut self.balance.to_x);
+            let bty = DisjointSlice::new(&mut self.balance.to_y);
+            let bleft = DisjointSlice::new(&mut self.balance.left);
+            let bspacing = DisjointSlice::new(&mut self.spacing);
             for_each_chunk(n, |r| {
                 let (at, len) = (r.start, r.len());
                 // SAFETY: chunks are disjoint index ranges.
@@ -692,6 +830,16 @@ impl SwarmController {
                         jslide.range_mut(at, len),
                     )
                 };
+                // SAFETY: as above.
+                let (bclock, btx, bty, bleft, bspacing) = unsafe {
+                    (
+                        bclock.range_mut(at, len),
+                        btx.range_mut(at, len),
+                        bty.range_mut(at, len),
+                        bleft.range_mut(at, len),
+                        bspacing.range_mut(at, len),
+                    )
+                };
                 let (xs, ys) = (&fr.x[r.clone()], &fr.y[r.clone()]);
                 match memo.get(r.clone(), xs, ys) {
                     Some((mf, mgx, mgy)) => {
@@ -707,6 +855,10 @@ impl SwarmController {
                         (vo[o], wo[o], wl[o], wr[o]) = (0.0, 0.0, 0.0, 0.0);
                         (timer[o], trapped[o], deferred[o]) = (0.0, false, false);
                         (jref[o], jage[o], jslide[o]) = (-1.0, 0.0, 0.0);
+                        if balancing {
+                            (btx[o], bty[o], bclock[o]) = (f64::NAN, f64::NAN, bal.settle);
+                            bspacing[o] = f64::NAN;
+                        }
                         continue;
                     }
                     let f = fv[o];
@@ -715,7 +867,22 @@ impl SwarmController {
                     // so the plain root rather than libm's slower `hypot`.
                     let gn = gx.mul_add(gx, gy * gy).sqrt();
                     gnorm[o] = gn;
-                    let (mut dax, mut day) = control::descent(p.k, f, gx, gy);
+                    let here = (fr.x[i], fr.y[i]);
+                    let mut travelling = balancing && !btx[o].is_nan();
+                    if travelling {
+                        bleft[o] -= dt;
+                        let to = (btx[o], bty[o]);
+                        if (to.0 - here.0).hypot(to.1 - here.1) < bal.arrival || bleft[o] <= 0.0 {
+                            // Arrived (or given up): the function's descent takes over.
+                            (btx[o], bty[o], bclock[o]) = (f64::NAN, f64::NAN, bal.settle);
+                            travelling = false;
+                        }
+                    }
+                    let (mut dax, mut day) = if travelling {
+                        balance::towards(bal.acceleration, here, (btx[o], bty[o]))
+                    } else {
+                        control::descent(p.k, f, gx, gy)
+                    };
                     // Point masses sense in the world frame (θ = 0): skip the libm call
                     // (sin ±0 = ±0 and cos ±0 = 1 exactly, so the pair is sin_cos's own).
                     let th = fr.theta[i];
@@ -729,7 +896,26 @@ impl SwarmController {
                     let (rx, ry) = control::repulsion(&p.repulsion, f, (gx, gy), nb.clone());
                     dax += rx;
                     day += ry;
-                    if p.jam.enabled && p.repulsion.enabled {
+                    if balancing {
+                        bspacing[o] = f64::NAN;
+                        if !travelling {
+                            if f.abs() < bal.band {
+                                bclock[o] -= dt;
+                            }
+                            if bclock[o] <= 0.0 {
+                                let value_at =
+                                    |wx: f64, wy: f64| function.value(here.0 + wx, here.1 + wy);
+                                bspacing[o] = balance::spacing_on_curve(
+                                    bal.band,
+                                    (gx, gy),
+                                    nb.clone(),
+                                    value_at,
+                                );
+                                bclock[o] = bal.period;
+                            }
+                        }
+                    }
+                    if p.jam.enabled && p.repulsion.enabled && !travelling {
                         let st = control::JamState {
                             reference: &mut jref[o],
                             age: &mut jage[o],
@@ -741,7 +927,11 @@ impl SwarmController {
                     } else {
                         (jref[o], jage[o], jslide[o]) = (-1.0, 0.0, 0.0);
                     }
+                    if travelling {
+                        timer[o] = 0.0;
+                    }
                     let watched = trap.enabled
+                        && !travelling
                         && (timer[o] > 0.0
                             || (gn < trap.gradient_threshold && f.abs() > trap.value_threshold));
                     deferred[o] = watched;
@@ -809,8 +999,54 @@ impl SwarmController {
                 ),
             });
         }
+        if let Some(pieces) = pieces {
+            self.decide_balance(&pieces);
+        }
         self.time += dt;
         Ok(())
+    }
+
+    /// The pieces to balance across when balancing is on and the function has several.
+    fn balance_pieces(&mut self) -> Option<std::sync::Arc<Pieces>> {
+        if !self.params.balance.enabled {
+            return None;
+        }
+        let pieces = self
+            .pieces
+            .get_or_insert_with(|| std::sync::Arc::new(Pieces::of(&self.function)));
+        (pieces.len() >= 2).then(|| pieces.clone())
+    }
+
+    /// The decisions of the robots whose clock ran out this step, in robot order (one seeded
+    /// stream, so the same for any number of threads): leave for another piece or stay.
+    fn decide_balance(&mut self, pieces: &Pieces) {
+        let fr = &self.inputs;
+        let active = fr.active.iter().filter(|a| **a).count();
+        if active == 0 {
+            return;
+        }
+        let even = pieces.total_length() / active as f64;
+        let bal = self.params.balance;
+        let b = &mut self.balance;
+        for (i, s) in self.spacing.iter().enumerate() {
+            if s.is_nan() {
+                continue;
+            }
+            let leave = balance::leave_probability(&bal, *s, even);
+            if leave <= 0.0 || b.rng.random::<f64>() >= leave {
+                continue;
+            }
+            let (u_piece, u_along) = (b.rng.random::<f64>(), b.rng.random::<f64>());
+            let (x, y) = (fr.x[i], fr.y[i]);
+            if let Some((tx, ty)) = pieces.destination(x, y, u_piece, u_along) {
+                (b.to_x[i], b.to_y[i]) = (tx, ty);
+                // Time enough at half the top speed, then the descent takes over wherever
+                // the robot is (a destination it cannot reach through a crowd).
+                let d = (tx - x).hypot(ty - y);
+                b.left[i] = d / (0.5 * self.params.limits.speed) + bal.settle;
+                self.jam_ref[i] = -1.0;
+            }
+        }
     }
 
     /// Changes the number of robot slots (a Rust-API convenience; FMI and the variable table
@@ -824,6 +1060,8 @@ impl SwarmController {
         self.jam_ref.resize(robots, -1.0);
         self.jam_age.resize(robots, 0.0);
         self.jam_slide.resize(robots, 0.0);
+        self.balance.resize(robots);
+        self.spacing.resize(robots, f64::NAN);
         self.gx.resize(robots, 0.0);
         self.gy.resize(robots, 0.0);
         self.deferred.resize(robots, false);
@@ -1106,6 +1344,24 @@ fn build_table(n: usize, k: usize, p: &ControllerParams) -> (VariableTable, Vec<
         &robots,
     );
     bind.push(Binding::Trapped);
+    for (j, (name, unit, desc, acc)) in BALANCE_REALS.iter().enumerate() {
+        b.add(
+            name,
+            Parameter,
+            Tunable,
+            Real,
+            Some(unit),
+            *acc(&mut pc),
+            desc,
+            &[],
+        );
+        bind.push(Binding::Real(REAL_PARAMS.len() + j));
+    }
+    for (j, (name, desc, acc)) in BALANCE_FLAGS.iter().enumerate() {
+        let v = if *acc(&mut pc) { 1.0 } else { 0.0 };
+        b.add(name, Parameter, Tunable, Boolean, None, v, desc, &[]);
+        bind.push(Binding::Flag(BOOL_PARAMS.len() + j));
+    }
     (b.build(), bind)
 }
 
@@ -1163,7 +1419,7 @@ impl Component for SwarmController {
         match b {
             Binding::Real(i) => {
                 let mut p = self.params;
-                out[0] = *(REAL_PARAMS[i].3)(&mut p);
+                out[0] = *(real_param(i).3)(&mut p);
             }
             Binding::Transform(i) => {
                 let mut t = self.transform;
@@ -1199,7 +1455,7 @@ impl Component for SwarmController {
         match b {
             Binding::Real(i) => {
                 let mut p = self.params;
-                *(REAL_PARAMS[i].3)(&mut p) = values[0];
+                *(real_param(i).3)(&mut p) = values[0];
                 self.set_params(p)?;
             }
             Binding::Transform(i) => {
@@ -1292,7 +1548,7 @@ impl Component for SwarmController {
         match b {
             Binding::Flag(i) => {
                 let mut p = self.params;
-                out[0] = *(BOOL_PARAMS[i].2)(&mut p);
+                out[0] = *(flag_param(i).2)(&mut p);
             }
             Binding::Active => out.copy_from_slice(&self.inputs.active[start..end]),
             Binding::Trapped => out.copy_from_slice(&self.outputs.trapped[start..end]),
@@ -1318,7 +1574,7 @@ impl Component for SwarmController {
         match b {
             Binding::Flag(i) => {
                 let mut p = self.params;
-                *(BOOL_PARAMS[i].2)(&mut p) = values[0];
+                *(flag_param(i).2)(&mut p) = values[0];
                 self.set_params(p)?;
             }
             Binding::Active => self.inputs.active[start..end].copy_from_slice(values),
@@ -1356,6 +1612,8 @@ impl Component for SwarmController {
         self.jam_age.fill(0.0);
         self.jam_slide.fill(0.0);
         self.rng = ChaCha8Rng::seed_from_u64(self.params.seed);
+        self.balance = BalanceState::new(n, self.params.seed);
+        self.spacing.fill(f64::NAN);
         self.time = 0.0;
     }
 
@@ -1374,6 +1632,7 @@ impl Component for SwarmController {
             jam_age: self.jam_age.clone(),
             jam_slide: self.jam_slide.clone(),
             rng: self.rng.clone(),
+            balance: self.balance.clone(),
             time: self.time,
         };
         // Serialising plain data into a Vec cannot fail.
@@ -1395,6 +1654,7 @@ impl Component for SwarmController {
             || s.jam_ref.len() != n
             || s.jam_age.len() != n
             || s.jam_slide.len() != n
+            || !s.balance.len_is(n)
         {
             return Err(ComponentError::BadSnapshot(format!(
                 "snapshot has {} robots / {} neighbours, this controller {n} / {}",
@@ -1426,6 +1686,7 @@ impl Component for SwarmController {
         self.jam_age = s.jam_age;
         self.jam_slide = s.jam_slide;
         self.rng = s.rng;
+        self.balance = s.balance;
         self.time = s.time;
         self.refresh_function();
         Ok(())

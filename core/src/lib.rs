@@ -24,6 +24,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod balance;
 pub mod component;
 pub mod contour;
 pub mod control;

@@ -171,6 +171,51 @@ impl Default for JamParams {
     }
 }
 
+/// Moving between the pieces of a contour of several pieces, so that each piece holds robots
+/// in proportion to its length (beyond the paper, where a robot stays on the piece whose
+/// catchment it reaches first; off by default).
+///
+/// Every robot computes the contour's pieces and their lengths from the broadcast function,
+/// and the even spacing `L / N` from the total length and the swarm size the broadcast is
+/// addressed to. A robot that has held the curve for `settle` seconds measures its spacing
+/// from the neighbours it senses on the curve ahead and behind; below `(1 − margin)` of the
+/// even spacing it leaves, with the probability `1 − s / (L/N)` that would bring its piece to
+/// the even spacing, for a point drawn along another piece (pieces weighted by their length
+/// over their distance), drives there, and descends the function again on arrival. A robot
+/// that senses no neighbour on the curve on one side is at a gap and stays.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BalanceParams {
+    /// Whether robots move between pieces.
+    pub enabled: bool,
+    /// A robot leaves only when its spacing is below `1 − margin` of the even spacing.
+    pub margin: f64,
+    /// Time (s) on the curve after a broadcast or an arrival before a robot first decides.
+    pub settle: f64,
+    /// Time (s) between two decisions of a robot that stayed.
+    pub period: f64,
+    /// A robot is on the curve while |f| is below this (m).
+    pub band: f64,
+    /// Acceleration towards the chosen point on the other piece (m/s²).
+    pub acceleration: f64,
+    /// Within this distance (m) of that point the robot descends the function again.
+    pub arrival: f64,
+}
+
+impl Default for BalanceParams {
+    fn default() -> Self {
+        Self {
+            enabled: false,
+            margin: 0.2,
+            settle: 5.0,
+            period: 12.0,
+            band: 0.2,
+            acceleration: 1.0,
+            arrival: 0.5,
+        }
+    }
+}
+
 /// Saturation from the robot model.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -233,6 +278,8 @@ pub struct ControllerParams {
     pub trap: TrapParams,
     /// Jam detection and slide along the contour.
     pub jam: JamParams,
+    /// Moving between contour pieces so that density follows their length.
+    pub balance: BalanceParams,
     /// Saturation.
     pub limits: Limits,
     /// Seed of the escape RNG.
@@ -259,6 +306,7 @@ impl ControllerParams {
             unicycle: UnicycleGains::default(),
             trap: TrapParams::default(),
             jam: JamParams::default(),
+            balance: BalanceParams::default(),
             limits: Limits::default(),
             seed: 0,
         }
@@ -396,6 +444,28 @@ impl ControllerParams {
         positive("jam.window", self.jam.window)?;
         finite_nonneg("jam.acceleration", self.jam.acceleration)?;
         finite_nonneg("jam.duration", self.jam.duration)?;
+        let b = &self.balance;
+        check(
+            "balance.margin",
+            b.margin,
+            (0.0..1.0).contains(&b.margin),
+            "must be in [0, 1)",
+        )?;
+        finite_nonneg("balance.settle", b.settle)?;
+        check(
+            "balance.period",
+            b.period,
+            b.period.is_finite() && b.period > 0.0,
+            "must be finite and > 0",
+        )?;
+        positive("balance.band", b.band)?;
+        positive("balance.acceleration", b.acceleration)?;
+        check(
+            "balance.arrival",
+            b.arrival,
+            b.arrival.is_finite() && b.arrival > 0.0,
+            "must be finite and > 0",
+        )?;
         positive("limits.speed", self.limits.speed)?;
         positive("limits.acceleration", self.limits.acceleration)?;
         positive("limits.yaw_rate", self.limits.yaw_rate)?;
