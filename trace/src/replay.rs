@@ -346,7 +346,8 @@ fn params_from_record(rec: &ParameterRecord) -> Result<ControllerParams, String>
             _ => {
                 let (group, name) = match field.split_once('_') {
                     Some((g, n))
-                        if ["repulsion", "unicycle", "trap", "jam", "limits"].contains(&g) =>
+                        if ["repulsion", "unicycle", "trap", "jam", "balance", "limits"]
+                            .contains(&g) =>
                     {
                         (Some(g), n)
                     }
