@@ -419,15 +419,12 @@ impl ControllerParams {
         let finite_nonneg =
             |f, v: f64| check(f, v, v.is_finite() && v >= 0.0, "must be finite and >= 0");
         let positive = |f, v: f64| check(f, v, v > 0.0, "must be > 0 (infinity allowed)");
+        let finite_positive =
+            |f, v: f64| check(f, v, v.is_finite() && v > 0.0, "must be finite and > 0");
         finite_nonneg("k", self.k)?;
         finite_nonneg("c", self.c)?;
         finite_nonneg("repulsion.gain", self.repulsion.gain)?;
-        check(
-            "repulsion.range",
-            self.repulsion.range,
-            self.repulsion.range.is_finite() && self.repulsion.range > 0.0,
-            "must be finite and > 0",
-        )?;
+        finite_positive("repulsion.range", self.repulsion.range)?;
         positive("repulsion.epsilon", self.repulsion.epsilon)?;
         positive("repulsion.max", self.repulsion.max)?;
         finite_nonneg("repulsion.slide", self.repulsion.slide)?;
@@ -452,30 +449,15 @@ impl ControllerParams {
             "must be in [0, 1)",
         )?;
         finite_nonneg("balance.settle", b.settle)?;
-        check(
-            "balance.period",
-            b.period,
-            b.period.is_finite() && b.period > 0.0,
-            "must be finite and > 0",
-        )?;
+        finite_positive("balance.period", b.period)?;
         positive("balance.band", b.band)?;
         positive("balance.acceleration", b.acceleration)?;
-        check(
-            "balance.arrival",
-            b.arrival,
-            b.arrival.is_finite() && b.arrival > 0.0,
-            "must be finite and > 0",
-        )?;
+        finite_positive("balance.arrival", b.arrival)?;
         positive("limits.speed", self.limits.speed)?;
         positive("limits.acceleration", self.limits.acceleration)?;
         positive("limits.yaw_rate", self.limits.yaw_rate)?;
         positive("limits.wheel_speed", self.limits.wheel_speed)?;
-        check(
-            "limits.track",
-            self.limits.track,
-            self.limits.track.is_finite() && self.limits.track > 0.0,
-            "must be finite and > 0",
-        )?;
+        finite_positive("limits.track", self.limits.track)?;
         Ok(())
     }
 }
