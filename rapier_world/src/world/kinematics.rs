@@ -132,6 +132,9 @@ impl<'a> KinematicsMut<'a> {
         }
     }
 
+    // Always: the pass after the solve calls it for every robot, and a call there cost as much
+    // as the stores.
+    #[inline(always)]
     pub(super) fn set(&mut self, k: usize, v: Kin) {
         self.x[k] = v.x;
         self.y[k] = v.y;
