@@ -14,6 +14,8 @@ from isoswarm.sweep import Sweep
 
 LONG = os.environ.get("ISOSWARM_LONG_FAULTS") == "1"
 SEEDS = 1000 if LONG else 60
+# A kill every this many finished runs: 6 kills over the 120 runs, 20 over the 2,000.
+KILL_EVERY_RUNS = 100 if LONG else 20
 
 SWEEP = f"""\
 description = "short runs"
@@ -43,7 +45,7 @@ def test_a_sweep_with_busy_workers_killed_again_and_again_writes_the_undisturbed
     kills = []
     # Kill points in finished runs: early, then spread over the sweep, all before its end so
     # that runs are still being worked on when each kill lands.
-    kill_at = set(range(2, len(sweep) - 4, max(1, len(sweep) // 6)))
+    kill_at = set(range(2, len(sweep) - 4, KILL_EVERY_RUNS))
     finished = 0
     # No second chance from Dask: a run on a killed worker is lost at once (KilledWorker), so
     # each kill tests the sweep's own recovery too, not only the scheduler's.
