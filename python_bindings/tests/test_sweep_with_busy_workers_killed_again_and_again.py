@@ -14,7 +14,8 @@ from isoswarm.sweep import Sweep
 
 LONG = os.environ.get("ISOSWARM_LONG_FAULTS") == "1"
 SEEDS = 1000 if LONG else 60
-# A kill every this many finished runs: 6 kills over the 120 runs, 20 over the 2,000.
+# A kill point every this many finished runs (up to 6 kills over the 120 runs, 20 over the
+# 2,000; a point where the last worker killed is not back yet passes).
 KILL_EVERY_RUNS = 100 if LONG else 20
 
 SWEEP = f"""\
@@ -56,8 +57,10 @@ def test_a_sweep_with_busy_workers_killed_again_and_again_writes_the_undisturbed
             finished += 1
             if finished not in kill_at:
                 return
-            # Both workers up (the last one killed is back), then one that holds a run.
-            c.wait_for_workers(2, timeout=120)
+            # Both workers up (the last one killed is back; both are at the first kill, since
+            # the sweep starts with them), then one that holds a run.
+            if len(c.scheduler_info()["workers"]) < 2:
+                return
             busy = sorted(w for w, tasks in c.processing().items() if tasks)
             if not busy:
                 return
@@ -66,6 +69,7 @@ def test_a_sweep_with_busy_workers_killed_again_and_again_writes_the_undisturbed
             os.kill(pid, signal.SIGKILL)
             kills.append(victim)
 
+        c.wait_for_workers(2)
         sweep.run(c, out=tmp_path / "killed", on_result=kill_a_busy_worker)
     print(f"{len(sweep)} runs, {len(kills)} workers killed")
     assert kills, "no worker was killed: the sweep ended first"
