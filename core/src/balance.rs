@@ -108,25 +108,28 @@ impl Pieces {
             return None;
         }
         let (_, own) = self.contour.distance(x, y);
-        let weight = |j: usize| {
-            if j == own {
-                return 0.0;
-            }
-            let d = self.contour.pieces[j]
-                .points
-                .iter()
-                .map(|q| (q[0] - x).hypot(q[1] - y))
-                .fold(f64::INFINITY, f64::min);
-            self.lengths[j] / d.max(1.0)
-        };
-        let sum: f64 = (0..self.len()).map(weight).sum();
+        // Once per piece (each a scan of its vertices); decisions are rare, so the small
+        // vector is no per-step cost.
+        let weights: Vec<f64> = (0..self.len())
+            .map(|j| {
+                if j == own {
+                    return 0.0;
+                }
+                let d = self.contour.pieces[j]
+                    .points
+                    .iter()
+                    .map(|q| (q[0] - x).hypot(q[1] - y))
+                    .fold(f64::INFINITY, f64::min);
+                self.lengths[j] / d.max(1.0)
+            })
+            .collect();
+        let sum: f64 = weights.iter().sum();
         if !(sum > 0.0 && sum.is_finite()) {
             return None;
         }
         let mut left = u_piece * sum;
         let mut pick = None;
-        for j in 0..self.len() {
-            let w = weight(j);
+        for (j, &w) in weights.iter().enumerate() {
             if w > 0.0 {
                 pick = Some(j);
                 if left < w {
