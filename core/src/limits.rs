@@ -8,6 +8,7 @@
 //! | neighbours per robot | [`MAX_NEIGHBOURS`] | `[sensing] max_neighbours`, the controller |
 //! | neighbour slots, robots × neighbours | [`MAX_NEIGHBOUR_SLOTS`] | the controller |
 //! | physics steps per controller period | [`MAX_SUBSTEPS`] | `[rates]` |
+//! | rapier's solver iterations per physics step | [`MAX_SOLVER_ITERATIONS`] | `[rates]`, the world, the swarm FMU |
 //! | controller steps per run | [`MAX_STEPS`] | duration × `controller_hz` |
 //! | steps of one `do_step` call | [`MAX_STEPS_PER_CALL`] | the world component, the swarm FMU |
 //! | points of one densified outline | [`MAX_OUTLINE_SAMPLES`] | shape files (`points`, `rounding`) |
@@ -41,6 +42,20 @@ pub const MAX_NEIGHBOUR_SLOTS: usize = 1 << 26;
 
 /// Most physics steps per controller period.
 pub const MAX_SUBSTEPS: usize = 10_000;
+
+/// Most iterations of rapier's contact solver in one physics step (rapier's default is 4).
+pub const MAX_SOLVER_ITERATIONS: usize = 64;
+
+/// Checks a number of rapier solver iterations per physics step; the error says what the
+/// value must be, for the caller to put after the input's name.
+pub fn check_solver_iterations(n: i64) -> Result<(), String> {
+    if !(1..=MAX_SOLVER_ITERATIONS as i64).contains(&n) {
+        return Err(format!(
+            "must be 1 to {MAX_SOLVER_ITERATIONS} solver iterations per physics step, got {n}"
+        ));
+    }
+    Ok(())
+}
 
 /// Most controller steps in one run (a year of simulated time at 10 Hz is 3.2·10⁸).
 pub const MAX_STEPS: f64 = 1e9;
@@ -505,6 +520,13 @@ mod tests {
 
     #[test]
     fn rates_and_run_lengths_beyond_the_limits_are_refused() {
+        assert!(check_solver_iterations(1).is_ok());
+        assert!(check_solver_iterations(64).is_ok());
+        for bad in [0, -1, 65] {
+            let e = check_solver_iterations(bad).unwrap_err();
+            assert!(e.starts_with("must be 1 to 64"), "{e}");
+            assert!(e.ends_with(&format!("got {bad}")), "{e}");
+        }
         assert!(check_rates(10.0, 60.0).is_ok());
         let e = check_rates(10.0, 1e9).unwrap_err();
         assert!(

@@ -215,6 +215,9 @@ pub struct Rates {
     pub physics_hz: f64,
     /// Controller rate (Hz).
     pub controller_hz: f64,
+    /// Iterations of rapier's contact solver in each physics step of ER1 robots (rapier's
+    /// default, 4). Fewer are faster in crowds and change the physics (docs/performance.md).
+    pub solver_iterations: u32,
 }
 
 impl Default for Rates {
@@ -222,6 +225,7 @@ impl Default for Rates {
         Self {
             physics_hz: 60.0,
             controller_hz: 10.0,
+            solver_iterations: 4,
         }
     }
 }
@@ -754,6 +758,8 @@ impl Scenario {
         self.check_steps("duration")?;
         limits::check_rates(r.controller_hz, r.physics_hz)
             .map_err(|e| self.error_at(None, format!("[rates] {e}")))?;
+        limits::check_solver_iterations(i64::from(r.solver_iterations))
+            .map_err(|e| self.error_at(None, format!("[rates] solver_iterations {e}")))?;
         self.check_memory()?;
         if self.robots.model == RobotModel::PointMass && !self.obstacles.is_empty() {
             return Err(self.error_at(
@@ -1316,6 +1322,32 @@ mod tests {
             let e = base.with_values(&[("robots.count", bad)]).unwrap_err();
             assert!(e.message.contains("whole number >= 1"), "{e}");
         }
+    }
+
+    #[test]
+    fn solver_iterations_default_to_rapiers_and_are_checked_in_range() {
+        let base = split();
+        assert_eq!(base.rates.solver_iterations, 4);
+        let one = base
+            .with_values(&[("rates.solver_iterations", toml::Value::Integer(1))])
+            .unwrap();
+        assert_eq!(one.rates.solver_iterations, 1);
+        for bad in [0, 65] {
+            let e = base
+                .with_values(&[("rates.solver_iterations", toml::Value::Integer(bad))])
+                .unwrap_err();
+            assert!(
+                e.message.contains(&format!(
+                    "[rates] solver_iterations must be 1 to 64 solver iterations per physics \
+                     step, got {bad}"
+                )),
+                "{e}"
+            );
+        }
+        let e = base
+            .with_values(&[("rates.solver_iterations", toml::Value::Integer(-1))])
+            .unwrap_err();
+        assert!(e.message.contains("solver_iterations"), "{e}");
     }
 
     #[test]

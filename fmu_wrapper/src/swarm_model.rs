@@ -11,7 +11,8 @@
 //!
 //! Rates: the controller runs at `controller_hz` and the physics at `physics_hz` (a whole
 //! number of physics steps per controller period). A communication step must be a whole
-//! number of controller periods.
+//! number of controller periods. `solver_iterations` is rapier's contact solver iterations in
+//! each physics step (the scenario's `[rates] solver_iterations`, 4 by default).
 
 use std::path::Path;
 
@@ -98,6 +99,7 @@ enum Binding {
     Active,
     Pose(usize),
     Metric(usize),
+    SolverIterations,
 }
 
 const TRANSFORM: &[(&str, Option<&str>, f64, &str)] = &[
@@ -425,6 +427,18 @@ fn build_table(
             Binding::Metric(i),
         );
     }
+    // Last in the table, so that every earlier value reference is what it was.
+    add(
+        "solver_iterations",
+        Parameter,
+        Fixed,
+        Integer,
+        None,
+        s.rates.solver_iterations as f64,
+        "rapier's contact solver iterations per physics step (fewer: faster in crowds)".into(),
+        false,
+        Binding::SolverIterations,
+    );
     (VariableTable::new(vars), bind)
 }
 
@@ -526,6 +540,7 @@ impl Component for SwarmModel {
             Binding::Robots => self.scenario.robot_count() as i64,
             Binding::MaxNeighbours => self.scenario.sensing.max_neighbours as i64,
             Binding::Seed => self.scenario.seed as i64,
+            Binding::SolverIterations => i64::from(self.scenario.rates.solver_iterations),
             Binding::Shape => self.shape,
             Binding::Gain(ivr) => return self.runner.controller.get_integer(ivr, start, out),
             _ => unreachable!("check_access guarantees an integer variable"),
@@ -544,6 +559,15 @@ impl Component for SwarmModel {
                 if seed != self.scenario.seed {
                     let mut s = self.scenario.clone();
                     s.seed = seed;
+                    self.rebuild(s)?;
+                }
+                Ok(())
+            }
+            Binding::SolverIterations => {
+                isoswarm_core::limits::check_solver_iterations(v).map_err(|e| invalid(&name, e))?;
+                if v != i64::from(self.scenario.rates.solver_iterations) {
+                    let mut s = self.scenario.clone();
+                    s.rates.solver_iterations = v as u32;
                     self.rebuild(s)?;
                 }
                 Ok(())
@@ -721,9 +745,11 @@ impl Component for SwarmModel {
         s.rates.physics_hz = st.physics_hz;
         s.metrics.delta = st.delta;
         s.controller.seed = st.seed;
+        let world = PhysicsWorld::from_snapshot(&st.world).map_err(|e| bad(e.to_string()))?;
+        // The world's configuration carries its solver iterations (within the world's limits).
+        s.rates.solver_iterations = world.config().solver_iterations as u32;
         // A fresh master of the snapshot's parameters takes the state; swapped in on success.
         let mut r = runner(&s, self.library.clone()).map_err(|e| bad(e.to_string()))?;
-        let world = PhysicsWorld::from_snapshot(&st.world).map_err(|e| bad(e.to_string()))?;
         if world.slot_count() != r.plant.world.slot_count() {
             return Err(bad(format!(
                 "the snapshot has {} robots, this swarm {}",

@@ -174,10 +174,11 @@ fn couple(s: &Scenario) -> PyResult<Coupled> {
 ///
 /// `Simulation(shapes=("G",), *, robots=30, model="point-mass", seed=0, duration=60.0,
 /// switch_every=30.0, region=8.0, arena=12.0, controller=None, controller_hz=10.0,
-/// physics_hz=100.0, delta=0.2)` builds a scenario from keywords: `shapes` (a list, or one)
-/// holds shipped shape names, shape file paths and `Shape` objects (your own, from
-/// `Shape.from_polygons` or `Shape.from_file`), each in turn for `switch_every` seconds;
-/// `model` is `"point-mass"` or `"er1"`. `Simulation.from_scenario` and
+/// physics_hz=100.0, delta=0.2, solver_iterations=4)` builds a scenario from keywords:
+/// `shapes` (a list, or one) holds shipped shape names, shape file paths and `Shape` objects
+/// (your own, from `Shape.from_polygons` or `Shape.from_file`), each in turn for
+/// `switch_every` seconds; `model` is `"point-mass"` or `"er1"` (`solver_iterations`, rapier's
+/// per physics step, acts on ER1s). `Simulation.from_scenario` and
 /// `Simulation.from_toml` run scenario files.
 #[pyclass(module = "isoswarm", name = "Simulation")]
 pub struct PySimulation {
@@ -247,14 +248,14 @@ impl SimState {
 impl PySimulation {
     /// `Simulation(shapes=("G",), *, robots=30, model="point-mass", seed=0, duration=60.0,
     /// switch_every=30.0, region=8.0, arena=12.0, controller=None, controller_hz=10.0,
-    /// physics_hz=100.0, delta=0.2)`: a scenario from keyword arguments. `shapes` (a list, or
-    /// one) holds shipped shape names, shape file paths and `Shape` objects (yours, from
+    /// physics_hz=100.0, delta=0.2, solver_iterations=4)`: a scenario from keyword arguments.
+    /// `shapes` (a list, or one) holds shipped shape names, shape file paths and `Shape` objects (yours, from
     /// `Shape.from_polygons` or `Shape.from_file`), scheduled in turn every `switch_every`
     /// seconds; robots start uniform in the square `[-region, region]²` inside walls at
     /// `±arena`. `model` is `"point-mass"` or `"er1"`. `controller` is a dict in the scenario
     /// files' `[controller]` layout. An error names the keyword it comes from.
     #[new]
-    #[pyo3(signature = (shapes = None, *, robots = 30, model = "point-mass", seed = 0, duration = 60.0, switch_every = 30.0, region = 8.0, arena = 12.0, controller = None, controller_hz = 10.0, physics_hz = 100.0, delta = 0.2))]
+    #[pyo3(signature = (shapes = None, *, robots = 30, model = "point-mass", seed = 0, duration = 60.0, switch_every = 30.0, region = 8.0, arena = 12.0, controller = None, controller_hz = 10.0, physics_hz = 100.0, delta = 0.2, solver_iterations = 4))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -270,6 +271,7 @@ impl PySimulation {
         controller_hz: f64,
         physics_hz: f64,
         delta: f64,
+        solver_iterations: i64,
     ) -> PyResult<Self> {
         let (shapes, provided) = match shapes {
             Some(s) if !s.is_none() => schedule_shapes(s)?,
@@ -290,6 +292,8 @@ impl PySimulation {
                 )));
             }
         }
+        isoswarm_core::limits::check_solver_iterations(solver_iterations)
+            .map_err(|e| PyValueError::new_err(format!("solver_iterations {e}")))?;
         if !(switch_every.is_finite() && switch_every > 0.0) {
             return Err(PyValueError::new_err(format!(
                 "switch_every must be > 0, got {switch_every}"
@@ -316,7 +320,11 @@ impl PySimulation {
             },
             "arena": square(arena),
             "controller": ctrl,
-            "rates": {"physics_hz": physics_hz, "controller_hz": controller_hz},
+            "rates": {
+                "physics_hz": physics_hz,
+                "controller_hz": controller_hz,
+                "solver_iterations": solver_iterations,
+            },
             "metrics": {"delta": delta},
             "schedule": schedule,
         });

@@ -34,10 +34,11 @@ mod py {
     #[pymethods]
     impl PyWorld {
         /// `World(poses, *, arena=12.0, physics_hz=60.0, sensing_range=2.0, max_neighbours=8,
-        /// seed=0)`: ER1s at `poses` `(N, 3)` (x, y, heading), inside walls at `±arena` m (or
-        /// `(min_x, min_y, max_x, max_y)`).
+        /// seed=0, solver_iterations=4)`: ER1s at `poses` `(N, 3)` (x, y, heading), inside walls
+        /// at `±arena` m (or `(min_x, min_y, max_x, max_y)`); `solver_iterations` is rapier's
+        /// contact solver iterations per physics step.
         #[new]
-        #[pyo3(signature = (poses, *, arena = None, physics_hz = 60.0, sensing_range = 2.0, max_neighbours = 8, seed = 0))]
+        #[pyo3(signature = (poses, *, arena = None, physics_hz = 60.0, sensing_range = 2.0, max_neighbours = 8, seed = 0, solver_iterations = 4))]
         fn new(
             poses: &Bound<'_, PyAny>,
             arena: Option<&Bound<'_, PyAny>>,
@@ -45,6 +46,7 @@ mod py {
             sensing_range: f64,
             max_neighbours: usize,
             seed: u64,
+            solver_iterations: i64,
         ) -> PyResult<Self> {
             let p = matrix_arg(poses, "poses", &[3])?;
             let poses: Vec<RobotPose> = p
@@ -67,6 +69,8 @@ mod py {
             // The rate as given (the world checks its step too, as 1/dt).
             isoswarm_core::limits::check_rate("physics_hz", physics_hz)
                 .map_err(PyValueError::new_err)?;
+            isoswarm_core::limits::check_solver_iterations(solver_iterations)
+                .map_err(|e| PyValueError::new_err(format!("solver_iterations {e}")))?;
             let mut config = WorldConfig {
                 dt: 1.0 / physics_hz,
                 arena: Arena {
@@ -76,6 +80,7 @@ mod py {
                     max_y,
                 },
                 seed,
+                solver_iterations: solver_iterations as usize,
                 ..WorldConfig::default()
             };
             config.sensing.range = sensing_range;

@@ -257,6 +257,9 @@ pub struct WorldConfig {
     pub odometry: OdometryParams,
     /// Seed of the sensing and odometry noise (two independent ChaCha8 streams).
     pub seed: u64,
+    /// Iterations of rapier's contact solver in each step (rapier's default, 4): fewer are
+    /// faster where robots crowd, and change how contacts resolve.
+    pub solver_iterations: usize,
 }
 
 impl Default for WorldConfig {
@@ -271,6 +274,7 @@ impl Default for WorldConfig {
             sensing: SensingParams::default(),
             odometry: OdometryParams::default(),
             seed: 0,
+            solver_iterations: 4,
         }
     }
 }
@@ -280,6 +284,9 @@ impl WorldConfig {
     pub fn validate(&self) -> Result<(), WorldError> {
         positive("dt", self.dt)?;
         positive("wall_thickness", self.wall_thickness)?;
+        let n = i64::try_from(self.solver_iterations).unwrap_or(i64::MAX);
+        isoswarm_core::limits::check_solver_iterations(n)
+            .map_err(|e| invalid("solver_iterations", e))?;
         self.arena.validate()?;
         for (i, o) in self.obstacles.iter().enumerate() {
             o.validate(i)?;

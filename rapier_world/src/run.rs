@@ -90,6 +90,7 @@ pub fn world_config(s: &Scenario, robot: Er1Params) -> WorldConfig {
     let a = s.arena;
     WorldConfig {
         dt: 1.0 / s.rates.physics_hz,
+        solver_iterations: s.rates.solver_iterations as usize,
         arena: Arena {
             min_x: a.min_x,
             min_y: a.min_y,

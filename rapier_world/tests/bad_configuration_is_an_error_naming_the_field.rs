@@ -53,6 +53,17 @@ fn world_config_errors_carry_the_path() {
         ..WorldConfig::default()
     };
     assert_eq!(field_of(PhysicsWorld::new(c).err().unwrap()), "dt");
+    for n in [0, 65] {
+        let c = WorldConfig {
+            solver_iterations: n,
+            ..WorldConfig::default()
+        };
+        let e = PhysicsWorld::new(c).err().unwrap().to_string();
+        assert!(
+            e.contains("`solver_iterations`") && e.contains(&format!("got {n}")),
+            "{e}"
+        );
+    }
     let c = WorldConfig {
         sensing: SensingParams {
             dropout: 1.5,

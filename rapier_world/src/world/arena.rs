@@ -23,6 +23,7 @@ pub(super) fn new_region(config: &WorldConfig) -> RapierWorld {
     // in a 60 Hz step, far below half its 0.40 m width, so CCD would never act; rapier's
     // speculative contacts catch the rest, and CCD's per-step fast-body checks are not free.
     rapier.integration_parameters.max_ccd_substeps = 0;
+    rapier.integration_parameters.num_solver_iterations = config.solver_iterations;
     add_walls(&mut rapier, config);
     for o in &config.obstacles {
         add_obstacle(&mut rapier, o);
