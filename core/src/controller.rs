@@ -1230,24 +1230,7 @@ fn build_table(n: usize, k: usize, p: &ControllerParams) -> (VariableTable, Vec<
     );
     bind.push(Binding::Seed);
     let mut pc = *p;
-    for (i, (name, unit, desc, acc)) in REAL_PARAMS.iter().enumerate() {
-        b.add(
-            name,
-            Parameter,
-            Tunable,
-            Real,
-            Some(unit),
-            *acc(&mut pc),
-            desc,
-            &[],
-        );
-        bind.push(Binding::Real(i));
-    }
-    for (i, (name, desc, acc)) in BOOL_PARAMS.iter().enumerate() {
-        let v = if *acc(&mut pc) { 1.0 } else { 0.0 };
-        b.add(name, Parameter, Tunable, Boolean, None, v, desc, &[]);
-        bind.push(Binding::Flag(i));
-    }
+    add_tunables(&mut b, &mut bind, &mut pc, REAL_PARAMS, BOOL_PARAMS, (0, 0));
     b.add(
         "shape",
         Input,
@@ -1344,25 +1327,58 @@ fn build_table(n: usize, k: usize, p: &ControllerParams) -> (VariableTable, Vec<
         &robots,
     );
     bind.push(Binding::Trapped);
-    for (j, (name, unit, desc, acc)) in BALANCE_REALS.iter().enumerate() {
+    let first = (REAL_PARAMS.len(), BOOL_PARAMS.len());
+    add_tunables(
+        &mut b,
+        &mut bind,
+        &mut pc,
+        BALANCE_REALS,
+        BALANCE_FLAGS,
+        first,
+    );
+    (b.build(), bind)
+}
+
+/// Adds `reals` and `flags` as tunable parameters starting at `p`'s values, bound to the real
+/// and flag parameters numbered from `first` ([`real_param`], [`flag_param`]).
+fn add_tunables(
+    b: &mut TableBuilder,
+    bind: &mut Vec<Binding>,
+    p: &mut ControllerParams,
+    reals: &[(&str, &str, &str, ParamAccess)],
+    flags: &[(&str, &str, FlagAccess)],
+    first: (usize, usize),
+) {
+    use Causality::Parameter;
+    use Variability::Tunable;
+    for (j, (name, unit, desc, acc)) in reals.iter().enumerate() {
+        let start = *acc(p);
         b.add(
             name,
             Parameter,
             Tunable,
-            Real,
+            ValueType::Real,
             Some(unit),
-            *acc(&mut pc),
+            start,
             desc,
             &[],
         );
-        bind.push(Binding::Real(REAL_PARAMS.len() + j));
+        bind.push(Binding::Real(first.0 + j));
     }
-    for (j, (name, desc, acc)) in BALANCE_FLAGS.iter().enumerate() {
-        let v = if *acc(&mut pc) { 1.0 } else { 0.0 };
-        b.add(name, Parameter, Tunable, Boolean, None, v, desc, &[]);
-        bind.push(Binding::Flag(BOOL_PARAMS.len() + j));
+    for (j, (name, desc, acc)) in flags.iter().enumerate() {
+        let v = if *acc(p) { 1.0 } else { 0.0 };
+        b.add(
+            name,
+            Parameter,
+            Tunable,
+            ValueType::Boolean,
+            None,
+            v,
+            desc,
+            &[],
+        );
+        bind.push(Binding::Flag(first.1 + j));
     }
-    (b.build(), bind)
 }
 
 fn in_real(f: &SensorFrame, i: usize) -> &Vec<f64> {
